@@ -1,0 +1,370 @@
+//! One FMU instance: the FMI 2.0 co-simulation state machine around a [`Model`].
+//!
+//! Calls that are wrong (bad arguments, wrong mode, unknown reference, NaN) return fmi2Error,
+//! log why, and change nothing, so the instance stays usable. A model failure in a step moves the
+//! instance to the step-failed (discard) or error mode; `fmi2SetFMUstate` or `fmi2Reset` recover.
+
+use crate::ffi::Fmi2Status;
+use crate::state::{decode_instance, encode_instance, SavedInstance};
+use crate::{BaseType, Causality, Context, Logger, Model, StepOutcome, Values, Variability, Variable};
+
+/// The FMI 2.0 co-simulation modes (StepCanceled never occurs: steps are synchronous).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Instantiated = 0,
+    InitializationMode = 1,
+    StepComplete = 2,
+    StepFailed = 3,
+    Terminated = 4,
+    Error = 5,
+}
+
+impl Mode {
+    fn from_u8(m: u8) -> Option<Mode> {
+        use Mode::*;
+        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]
+            .into_iter()
+            .find(|x| *x as u8 == m)
+    }
+}
+
+/// A call refused or failed: the status to return and the message to log.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CallError {
+    pub status: Fmi2Status,
+    pub message: String,
+}
+
+pub type CallResult<T = ()> = Result<T, CallError>;
+
+pub(crate) fn error<T>(message: impl Into<String>) -> CallResult<T> {
+    Err(CallError { status: Fmi2Status::Error, message: message.into() })
+}
+
+/// A snapshot for `fmi2GetFMUstate`: the serialized instance (so serializing it is a copy).
+pub struct Snapshot {
+    pub(crate) bytes: Vec<u8>,
+}
+
+/// Relative tolerance on the communication point: importers accumulate time in floating point
+/// (fmpy sends 0.009999999999999998 for 0.01).
+const TIME_TOLERANCE: f64 = 1e-9;
+
+pub struct Instance<M: Model> {
+    pub(crate) logger: Logger,
+    context: Context,
+    mode: Mode,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    values: Values,
+    /// Parameters or inputs changed in initialization mode since the model last initialized.
+    init_dirty: bool,
+    model: M,
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(context: Context, logger: Logger) -> Result<Self, String> {
+        let model = M::new(&context)?;
+        Ok(Instance {
+            logger,
+            context,
+            mode: Mode::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            values: Values::from_start(M::info()),
+            init_dirty: true,
+            model,
+        })
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    pub fn values(&self) -> &Values {
+        &self.values
+    }
+
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
+    fn require(&self, call: &str, allowed: &[Mode]) -> CallResult {
+        if allowed.contains(&self.mode) {
+            Ok(())
+        } else {
+            error(format!("{call} is not allowed in mode {:?} (allowed: {allowed:?})", self.mode))
+        }
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
+        self.require("fmi2SetupExperiment", &[Mode::Instantiated])?;
+        if !start.is_finite() {
+            return error(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return error(format!("fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return error(format!("fmi2SetupExperiment: tolerance {tol} must be finite and > 0"));
+            }
+        }
+        self.start_time = start;
+        self.time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.require("fmi2EnterInitializationMode", &[Mode::Instantiated])?;
+        self.mode = Mode::InitializationMode;
+        self.init_dirty = true;
+        self.logger.event("entered initialization mode");
+        Ok(())
+    }
+
+    fn initialize_model(&mut self) -> CallResult {
+        if self.init_dirty {
+            self.model
+                .initialize(self.start_time, &mut self.values, &self.logger)
+                .or_else(|e| error(format!("initialization failed: {e}")))?;
+            self.init_dirty = false;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.require("fmi2ExitInitializationMode", &[Mode::InitializationMode])?;
+        self.init_dirty = true;
+        self.initialize_model()?;
+        self.mode = Mode::StepComplete;
+        self.logger.event(&format!("initialized at t = {}", self.time));
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.require("fmi2Terminate", &[Mode::StepComplete, Mode::StepFailed])?;
+        self.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) -> CallResult {
+        let model = M::new(&self.context).or_else(|e| error(format!("fmi2Reset: {e}")))?;
+        self.model = model;
+        self.values = Values::from_start(M::info());
+        self.mode = Mode::Instantiated;
+        self.time = 0.0;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.init_dirty = true;
+        self.logger.event("reset to the instantiated state");
+        Ok(())
+    }
+
+    fn lookup(&self, call: &str, vr: u32, ty: BaseType) -> CallResult<&'static Variable> {
+        let Some(v) = M::info().variable(vr) else {
+            return error(format!(
+                "{call}: unknown value reference {vr} (this FMU has 0..{})",
+                M::info().variables.len()
+            ));
+        };
+        if v.base_type != ty {
+            return error(format!(
+                "{call}: variable {:?} (value reference {vr}) is {}, not {}",
+                v.name,
+                v.base_type.name(),
+                ty.name()
+            ));
+        }
+        Ok(v)
+    }
+
+    /// Read values of type `ty`; Booleans and Integers come back as exact f64.
+    pub fn get(&mut self, call: &str, ty: BaseType, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        use Mode::*;
+        self.require(call, &[InitializationMode, StepComplete, StepFailed, Terminated, Error])?;
+        let vars: Vec<&Variable> = vrs.iter().map(|&vr| self.lookup(call, vr, ty)).collect::<CallResult<_>>()?;
+        if self.mode == InitializationMode
+            && vars.iter().any(|v| matches!(v.causality, Causality::Output | Causality::Local))
+        {
+            self.initialize_model()?;
+        }
+        for (o, v) in out.iter_mut().zip(&vars) {
+            *o = self.values.get(v.vr);
+        }
+        Ok(())
+    }
+
+    fn check_settable(&self, call: &str, v: &Variable) -> CallResult {
+        let ok = match (v.causality, v.variability) {
+            (_, Variability::Constant) => false,
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => true,
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(self.mode, Mode::Instantiated | Mode::InitializationMode)
+            }
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let why = match (v.causality, v.variability) {
+            (Causality::Parameter, Variability::Fixed) => {
+                "it is a fixed parameter: settable only before fmi2ExitInitializationMode".to_string()
+            }
+            (c, var) => format!("its causality is {c:?} and variability {var:?}"),
+        };
+        error(format!("{call}: cannot set {:?} in mode {:?}: {why}", v.name, self.mode))
+    }
+
+    fn check_value(call: &str, v: &Variable, x: f64) -> CallResult {
+        if !x.is_finite() {
+            return error(format!("{call}: value {x} for {:?} is not a finite number", v.name));
+        }
+        if x < v.min || x > v.max {
+            return error(format!(
+                "{call}: value {x} for {:?} is outside its range [{}, {}]",
+                v.name, v.min, v.max
+            ));
+        }
+        Ok(())
+    }
+
+    /// Set values of type `ty`; all are checked before any is applied.
+    pub fn set(&mut self, call: &str, ty: BaseType, vrs: &[u32], values: &[f64]) -> CallResult {
+        use Mode::*;
+        self.require(call, &[Instantiated, InitializationMode, StepComplete])?;
+        let mut vars = Vec::with_capacity(vrs.len());
+        for (&vr, &x) in vrs.iter().zip(values) {
+            let v = self.lookup(call, vr, ty)?;
+            self.check_settable(call, v)?;
+            Self::check_value(call, v, x)?;
+            vars.push(v);
+        }
+        for (v, &x) in vars.iter().zip(values) {
+            self.values.set(v.vr, x);
+        }
+        if !vars.is_empty() && self.mode == InitializationMode {
+            self.init_dirty = true;
+        }
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        if self.mode != Mode::StepComplete {
+            let hint = match self.mode {
+                Mode::Instantiated | Mode::InitializationMode => ": initialize first (fmi2EnterInitializationMode, fmi2ExitInitializationMode)",
+                Mode::StepFailed => ": the last step was discarded; restore a state (fmi2SetFMUstate) or reset",
+                Mode::Error => ": the instance is in error; restore a state (fmi2SetFMUstate) or reset",
+                _ => "",
+            };
+            return error(format!("fmi2DoStep is not allowed in mode {:?}{hint}", self.mode));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return error(format!("fmi2DoStep: communicationStepSize {h} must be finite and > 0"));
+        }
+        if !t.is_finite() || (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
+            return error(format!(
+                "fmi2DoStep: step starts at currentCommunicationPoint {t}, but the FMU is at time {}",
+                self.time
+            ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
+                return error(format!("fmi2DoStep: step to {} goes past stopTime {stop}", t + h));
+            }
+        }
+        match self.model.do_step(t, h, &mut self.values, &self.logger) {
+            StepOutcome::Ok => {
+                self.time = t + h;
+                Ok(())
+            }
+            StepOutcome::Discard(why) => {
+                self.mode = Mode::StepFailed;
+                Err(CallError { status: Fmi2Status::Discard, message: format!("step at t = {t} discarded: {why}") })
+            }
+            StepOutcome::Error(why) => {
+                self.mode = Mode::Error;
+                error(format!("step at t = {t} failed: {why}"))
+            }
+        }
+    }
+
+    /// After a panic inside the model: nothing can be trusted until a state is restored.
+    pub(crate) fn poison(&mut self) {
+        self.mode = Mode::Error;
+    }
+
+    pub fn save_state(&self) -> Snapshot {
+        let saved = SavedInstance {
+            format_version: crate::state::FORMAT_VERSION,
+            guid: M::info().guid.to_string(),
+            mode: self.mode as u8,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            values: self.values.as_slice().to_vec(),
+            model: self.model.save(),
+        };
+        Snapshot { bytes: encode_instance(&saved) }
+    }
+
+    /// Check serialized bytes without applying them (fmi2DeSerializeFMUstate).
+    pub fn check_serialized(bytes: &[u8]) -> CallResult<Snapshot> {
+        Self::decode(bytes)?;
+        Ok(Snapshot { bytes: bytes.to_vec() })
+    }
+
+    fn decode(bytes: &[u8]) -> CallResult<(SavedInstance, Mode)> {
+        let saved = decode_instance(bytes, M::info().guid).or_else(error)?;
+        let n = M::info().variables.len();
+        if saved.values.len() != n {
+            return error(format!("FMU state holds {} values, this FMU has {n} variables", saved.values.len()));
+        }
+        let Some(mode) = Mode::from_u8(saved.mode) else {
+            return error(format!("FMU state holds an unknown mode {}", saved.mode));
+        };
+        Ok((saved, mode))
+    }
+
+    pub fn restore_state(&mut self, snapshot: &Snapshot) -> CallResult {
+        let (saved, mode) = Self::decode(&snapshot.bytes)?;
+        self.model
+            .restore(&saved.model)
+            .or_else(|e| error(format!("FMU state: the model state does not fit: {e}")))?;
+        self.mode = mode;
+        self.time = saved.time;
+        self.start_time = saved.start_time;
+        self.stop_time = saved.stop_time;
+        self.values = Values::from_vec(saved.values);
+        self.init_dirty = true;
+        self.logger.event(&format!("state restored at t = {} in mode {mode:?}", self.time));
+        Ok(())
+    }
+
+    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: Vec<String>) -> CallResult {
+        for c in &categories {
+            if !M::info().log_categories.contains(&c.as_str()) {
+                return error(format!(
+                    "fmi2SetDebugLogging: unknown log category {c:?} (known: {:?})",
+                    M::info().log_categories
+                ));
+            }
+        }
+        self.logger.set_debug_logging(on, categories);
+        Ok(())
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+}

@@ -1,0 +1,82 @@
+//! The variable table generated from the model description, and the value store of an instance.
+
+pub use fmi2_model_description::{BaseType, Causality, Variability};
+
+/// One scalar variable, as generated from the model description (see `fmi2-model-description`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    /// Equals the variable's 0-based position (checked when the table is generated).
+    pub vr: u32,
+    pub base_type: BaseType,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Start value (Boolean: 0 or 1; 0 where the description has none).
+    pub start: f64,
+    /// Bounds (±∞ where the description has none).
+    pub min: f64,
+    pub max: f64,
+}
+
+/// What a model crate's generated code declares about itself.
+#[derive(Debug)]
+pub struct ModelInfo {
+    pub model_identifier: &'static str,
+    pub guid: &'static str,
+    pub log_categories: &'static [&'static str],
+    pub variables: &'static [Variable],
+}
+
+impl ModelInfo {
+    pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
+        self.variables.get(vr as usize)
+    }
+}
+
+/// Values of every Real, Integer and Boolean variable of an instance, indexed by value reference.
+/// Integers and Booleans are stored as exact f64 values. Models read inputs and parameters from
+/// it and write their outputs into it; the FMI layer does all checking on the way in and out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Values {
+    values: Vec<f64>,
+}
+
+impl Values {
+    pub fn from_start(info: &ModelInfo) -> Self {
+        Values { values: info.variables.iter().map(|v| v.start).collect() }
+    }
+
+    pub(crate) fn from_vec(values: Vec<f64>) -> Self {
+        Values { values }
+    }
+
+    pub(crate) fn as_slice(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// Value of a variable. Panics on a reference outside the table, which generated constants
+    /// cannot produce.
+    #[inline]
+    pub fn get(&self, vr: u32) -> f64 {
+        self.values[vr as usize]
+    }
+
+    #[inline]
+    pub fn set(&mut self, vr: u32, value: f64) {
+        self.values[vr as usize] = value;
+    }
+
+    /// A Boolean variable's value.
+    #[inline]
+    pub fn flag(&self, vr: u32) -> bool {
+        self.values[vr as usize] != 0.0
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+}

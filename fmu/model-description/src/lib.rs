@@ -1,0 +1,73 @@
+//! The FMI 2.0 `modelDescription.xml` as Rust data.
+//!
+//! The XML files in `modelDescription/` are the single source of truth for variable names and
+//! value references. This crate
+//! - defines the enums every part of the project shares ([`Causality`], [`Variability`],
+//!   [`Initial`], [`BaseType`]), always available, without XML dependencies;
+//! - with the `xml` feature (default): parses a model description with serde ([`parse`]),
+//!   checks the project's rules ([`ModelDescription::validate`]) and generates the Rust constants
+//!   an FMU crate compiles against ([`codegen::generate`]), so names and references are never
+//!   retyped by hand.
+
+use serde::{Deserialize, Serialize};
+
+#[cfg(feature = "xml")]
+pub mod codegen;
+#[cfg(feature = "xml")]
+mod schema;
+#[cfg(feature = "xml")]
+pub use schema::*;
+
+/// FMI 2.0 causality of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    #[default]
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    #[default]
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The FMI 2.0 base type of a scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl BaseType {
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+}

@@ -1,0 +1,299 @@
+//! serde types for the parts of `modelDescription.xml` the project reads, and the checks the
+//! project's FMU and master code rely on.
+
+use crate::{BaseType, Causality, Initial, Variability};
+use serde::Deserialize;
+use std::collections::{HashMap, HashSet};
+use std::path::Path;
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct ModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    pub fmi_version: String,
+    #[serde(rename = "@modelName")]
+    pub model_name: String,
+    #[serde(rename = "@guid")]
+    pub guid: String,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
+    #[serde(rename = "CoSimulation", default)]
+    pub co_simulation: Option<CoSimulation>,
+    #[serde(rename = "LogCategories", default)]
+    pub log_categories: Option<LogCategories>,
+    #[serde(rename = "DefaultExperiment", default)]
+    pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "ModelVariables")]
+    pub model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    pub model_structure: ModelStructure,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+    pub can_be_instantiated_only_once_per_process: bool,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct LogCategories {
+    #[serde(rename = "Category", default)]
+    pub categories: Vec<Category>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct Category {
+    #[serde(rename = "@name")]
+    pub name: String,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct DefaultExperiment {
+    #[serde(rename = "@startTime", default)]
+    pub start_time: Option<f64>,
+    #[serde(rename = "@stopTime", default)]
+    pub stop_time: Option<f64>,
+    #[serde(rename = "@stepSize", default)]
+    pub step_size: Option<f64>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct ModelVariables {
+    #[serde(rename = "ScalarVariable", default)]
+    pub variables: Vec<ScalarVariable>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct ScalarVariable {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@valueReference")]
+    pub value_reference: u32,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
+    #[serde(rename = "@causality", default)]
+    pub causality: Causality,
+    #[serde(rename = "@variability", default)]
+    pub variability: Variability,
+    #[serde(rename = "@initial", default)]
+    pub initial: Option<Initial>,
+    #[serde(rename = "Real", default)]
+    pub real: Option<TypeAttributes>,
+    #[serde(rename = "Integer", default)]
+    pub integer: Option<TypeAttributes>,
+    #[serde(rename = "Boolean", default)]
+    pub boolean: Option<BooleanAttributes>,
+    #[serde(rename = "String", default)]
+    pub string: Option<StringAttributes>,
+}
+
+/// Attributes of `<Real>` and `<Integer>` (integers parse exactly as f64).
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct TypeAttributes {
+    #[serde(rename = "@start", default)]
+    pub start: Option<f64>,
+    #[serde(rename = "@min", default)]
+    pub min: Option<f64>,
+    #[serde(rename = "@max", default)]
+    pub max: Option<f64>,
+    #[serde(rename = "@unit", default)]
+    pub unit: Option<String>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct BooleanAttributes {
+    #[serde(rename = "@start", default)]
+    pub start: Option<bool>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct StringAttributes {
+    #[serde(rename = "@start", default)]
+    pub start: Option<String>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct ModelStructure {
+    #[serde(rename = "Outputs", default)]
+    pub outputs: Option<Unknowns>,
+    #[serde(rename = "InitialUnknowns", default)]
+    pub initial_unknowns: Option<Unknowns>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct Unknowns {
+    #[serde(rename = "Unknown", default)]
+    pub unknowns: Vec<Unknown>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct Unknown {
+    /// 1-based index into `ModelVariables`.
+    #[serde(rename = "@index")]
+    pub index: usize,
+    #[serde(rename = "@dependencies", default)]
+    pub dependencies: Option<String>,
+}
+
+impl ScalarVariable {
+    pub fn base_type(&self) -> Option<BaseType> {
+        match (&self.real, &self.integer, &self.boolean, &self.string) {
+            (Some(_), None, None, None) => Some(BaseType::Real),
+            (None, Some(_), None, None) => Some(BaseType::Integer),
+            (None, None, Some(_), None) => Some(BaseType::Boolean),
+            (None, None, None, Some(_)) => Some(BaseType::String),
+            _ => None,
+        }
+    }
+
+    /// Start value as f64 (Boolean: 0/1); `None` for strings or when absent.
+    pub fn start(&self) -> Option<f64> {
+        if let Some(r) = self.real.as_ref().or(self.integer.as_ref()) {
+            return r.start;
+        }
+        self.boolean
+            .as_ref()
+            .and_then(|b| b.start)
+            .map(|b| if b { 1.0 } else { 0.0 })
+    }
+
+    pub fn min(&self) -> Option<f64> {
+        self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.min)
+    }
+
+    pub fn max(&self) -> Option<f64> {
+        self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.max)
+    }
+
+    pub fn unit(&self) -> Option<&str> {
+        self.real.as_ref().and_then(|r| r.unit.as_deref())
+    }
+}
+
+/// Error while reading or checking a model description; the message names the culprit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DescriptionError(pub String);
+
+impl std::fmt::Display for DescriptionError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for DescriptionError {}
+
+/// Parse a model description from XML text.
+pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
+    quick_xml::de::from_str(xml).map_err(|e| DescriptionError(format!("invalid modelDescription: {e}")))
+}
+
+/// Read and parse a model description file.
+pub fn read(path: &Path) -> Result<ModelDescription, DescriptionError> {
+    let xml = std::fs::read_to_string(path)
+        .map_err(|e| DescriptionError(format!("cannot read {}: {e}", path.display())))?;
+    parse(&xml).map_err(|e| DescriptionError(format!("{}: {e}", path.display())))
+}
+
+impl ModelDescription {
+    pub fn variables(&self) -> &[ScalarVariable] {
+        &self.model_variables.variables
+    }
+
+    /// Index (0-based) of the variable with this name.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.variables().iter().position(|v| v.name == name)
+    }
+
+    pub fn variable(&self, name: &str) -> Option<&ScalarVariable> {
+        self.variables().iter().find(|v| v.name == name)
+    }
+
+    pub fn log_category_names(&self) -> Vec<&str> {
+        self.log_categories
+            .iter()
+            .flat_map(|c| c.categories.iter().map(|c| c.name.as_str()))
+            .collect()
+    }
+
+    /// The project's rules for its own FMUs, on top of what FMI 2.0 requires:
+    /// FMI 2.0 co-simulation; value references equal the 0-based position (so the runtime indexes
+    /// a flat array); unique names; a start value on every input and parameter, inside min/max;
+    /// `ModelStructure/Outputs` lists exactly the outputs, in order.
+    pub fn validate(&self) -> Result<(), DescriptionError> {
+        let err = |m: String| Err(DescriptionError(m));
+        if self.fmi_version != "2.0" {
+            return err(format!("fmiVersion is {:?}, expected \"2.0\"", self.fmi_version));
+        }
+        if self.co_simulation.is_none() {
+            return err("no <CoSimulation> element".into());
+        }
+        let mut names = HashSet::new();
+        for (i, v) in self.variables().iter().enumerate() {
+            let at = || format!("variable {:?} (position {i})", v.name);
+            if !names.insert(v.name.as_str()) {
+                return err(format!("{}: duplicate name", at()));
+            }
+            if v.value_reference as usize != i {
+                return err(format!(
+                    "{}: valueReference {} must equal its 0-based position",
+                    at(),
+                    v.value_reference
+                ));
+            }
+            let Some(ty) = v.base_type() else {
+                return err(format!("{}: needs exactly one of Real, Integer, Boolean, String", at()));
+            };
+            let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter);
+            if needs_start && v.start().is_none() && ty != BaseType::String {
+                return err(format!("{}: inputs and parameters need a start value", at()));
+            }
+            if v.causality == Causality::Parameter
+                && !matches!(v.variability, Variability::Fixed | Variability::Tunable)
+            {
+                return err(format!("{}: a parameter must be fixed or tunable", at()));
+            }
+            if v.causality == Causality::Output && v.start().is_some() && v.initial != Some(Initial::Exact) {
+                return err(format!("{}: a calculated output must not have a start value", at()));
+            }
+            if let (Some(lo), Some(hi)) = (v.min(), v.max()) {
+                if lo > hi {
+                    return err(format!("{}: min {lo} > max {hi}", at()));
+                }
+            }
+            if let Some(s) = v.start() {
+                if v.min().is_some_and(|lo| s < lo) || v.max().is_some_and(|hi| s > hi) {
+                    return err(format!("{}: start {s} outside [min, max]", at()));
+                }
+            }
+        }
+        let outputs: Vec<usize> = self
+            .variables()
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .map(|(i, _)| i + 1)
+            .collect();
+        let listed: Vec<usize> = self
+            .model_structure
+            .outputs
+            .iter()
+            .flat_map(|o| o.unknowns.iter().map(|u| u.index))
+            .collect();
+        if outputs != listed {
+            return err(format!(
+                "ModelStructure/Outputs lists indices {listed:?} but the outputs are at {outputs:?}"
+            ));
+        }
+        Ok(())
+    }
+
+    /// Map name → 0-based index, for importers.
+    pub fn name_index(&self) -> HashMap<&str, usize> {
+        self.variables().iter().enumerate().map(|(i, v)| (v.name.as_str(), i)).collect()
+    }
+}
