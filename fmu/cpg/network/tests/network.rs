@@ -1,0 +1,340 @@
+//! Properties of the network that `shared/design/cpg.md` and the seed state, checked by
+//! simulation.
+
+use cpg_network::rhythm::{self, PairState};
+use cpg_network::*;
+use rand::{Rng, SeedableRng};
+
+const DT: f64 = 0.001;
+
+/// Upward crossings of `level` (linearly interpolated times).
+fn crossings(series: &[f64], level: f64, dt: f64) -> Vec<f64> {
+    series
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[0] < level && w[1] >= level)
+        .map(|(i, w)| (i as f64 + (level - w[0]) / (w[1] - w[0])) * dt)
+        .collect()
+}
+
+/// Mean frequency (Hz) from upward crossings, skipping the first.
+fn frequency(series: &[f64], level: f64, dt: f64) -> f64 {
+    let c = crossings(series, level, dt);
+    assert!(c.len() >= 4, "too few oscillations: {} crossings", c.len());
+    (c.len() - 2) as f64 / (c[c.len() - 1] - c[1])
+}
+
+/// Run the network for `duration`, recording `pick(outputs)` after each step.
+fn record(net: &mut Network, duration: f64, mut inputs: impl FnMut(f64) -> Inputs, mut pick: impl FnMut(&Outputs) -> f64) -> Vec<f64> {
+    let n = (duration / DT).round() as usize;
+    let mut t = 0.0;
+    (0..n)
+        .map(|_| {
+            net.step(&inputs(t), DT).unwrap();
+            t += DT;
+            pick(net.outputs())
+        })
+        .collect()
+}
+
+fn params_with(f: impl FnOnce(&mut Params)) -> Params {
+    let mut p = Params::default();
+    f(&mut p);
+    p
+}
+
+#[test]
+fn rg_frequency_matches_closed_form_from_half_to_two_hertz() {
+    for f in [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0] {
+        let p = params_with(|p| p.rg.frequency = f);
+        assert_eq!((p.rg.sigma_f, p.rg.tau_m, p.rg.tau_s), (1.5, 0.35, 3.5));
+        let mut net = Network::new(p, &Inputs::default()).unwrap();
+        let v = record(&mut net, 20.0, |_| Inputs::default(), |o| o.rg[RIGHT][HIP1][FLEX]);
+        let measured = frequency(&v, 0.0, DT);
+        assert!((measured / f - 1.0).abs() < 0.02, "f = {f}: measured {measured}");
+        // a single cell (no inhibition) too
+        let q = RgParams { w_inh: 0.0, frequency: f, ..RgParams::default() };
+        let mut s = PairState::new([0.5, 0.0], [0.0; 2], q.sigma_s());
+        let v: Vec<f64> = (0..30_000)
+            .map(|_| {
+                s = rhythm::rk4_step(&q, &s, 0.0, DT);
+                s.v[0]
+            })
+            .collect();
+        let single = frequency(&v[10_000..], 0.0, DT);
+        assert!((single / f - 1.0).abs() < 0.02, "single cell f = {f}: measured {single}");
+    }
+}
+
+#[test]
+fn oscillating_or_damped_as_the_hopf_condition_says() {
+    let (tau_m, tau_s) = (0.35, 3.5);
+    let hopf = 1.0 + tau_m / tau_s;
+    let mut checked = 0;
+    for sigma_f in [0.8, 1.0, 1.04, 1.2, 1.5, 2.0, 3.0] {
+        for sigma_s in [0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 20.0, 50.0] {
+            let p = RgParams { tau_m, tau_s, sigma_f, w_inh: 0.0, ..RgParams::default() };
+            let threshold = if sigma_f > 1.0 {
+                let z = sigma_f.sqrt().acosh();
+                sigma_f * z.tanh() / z - 1.0
+            } else {
+                f64::NEG_INFINITY
+            };
+            // grid points on a boundary are ambiguous in finite time
+            if (sigma_f - hopf).abs() < 0.05 || (sigma_s - threshold).abs() < 0.05 {
+                continue;
+            }
+            let predicted = p.self_oscillating(sigma_s);
+            let mut s = PairState::new([0.05, 0.05], [0.0; 2], sigma_s);
+            let mut late = (f64::INFINITY, f64::NEG_INFINITY);
+            for k in 0..150_000 {
+                s = rhythm::rk4_step(&p, &s, 0.0, DT);
+                if k >= 140_000 {
+                    late = (late.0.min(s.v[0]), late.1.max(s.v[0]));
+                }
+            }
+            let ptp = late.1 - late.0;
+            let oscillating = ptp > 0.2;
+            assert!(oscillating || ptp < 0.01, "σf {sigma_f} σs {sigma_s}: ambiguous amplitude {ptp}");
+            assert_eq!(oscillating, predicted, "σf {sigma_f} σs {sigma_s}: amplitude {ptp}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 40, "only {checked} grid points away from the boundaries");
+}
+
+#[test]
+fn flexor_and_extensor_run_in_antiphase_from_random_starts() {
+    let p = RgParams { w_inh: 0.3, ..RgParams::default() };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    for trial in 0..10 {
+        let mut s = PairState::new(
+            [rng.gen_range(-1.0..1.0), rng.gen_range(-1.0..1.0)],
+            [rng.gen_range(-2.0..2.0), rng.gen_range(-2.0..2.0)],
+            p.sigma_s(),
+        );
+        let mut f = Vec::new();
+        let mut e = Vec::new();
+        for k in 0..40_000 {
+            s = rhythm::rk4_step(&p, &s, 0.0, DT);
+            if k >= 30_000 {
+                f.push(s.v[0]);
+                e.push(s.v[1]);
+            }
+        }
+        let r = pearson(&f, &e);
+        assert!(r < -0.95, "trial {trial}: correlation {r}");
+    }
+}
+
+fn pearson(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let va: f64 = a.iter().map(|x| (x - ma).powi(2)).sum();
+    let vb: f64 = b.iter().map(|y| (y - mb).powi(2)).sum();
+    cov / (va * vb).sqrt()
+}
+
+#[test]
+fn hebbian_learning_finds_and_keeps_the_teaching_frequency() {
+    let target = 0.7;
+    let p = params_with(|p| p.rg.epsilon = 0.5);
+    assert_eq!(p.rg.frequency, 0.9);
+    let mut net = Network::new(p, &Inputs::default()).unwrap();
+    let teach = |t: f64| Inputs { mlr_rhythm: (std::f64::consts::TAU * target * t).sin(), ..Inputs::default() };
+    let learned = record(&mut net, 60.0, teach, |o| o.learned_frequency);
+    let at_60 = *learned.last().unwrap();
+    assert!((at_60 / target - 1.0).abs() < 0.02, "learned {at_60} Hz after 60 s");
+    // the rhythm stops: the frequency stays, in the σs read-out and in the oscillation
+    let mut readout = Vec::new();
+    let v = record(&mut net, 20.0, |_| Inputs::default(), |o| {
+        readout.push(o.learned_frequency);
+        o.rg[RIGHT][KNEE][EXT]
+    });
+    for (k, f) in readout.iter().enumerate() {
+        assert!((f / target - 1.0).abs() < 0.02, "read-out {f} Hz at {} s after the rhythm stopped", k as f64 * DT);
+    }
+    let free = frequency(&v, 0.0, DT);
+    assert!((free / target - 1.0).abs() < 0.02, "oscillation at {free} Hz after the rhythm stopped");
+    // without learning (ε = 0) the teaching rhythm changes nothing of the frequency
+    let mut fixed = Network::new(Params::default(), &Inputs::default()).unwrap();
+    record(&mut fixed, 20.0, teach, |o| o.rg[RIGHT][HIP1][FLEX]);
+    assert_eq!(fixed.outputs().learned_frequency, Params::default().rg.small_signal_frequency(Params::default().rg.sigma_s()));
+}
+
+#[test]
+fn theta_mlr_five_silences_every_pf_and_the_rhythm_resumes() {
+    let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
+    let all_pf = |o: &Outputs| o.pf.iter().flatten().flatten().fold(0.0f64, |m, &x| m.max(x));
+    let before = record(&mut net, 6.0, |_| Inputs::default(), |o| o.pf[RIGHT][HIP1][FLEX]);
+    let frozen = Inputs { mlr_theta: 5.0, ..Inputs::default() };
+    let during = record(&mut net, 4.0, |_| frozen, all_pf);
+    let after_20ms = &during[19..];
+    let worst = after_20ms.iter().fold(0.0f64, |m, &x| m.max(x));
+    assert!(worst < 0.01, "max PF {worst} while θMLR = 5");
+    let after = record(&mut net, 6.0, |_| Inputs::default(), |o| o.pf[RIGHT][HIP1][FLEX]);
+    let (f0, f1) = (frequency(&before, 0.5, DT), frequency(&after, 0.5, DT));
+    assert!((f1 / f0 - 1.0).abs() < 0.01, "{f0} Hz before, {f1} Hz after");
+}
+
+#[test]
+fn larger_alpha_mlr_makes_pf_bursts_squarer() {
+    let share_above = |alpha: f64| {
+        let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
+        let i = Inputs { mlr_alpha: alpha, ..Inputs::default() };
+        let pf = record(&mut net, 10.0, |_| i, |o| o.pf[RIGHT][ANKLE][EXT]);
+        pf.iter().filter(|&&x| x > 0.9).count() as f64 / pf.len() as f64
+    };
+    let shares: Vec<f64> = [0.5, 1.0, 2.0, 4.0].map(share_above).to_vec();
+    assert!(shares.windows(2).all(|w| w[1] > w[0]), "time above 0.9: {shares:?}");
+}
+
+#[test]
+fn phase_lags_match_the_phase_parameters_and_the_left_leg_is_half_a_period_behind() {
+    let phases = [0.1, 0.3, 0.6, 0.85];
+    let p = params_with(|p| {
+        for (c, ph) in phases.iter().enumerate() {
+            p.cpg[c].phase = *ph;
+        }
+    });
+    let mut net = Network::new(p, &Inputs::default()).unwrap();
+    let period = net.limit_cycle().unwrap().period;
+    let mut series = vec![Vec::new(); 8];
+    for _ in 0..10_000 {
+        net.step(&Inputs::default(), DT).unwrap();
+        for side in 0..2 {
+            for c in 0..4 {
+                series[side * 4 + c].push(net.outputs().rg[side][c][FLEX]);
+            }
+        }
+    }
+    for side in 0..2 {
+        for c in 0..4 {
+            let t0 = crossings(&series[side * 4 + c], 0.0, DT)[0] + DT;
+            // a CPG started at phase φ first crosses zero upwards at (1 − φ)·T
+            let measured = (1.0 - t0 / period).rem_euclid(1.0);
+            let expected = (phases[c] + 0.5 * side as f64).rem_euclid(1.0);
+            let d = (measured - expected).rem_euclid(1.0);
+            let d = d.min(1.0 - d);
+            assert!(d < 0.02, "{}.{}: phase {measured}, expected {expected}", SIDES[side], CPGS[c]);
+        }
+    }
+}
+
+/// A sensory source of the connection table.
+#[derive(Debug, Clone, Copy)]
+enum Source {
+    Fb,
+    Ff,
+    Gb,
+    Gf,
+    /// Ia of (cpg, half)
+    Ia(usize, usize),
+}
+
+fn stimulate(src: Source, side: usize, on: bool) -> Inputs {
+    let mut i = Inputs::default();
+    match src {
+        Source::Fb => i.trunk_pitch = if on { 0.3 } else { -0.05 },
+        Source::Ff => i.trunk_pitch = if on { -0.4 } else { -0.05 },
+        Source::Gb => i.heel_force[side] = if on { 700.0 } else { 0.0 },
+        Source::Gf => i.toe_force[side] = if on { 700.0 } else { 0.0 },
+        Source::Ia(c, x) => i.fiber_velocity[side][c][x] = if on { 0.6 } else { 0.0 },
+    }
+    i
+}
+
+#[test]
+fn every_connection_moves_its_target_in_the_stated_direction_and_nothing_else() {
+    use Source::*;
+    // (source, layer, target cpg, target half, sign): the table of cpg.md
+    let pf_table: &[(Source, usize, usize, f64)] = &[
+        (Fb, HIP1, FLEX, 1.0),
+        (Ff, HIP1, EXT, 1.0),
+        (Gb, HIP1, EXT, 1.0),
+        (Gf, HIP1, FLEX, 1.0),
+        (Ia(HIP1, FLEX), HIP2, FLEX, 1.0),
+        (Gb, HIP2, EXT, 1.0),
+        (Gf, HIP2, FLEX, 1.0),
+        (Ia(HIP2, FLEX), KNEE, FLEX, 1.0),
+        (Ia(HIP2, FLEX), KNEE, EXT, -1.0),
+        (Ia(HIP2, FLEX), ANKLE, FLEX, 1.0),
+        (Fb, ANKLE, FLEX, 1.0),
+        (Ff, ANKLE, EXT, 1.0),
+        (Gb, ANKLE, FLEX, 1.0),
+        (Gf, ANKLE, EXT, 1.0),
+    ];
+    // sit where the PF sigmoids are steep so every input shows; steep trunk neurons so that a
+    // pitch moving FB leaves FF at ~1e-9 (and the other way round)
+    let p = params_with(|p| {
+        for c in p.cpg.iter_mut() {
+            c.pf_alpha = 2.0;
+        }
+        p.sensors.trunk_alpha = 200.0;
+    });
+    let base = Network::new(p, &Inputs::default()).unwrap();
+    let sources = [Fb, Ff, Gb, Gf]
+        .into_iter()
+        .chain((0..4).flat_map(|c| (0..2).map(move |x| Ia(c, x))))
+        .collect::<Vec<_>>();
+    for side in 0..2 {
+        for &src in &sources {
+            let run = |on| {
+                let mut n = base.clone();
+                n.step(&stimulate(src, side, on), DT).unwrap();
+                *n.outputs()
+            };
+            let (off, on) = (run(false), run(true));
+            for s in 0..2 {
+                for c in 0..4 {
+                    for x in 0..2 {
+                        let d = on.pf[s][c][x] - off.pf[s][c][x];
+                        let global = matches!(src, Fb | Ff);
+                        let expected = pf_table
+                            .iter()
+                            .filter(|e| format!("{:?}", e.0) == format!("{src:?}") && e.1 == c && e.2 == x && (global || s == side))
+                            .map(|e| e.3)
+                            .next();
+                        let name = format!("{src:?} ({}) → {}.{}.{} PF", SIDES[side], SIDES[s], CPGS[c], HALVES[x]);
+                        match expected {
+                            Some(sign) => assert!(d * sign > 1e-3, "{name}: changed by {d}, expected sign {sign}"),
+                            None => assert!(d.abs() < 1e-8, "{name}: not in the table, changed by {d}"),
+                        }
+                    }
+                }
+            }
+            // Ia → own MN, excitatory
+            if let Ia(c, x) = src {
+                let d = on.mn[side][c][x] - off.mn[side][c][x];
+                assert!(d > 1e-3, "Ia → own MN {}.{}.{}: changed by {d}", SIDES[side], CPGS[c], HALVES[x]);
+            }
+        }
+    }
+}
+
+#[test]
+fn runs_are_bit_identical_and_clones_independent() {
+    let run = || {
+        let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
+        let mut other = net.clone();
+        other.step(&Inputs { mlr_theta: 5.0, ..Inputs::default() }, DT).unwrap();
+        record(&mut net, 3.0, |t| Inputs { heel_force: [300.0 * t, 0.0], ..Inputs::default() }, |o| o.excitation[LEFT][ANKLE][EXT])
+    };
+    let (a, b) = (run(), run());
+    assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+}
+
+#[test]
+fn bad_parameters_and_inputs_are_named() {
+    let e = Network::new(params_with(|p| p.rg.tau_m = 0.0), &Inputs::default()).unwrap_err();
+    assert!(e.0.contains("rg.tau_m"), "{e}");
+    let e = Network::new(params_with(|p| p.cpg[KNEE].phase = 1.5), &Inputs::default()).unwrap_err();
+    assert!(e.0.contains("knee.phase"), "{e}");
+    let e = Network::new(params_with(|p| p.weights.ankle_gf = -1.0), &Inputs::default()).unwrap_err();
+    assert!(e.0.contains("ankle.w_gf"), "{e}");
+    let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
+    assert!(net.step(&Inputs { trunk_pitch: f64::NAN, ..Inputs::default() }, DT).is_err());
+    assert!(net.step(&Inputs::default(), 0.0).is_err());
+    assert!(net.step(&Inputs::default(), -1.0).is_err());
+}
