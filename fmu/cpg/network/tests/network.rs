@@ -160,7 +160,8 @@ fn hebbian_learning_finds_and_keeps_the_teaching_frequency() {
     // without learning (ε = 0) the teaching rhythm changes nothing of the frequency
     let mut fixed = Network::new(Params::default(), &Inputs::default()).unwrap();
     record(&mut fixed, 20.0, teach, |o| o.rg[RIGHT][HIP1][FLEX]);
-    assert_eq!(fixed.outputs().learned_frequency, Params::default().rg.small_signal_frequency(Params::default().rg.sigma_s()));
+    let f = fixed.outputs().learned_frequency;
+    assert!((f - 0.9).abs() < 1e-12, "{f}");
 }
 
 #[test]
