@@ -1,0 +1,122 @@
+//! The FMU's mapping checked against its model description.
+
+use super::*;
+use fmi2_export::{BaseType, Causality, Instance, Mode};
+
+fn new_instance() -> Instance<CpgModel> {
+    Instance::new(Context { instance_name: "cpg".into(), resources: None }, Logger::silent()).unwrap()
+}
+
+#[test]
+fn xml_start_values_are_the_networks_defaults() {
+    let v = Values::from_start(&MODEL);
+    assert_eq!(params_from(&v), Params::default());
+    assert_eq!(inputs_from(&v), Inputs::default());
+}
+
+#[test]
+fn xml_declares_the_layers_log_categories() {
+    for c in fmi2_export::logger::CATEGORIES {
+        assert!(MODEL.log_categories.contains(&c), "{c} missing from cpg.xml");
+    }
+}
+
+#[test]
+fn the_seed_has_46_tunable_or_phase_parameters() {
+    // 6 per CPG type × 4, 14 weights, 4 phases, 4 Ia thresholds
+    let optimizable = MODEL
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter)
+        .filter(|v| {
+            let n = v.name;
+            CPGS.iter().any(|c| n.starts_with(&format!("{c}.")))
+        })
+        .count();
+    assert_eq!(optimizable, 46);
+}
+
+fn varied_inputs(v: &mut Values, scale: f64) {
+    for var in MODEL.variables.iter().filter(|x| x.causality == Causality::Input) {
+        let x = match var.name {
+            "mlr.alpha" => 1.0 + 0.1 * scale,
+            "mlr.theta" => 0.05 * scale,
+            "mlr.rhythm" => 0.5 * scale,
+            "trunk.pitch" => 0.03 * scale,
+            n if n.ends_with(".force") => 150.0 * scale,
+            _ => 0.2 * scale,
+        };
+        v.set(var.vr, x);
+    }
+}
+
+/// Initialize with `values`, then step with other inputs; `perturb` acts on both.
+fn outputs_after_one_step(values: Values, perturb: impl Fn(&mut Values)) -> Vec<f64> {
+    let mut m = CpgModel::new(&Context { instance_name: String::new(), resources: None }).unwrap();
+    let mut v = values;
+    perturb(&mut v);
+    m.initialize(0.0, &mut v, &Logger::silent()).unwrap();
+    varied_inputs(&mut v, 2.0);
+    perturb(&mut v);
+    assert_eq!(m.do_step(0.0, 0.01, &mut v, &Logger::silent()), StepOutcome::Ok);
+    MODEL.variables.iter().filter(|x| x.causality == Causality::Output).map(|x| v.get(x.vr)).collect()
+}
+
+#[test]
+fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
+    let mut base = Values::from_start(&MODEL);
+    base.set(vr::RG_EPSILON, 0.3);
+    varied_inputs(&mut base, 1.0);
+    for out in MODEL.variables.iter().filter(|x| x.causality == Causality::Output) {
+        base.set(out.vr, f64::NAN);
+    }
+    let reference = outputs_after_one_step(base.clone(), |_| ());
+    assert!(reference.iter().all(|x| x.is_finite()), "an output is not written");
+    for var in MODEL.variables.iter().filter(|x| matches!(x.causality, Causality::Input | Causality::Parameter)) {
+        let got = outputs_after_one_step(base.clone(), |v| {
+            let x = v.get(var.vr);
+            let d = 0.01 * x.abs().max(0.1);
+            v.set(var.vr, if x + d <= var.max { x + d } else { x - d });
+        });
+        assert!(got != reference, "{} changes no output", var.name);
+    }
+}
+
+#[test]
+fn outputs_do_not_depend_on_inputs_set_at_the_same_instant() {
+    // dependencies="" in the XML: setting an input must not change an output before DoStep
+    let mut i = new_instance();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    let outs: Vec<u32> = MODEL.variables.iter().filter(|x| x.causality == Causality::Output).map(|x| x.vr).collect();
+    let mut before = vec![0.0; outs.len()];
+    i.get("g", BaseType::Real, &outs, &mut before).unwrap();
+    i.set("s", BaseType::Real, &[vr::R_HIP1_FLEX_FIBER_VELOCITY, vr::MLR_THETA], &[1.0, 5.0]).unwrap();
+    let mut after = vec![0.0; outs.len()];
+    i.get("g", BaseType::Real, &outs, &mut after).unwrap();
+    assert_eq!(before, after);
+    assert_eq!(i.mode(), Mode::StepComplete);
+}
+
+#[test]
+fn state_restored_into_a_fresh_instance_continues_bit_exactly() {
+    let mut a = new_instance();
+    a.set("s", BaseType::Real, &[vr::RG_EPSILON], &[0.5]).unwrap();
+    a.enter_initialization_mode().unwrap();
+    a.exit_initialization_mode().unwrap();
+    let step = |i: &mut Instance<CpgModel>, n: usize| {
+        for _ in 0..n {
+            let t = i.time();
+            i.set("s", BaseType::Real, &[vr::MLR_RHYTHM, vr::R_HEEL_FORCE], &[(6.0 * t).sin(), 400.0 * t.cos().abs()]).unwrap();
+            i.do_step(t, 0.001).unwrap();
+        }
+    };
+    step(&mut a, 2000);
+    let snap = a.save_state();
+    let mut b = new_instance();
+    b.restore_state(&snap).unwrap();
+    step(&mut a, 2000);
+    step(&mut b, 2000);
+    assert_eq!(a.values(), b.values());
+    assert_eq!(a.time().to_bits(), b.time().to_bits());
+}

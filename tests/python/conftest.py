@@ -1,0 +1,90 @@
+"""Shared helpers of the cross-tool tests: the packaged FMUs and fmpy's low-level API with the
+FMU's log messages captured."""
+
+import os
+import pathlib
+import shutil
+from ctypes import byref
+
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy.logging import addLoggerProxy
+from ctypes import cdll, c_void_p
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU_DIR = pathlib.Path(os.environ.get("GAIT_FMU_DIR", ROOT / "target" / "fmu"))
+
+_libc = cdll.LoadLibrary("libc.so.6")
+_libc.calloc.restype = c_void_p
+_libc.free.argtypes = [c_void_p]
+
+
+def fmu_path(name):
+    path = FMU_DIR / f"{name}.fmu"
+    if not path.exists():
+        pytest.fail(f"{path} is missing: run `cargo xtask package {name}` first")
+    return path
+
+
+class Fmu:
+    """An extracted FMU whose instances log into `self.messages`."""
+
+    def __init__(self, name, tmp):
+        self.path = fmu_path(name)
+        self.md = read_model_description(str(self.path))
+        self.dir = extract(str(self.path), unzipdir=str(tmp / f"{name}-unzipped"))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self._instances = []
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._logger
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
+        addLoggerProxy(byref(self.callbacks))
+
+    def slave(self, name="instance", initialize=True, start_values=None, logging_on=False):
+        s = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate(callbacks=self.callbacks, loggingOn=logging_on)
+        self._instances.append(s)
+        if initialize:
+            s.setupExperiment(startTime=0.0)
+            if start_values:
+                s.setReal([self.vr[k] for k in start_values], list(start_values.values()))
+            s.enterInitializationMode()
+            s.exitInitializationMode()
+        return s
+
+    def last_message(self):
+        return self.messages[-1][2] if self.messages else ""
+
+    def close(self):
+        for s in self._instances:
+            try:
+                s.freeInstance()
+            except Exception:
+                pass
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+@pytest.fixture
+def cpg(tmp_path):
+    f = Fmu("cpg", tmp_path)
+    yield f
+    f.close()

@@ -1,0 +1,39 @@
+//! `cargo xtask <task>`: the project's build and test tasks (the alias is in .cargo/config.toml).
+
+mod package;
+mod tasks;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(about = "Project tasks of the gait co-simulation platform")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Build and package FMUs into target/fmu/<name>.fmu (default: all)
+    Package { names: Vec<String> },
+    /// The main job: package the FMUs and run them, writing plots to out/
+    Main,
+    /// Every test: cargo tests, then the cross-tool tests with fmpy on the packaged FMUs
+    Test,
+    /// Benchmarks that print numbers (nothing is asserted)
+    Bench,
+}
+
+fn main() -> anyhow::Result<()> {
+    match Cli::parse().task {
+        Task::Package { names } => {
+            for fmu in package::package(&names)? {
+                println!("{}", fmu.display());
+            }
+            Ok(())
+        }
+        Task::Main => tasks::main_job(),
+        Task::Test => tasks::test_all(),
+        Task::Bench => tasks::bench(),
+    }
+}

@@ -1,0 +1,92 @@
+//! Packaging: a cdylib and its model description zipped into `target/fmu/<name>.fmu` with the
+//! FMI 2.0 layout (`modelDescription.xml`, `binaries/linux64/<modelIdentifier>.so`).
+
+use anyhow::{bail, Context, Result};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// An FMU of the project: its name, the cargo package, the cdylib's file stem.
+pub struct FmuCrate {
+    pub name: &'static str,
+    pub package: &'static str,
+    pub lib: &'static str,
+}
+
+pub const FMUS: &[FmuCrate] = &[FmuCrate { name: "cpg", package: "cpg-fmu", lib: "cpg" }];
+
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+}
+
+pub fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+}
+
+pub fn fmu_path(name: &str) -> PathBuf {
+    target_dir().join("fmu").join(format!("{name}.fmu"))
+}
+
+pub fn cargo() -> Command {
+    let mut c = Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()));
+    c.current_dir(root());
+    c
+}
+
+pub fn run(cmd: &mut Command) -> Result<()> {
+    let status = cmd.status().with_context(|| format!("cannot start {cmd:?}"))?;
+    if !status.success() {
+        bail!("{cmd:?} failed with {status}");
+    }
+    Ok(())
+}
+
+/// Build and package the named FMUs (all when empty); returns the .fmu paths.
+pub fn package(names: &[String]) -> Result<Vec<PathBuf>> {
+    let chosen: Vec<&FmuCrate> = if names.is_empty() {
+        FMUS.iter().collect()
+    } else {
+        names
+            .iter()
+            .map(|n| {
+                FMUS.iter().find(|f| f.name == n).with_context(|| {
+                    format!("unknown FMU {n:?} (known: {})", FMUS.iter().map(|f| f.name).collect::<Vec<_>>().join(", "))
+                })
+            })
+            .collect::<Result<_>>()?
+    };
+    let mut build = cargo();
+    build.args(["build", "--release"]);
+    for f in &chosen {
+        build.args(["-p", f.package]);
+    }
+    run(&mut build)?;
+    chosen.iter().map(|f| zip_fmu(f)).collect()
+}
+
+fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
+    let xml_path = root().join("modelDescription").join(format!("{}.xml", f.name));
+    let md = fmi2_model_description::read(&xml_path)?;
+    md.validate()?;
+    let identifier = &md.co_simulation.as_ref().expect("validated").model_identifier;
+    let so = target_dir().join("release").join(format!("lib{}.so", f.lib));
+    let out = fmu_path(f.name);
+    std::fs::create_dir_all(out.parent().unwrap())?;
+    // write to a temporary file first: a failed packaging never leaves a broken .fmu behind
+    let tmp = out.with_extension("fmu.partial");
+    let file = std::fs::File::create(&tmp).with_context(|| format!("cannot create {}", tmp.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    // fixed timestamps: the same sources give the same archive
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .last_modified_time(zip::DateTime::default());
+    zip.start_file("modelDescription.xml", opts)?;
+    zip.write_all(&std::fs::read(&xml_path)?)?;
+    zip.add_directory("binaries/", opts)?;
+    zip.add_directory("binaries/linux64/", opts)?;
+    zip.start_file(format!("binaries/linux64/{identifier}.so"), opts.unix_permissions(0o755))?;
+    zip.write_all(&std::fs::read(&so).with_context(|| format!("cannot read {}", so.display()))?)?;
+    zip.finish()?;
+    std::fs::rename(&tmp, &out)?;
+    Ok(out)
+}

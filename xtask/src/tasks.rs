@@ -1,0 +1,53 @@
+//! The main job, all tests and the benchmarks.
+
+use crate::package::{self, cargo, root, run};
+use anyhow::{bail, Result};
+use std::path::PathBuf;
+use std::process::Command;
+
+/// The project's Python (a venv made by tools/setup.sh), else `python3`.
+fn python() -> PathBuf {
+    let venv = root().join(".venv/bin/python");
+    if venv.exists() {
+        venv
+    } else {
+        "python3".into()
+    }
+}
+
+fn check_python_packages() -> Result<()> {
+    let ok = Command::new(python()).args(["-c", "import fmpy, pytest, matplotlib"]).status().map(|s| s.success()).unwrap_or(false);
+    if !ok {
+        bail!("the Python tools (fmpy, pytest, matplotlib) are missing: run tools/setup.sh first");
+    }
+    Ok(())
+}
+
+pub fn main_job() -> Result<()> {
+    check_python_packages()?;
+    let fmus = package::package(&[])?;
+    let out = root().join("out/open-loop");
+    std::fs::create_dir_all(&out)?;
+    run(Command::new(python()).arg(root().join("tools/open_loop.py")).arg(&fmus[0]).arg(&out))?;
+    Ok(())
+}
+
+pub fn test_all() -> Result<()> {
+    check_python_packages()?;
+    run(cargo().args(["test", "--workspace"]))?;
+    package::package(&[])?;
+    run(Command::new(python())
+        .args(["-m", "pytest", "-q", "tests/python"])
+        .env("GAIT_FMU_DIR", package::target_dir().join("fmu"))
+        .current_dir(root()))?;
+    Ok(())
+}
+
+pub fn bench() -> Result<()> {
+    check_python_packages()?;
+    let fmus = package::package(&[])?;
+    run(cargo().args(["bench", "-p", "cpg-network", "--bench", "network_step"]))?;
+    run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_cpg_fmu", "--"]).arg(&fmus[0]))?;
+    run(Command::new(python()).arg(root().join("tests/python/bench_fmpy.py")).arg(&fmus[0]))?;
+    Ok(())
+}
