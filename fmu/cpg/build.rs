@@ -28,15 +28,35 @@ fn main() {
                 format!("[{}]", cpgs.join(", "))
             })
             .collect();
-        writeln!(out, "pub const {}: [[[u32; 2]; 4]; 2] = [{}];", const_name(signal), sides.join(", ")).unwrap();
+        writeln!(
+            out,
+            "pub const {}: [[[u32; 2]; 4]; 2] = [{}];",
+            const_name(signal),
+            sides.join(", ")
+        )
+        .unwrap();
     }
     for signal in ["heel.force", "toe.force", "gb", "gf"] {
         let per_side = SIDES.map(|s| vr(format!("{s}.{signal}")));
-        writeln!(out, "pub const {}: [u32; 2] = [{}];", const_name(signal), per_side.join(", ")).unwrap();
+        writeln!(
+            out,
+            "pub const {}: [u32; 2] = [{}];",
+            const_name(signal),
+            per_side.join(", ")
+        )
+        .unwrap();
     }
-    for field in ["pf.alpha", "pf.theta", "mn.alpha", "mn.theta", "w_ia", "w_m", "phase", "ia.theta"] {
+    for field in [
+        "pf.alpha", "pf.theta", "mn.alpha", "mn.theta", "w_ia", "w_m", "phase", "ia.theta",
+    ] {
         let per_cpg = CPGS.map(|c| vr(format!("{c}.{field}")));
-        writeln!(out, "pub const CPG_{}: [u32; 4] = [{}];", const_name(field), per_cpg.join(", ")).unwrap();
+        writeln!(
+            out,
+            "pub const CPG_{}: [u32; 4] = [{}];",
+            const_name(field),
+            per_cpg.join(", ")
+        )
+        .unwrap();
     }
     let out_dir = std::env::var("OUT_DIR").unwrap();
     std::fs::write(Path::new(&out_dir).join("tables.rs"), out).unwrap();

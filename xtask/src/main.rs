@@ -22,6 +22,8 @@ enum Task {
     Test,
     /// Benchmarks that print numbers (nothing is asserted)
     Bench,
+    /// Rewrite params/<fmu>/default.ssv from the start values of modelDescription/<fmu>.xml
+    DefaultParams,
 }
 
 fn main() -> anyhow::Result<()> {
@@ -35,5 +37,6 @@ fn main() -> anyhow::Result<()> {
         Task::Main => tasks::main_job(),
         Task::Test => tasks::test_all(),
         Task::Bench => tasks::bench(),
+        Task::DefaultParams => tasks::default_params(),
     }
 }

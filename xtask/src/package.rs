@@ -13,14 +13,23 @@ pub struct FmuCrate {
     pub lib: &'static str,
 }
 
-pub const FMUS: &[FmuCrate] = &[FmuCrate { name: "cpg", package: "cpg-fmu", lib: "cpg" }];
+pub const FMUS: &[FmuCrate] = &[FmuCrate {
+    name: "cpg",
+    package: "cpg-fmu",
+    lib: "cpg",
+}];
 
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("xtask lives in the workspace")
+        .to_path_buf()
 }
 
 pub fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target"))
 }
 
 pub fn fmu_path(name: &str) -> PathBuf {
@@ -50,7 +59,10 @@ pub fn package(names: &[String]) -> Result<Vec<PathBuf>> {
             .iter()
             .map(|n| {
                 FMUS.iter().find(|f| f.name == n).with_context(|| {
-                    format!("unknown FMU {n:?} (known: {})", FMUS.iter().map(|f| f.name).collect::<Vec<_>>().join(", "))
+                    format!(
+                        "unknown FMU {n:?} (known: {})",
+                        FMUS.iter().map(|f| f.name).collect::<Vec<_>>().join(", ")
+                    )
                 })
             })
             .collect::<Result<_>>()?
@@ -84,7 +96,10 @@ fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
     zip.write_all(&std::fs::read(&xml_path)?)?;
     zip.add_directory("binaries/", opts)?;
     zip.add_directory("binaries/linux64/", opts)?;
-    zip.start_file(format!("binaries/linux64/{identifier}.so"), opts.unix_permissions(0o755))?;
+    zip.start_file(
+        format!("binaries/linux64/{identifier}.so"),
+        opts.unix_permissions(0o755),
+    )?;
     zip.write_all(&std::fs::read(&so).with_context(|| format!("cannot read {}", so.display()))?)?;
     zip.finish()?;
     std::fs::rename(&tmp, &out)?;

@@ -16,7 +16,11 @@ fn python() -> PathBuf {
 }
 
 fn check_python_packages() -> Result<()> {
-    let ok = Command::new(python()).args(["-c", "import fmpy, pytest, matplotlib"]).status().map(|s| s.success()).unwrap_or(false);
+    let ok = Command::new(python())
+        .args(["-c", "import fmpy, pytest, matplotlib"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
     if !ok {
         bail!("the Python tools (fmpy, pytest, matplotlib) are missing: run tools/setup.sh first");
     }
@@ -28,7 +32,10 @@ pub fn main_job() -> Result<()> {
     let fmus = package::package(&[])?;
     let out = root().join("out/open-loop");
     std::fs::create_dir_all(&out)?;
-    run(Command::new(python()).arg(root().join("tools/open_loop.py")).arg(&fmus[0]).arg(&out))?;
+    run(Command::new(python())
+        .arg(root().join("tools/open_loop.py"))
+        .arg(&fmus[0])
+        .arg(&out))?;
     Ok(())
 }
 
@@ -47,7 +54,31 @@ pub fn bench() -> Result<()> {
     check_python_packages()?;
     let fmus = package::package(&[])?;
     run(cargo().args(["bench", "-p", "cpg-network", "--bench", "network_step"]))?;
-    run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_cpg_fmu", "--"]).arg(&fmus[0]))?;
-    run(Command::new(python()).arg(root().join("tests/python/bench_fmpy.py")).arg(&fmus[0]))?;
+    run(cargo()
+        .args([
+            "run",
+            "--release",
+            "-p",
+            "orchestrator",
+            "--example",
+            "bench_cpg_fmu",
+            "--",
+        ])
+        .arg(&fmus[0]))?;
+    run(Command::new(python())
+        .arg(root().join("tests/python/bench_fmpy.py"))
+        .arg(&fmus[0]))?;
+    Ok(())
+}
+
+pub fn default_params() -> Result<()> {
+    for f in package::FMUS {
+        let md = fmi2_model_description::read(&root().join("modelDescription").join(format!("{}.xml", f.name)))?;
+        let set = orchestrator::ssv::ParameterSet::defaults_of(&md, "default");
+        let path = root().join("params").join(f.name).join("default.ssv");
+        std::fs::create_dir_all(path.parent().unwrap())?;
+        std::fs::write(&path, set.to_xml())?;
+        println!("{}: {} parameters", path.display(), set.values.len());
+    }
     Ok(())
 }

@@ -4,7 +4,14 @@ use super::*;
 use fmi2_export::{BaseType, Causality, Instance, Mode};
 
 fn new_instance() -> Instance<CpgModel> {
-    Instance::new(Context { instance_name: "cpg".into(), resources: None }, Logger::silent()).unwrap()
+    Instance::new(
+        Context {
+            instance_name: "cpg".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap()
 }
 
 #[test]
@@ -52,14 +59,23 @@ fn varied_inputs(v: &mut Values, scale: f64) {
 
 /// Initialize with `values`, then step with other inputs; `perturb` acts on both.
 fn outputs_after_one_step(values: Values, perturb: impl Fn(&mut Values)) -> Vec<f64> {
-    let mut m = CpgModel::new(&Context { instance_name: String::new(), resources: None }).unwrap();
+    let mut m = CpgModel::new(&Context {
+        instance_name: String::new(),
+        resources: None,
+    })
+    .unwrap();
     let mut v = values;
     perturb(&mut v);
     m.initialize(0.0, &mut v, &Logger::silent()).unwrap();
     varied_inputs(&mut v, 2.0);
     perturb(&mut v);
     assert_eq!(m.do_step(0.0, 0.01, &mut v, &Logger::silent()), StepOutcome::Ok);
-    MODEL.variables.iter().filter(|x| x.causality == Causality::Output).map(|x| v.get(x.vr)).collect()
+    MODEL
+        .variables
+        .iter()
+        .filter(|x| x.causality == Causality::Output)
+        .map(|x| v.get(x.vr))
+        .collect()
 }
 
 #[test]
@@ -72,7 +88,11 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     }
     let reference = outputs_after_one_step(base.clone(), |_| ());
     assert!(reference.iter().all(|x| x.is_finite()), "an output is not written");
-    for var in MODEL.variables.iter().filter(|x| matches!(x.causality, Causality::Input | Causality::Parameter)) {
+    for var in MODEL
+        .variables
+        .iter()
+        .filter(|x| matches!(x.causality, Causality::Input | Causality::Parameter))
+    {
         let got = outputs_after_one_step(base.clone(), |v| {
             let x = v.get(var.vr);
             let d = 0.01 * x.abs().max(0.1);
@@ -88,10 +108,21 @@ fn outputs_do_not_depend_on_inputs_set_at_the_same_instant() {
     let mut i = new_instance();
     i.enter_initialization_mode().unwrap();
     i.exit_initialization_mode().unwrap();
-    let outs: Vec<u32> = MODEL.variables.iter().filter(|x| x.causality == Causality::Output).map(|x| x.vr).collect();
+    let outs: Vec<u32> = MODEL
+        .variables
+        .iter()
+        .filter(|x| x.causality == Causality::Output)
+        .map(|x| x.vr)
+        .collect();
     let mut before = vec![0.0; outs.len()];
     i.get("g", BaseType::Real, &outs, &mut before).unwrap();
-    i.set("s", BaseType::Real, &[vr::R_HIP1_FLEX_FIBER_VELOCITY, vr::MLR_THETA], &[1.0, 5.0]).unwrap();
+    i.set(
+        "s",
+        BaseType::Real,
+        &[vr::R_HIP1_FLEX_FIBER_VELOCITY, vr::MLR_THETA],
+        &[1.0, 5.0],
+    )
+    .unwrap();
     let mut after = vec![0.0; outs.len()];
     i.get("g", BaseType::Real, &outs, &mut after).unwrap();
     assert_eq!(before, after);
@@ -107,7 +138,13 @@ fn state_restored_into_a_fresh_instance_continues_bit_exactly() {
     let step = |i: &mut Instance<CpgModel>, n: usize| {
         for _ in 0..n {
             let t = i.time();
-            i.set("s", BaseType::Real, &[vr::MLR_RHYTHM, vr::R_HEEL_FORCE], &[(6.0 * t).sin(), 400.0 * t.cos().abs()]).unwrap();
+            i.set(
+                "s",
+                BaseType::Real,
+                &[vr::MLR_RHYTHM, vr::R_HEEL_FORCE],
+                &[(6.0 * t).sin(), 400.0 * t.cos().abs()],
+            )
+            .unwrap();
             i.do_step(t, 0.001).unwrap();
         }
     };

@@ -52,7 +52,9 @@ unsafe fn with<M: Model>(c: Fmi2Component, call: &str, f: impl FnOnce(&mut Insta
         }
         Err(payload) => {
             h.instance.poison();
-            h.instance.logger.error(&format!("{call}: internal error (panic): {}", panic_message(&*payload)));
+            h.instance
+                .logger
+                .error(&format!("{call}: internal error (panic): {}", panic_message(&*payload)));
             Fmi2Status::Error
         }
     }
@@ -145,14 +147,23 @@ pub unsafe fn instantiate<M: Model>(
             Some(g) if g == info.guid => {}
             g => {
                 let g = g.map_or_else(|| "null".to_string(), |g| format!("{g:?}"));
-                logger.error(&format!("fmi2Instantiate: GUID {g} does not match this FMU's {}", info.guid));
+                logger.error(&format!(
+                    "fmi2Instantiate: GUID {g} does not match this FMU's {}",
+                    info.guid
+                ));
                 return std::ptr::null_mut();
             }
         }
         let resources = c_str(resource_location).and_then(resource_path);
-        let context = Context { instance_name: name, resources };
+        let context = Context {
+            instance_name: name,
+            resources,
+        };
         match Instance::<M>::new(context, logger) {
-            Ok(instance) => Box::into_raw(Box::new(Handle { magic: INSTANCE_MAGIC, instance })) as Fmi2Component,
+            Ok(instance) => Box::into_raw(Box::new(Handle {
+                magic: INSTANCE_MAGIC,
+                instance,
+            })) as Fmi2Component,
             Err(e) => {
                 Logger::new(functions.as_ref(), c_str(instance_name).unwrap_or(""), true)
                     .error(&format!("fmi2Instantiate: {e}"));
@@ -175,7 +186,12 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_debug_logging<M: Model>(c: Fmi2Component, on: Fmi2Boolean, n: usize, categories: *const Fmi2String) -> Fmi2Status {
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Fmi2Component,
+    on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     with::<M>(c, "fmi2SetDebugLogging", |inst| {
         let cats = slice("fmi2SetDebugLogging", "categories", categories, n)?;
         let mut names = Vec::with_capacity(n);
@@ -200,7 +216,11 @@ pub unsafe fn setup_experiment<M: Model>(
     stop: f64,
 ) -> Fmi2Status {
     with::<M>(c, "fmi2SetupExperiment", |i| {
-        i.setup_experiment((tolerance_defined != 0).then_some(tolerance), start, (stop_defined != 0).then_some(stop))
+        i.setup_experiment(
+            (tolerance_defined != 0).then_some(tolerance),
+            start,
+            (stop_defined != 0).then_some(stop),
+        )
     })
 }
 
@@ -268,42 +288,85 @@ unsafe fn set_typed<M: Model, T: Copy>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_real<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Real) -> Fmi2Status {
+pub unsafe fn get_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *mut Fmi2Real,
+) -> Fmi2Status {
     get_typed::<M, f64>(c, "fmi2GetReal", BaseType::Real, vr, n, v, |x| x)
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_integer<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Integer) -> Fmi2Status {
+pub unsafe fn get_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *mut Fmi2Integer,
+) -> Fmi2Status {
     get_typed::<M, Fmi2Integer>(c, "fmi2GetInteger", BaseType::Integer, vr, n, v, |x| x as Fmi2Integer)
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_boolean<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *mut Fmi2Boolean) -> Fmi2Status {
-    get_typed::<M, Fmi2Boolean>(c, "fmi2GetBoolean", BaseType::Boolean, vr, n, v, |x| (x != 0.0) as Fmi2Boolean)
+pub unsafe fn get_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *mut Fmi2Boolean,
+) -> Fmi2Status {
+    get_typed::<M, Fmi2Boolean>(c, "fmi2GetBoolean", BaseType::Boolean, vr, n, v, |x| {
+        (x != 0.0) as Fmi2Boolean
+    })
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_real<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Real) -> Fmi2Status {
+pub unsafe fn set_real<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *const Fmi2Real,
+) -> Fmi2Status {
     set_typed::<M, f64>(c, "fmi2SetReal", BaseType::Real, vr, n, v, |x| x)
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_integer<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Integer) -> Fmi2Status {
+pub unsafe fn set_integer<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *const Fmi2Integer,
+) -> Fmi2Status {
     set_typed::<M, Fmi2Integer>(c, "fmi2SetInteger", BaseType::Integer, vr, n, v, |x| x as f64)
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_boolean<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, v: *const Fmi2Boolean) -> Fmi2Status {
-    set_typed::<M, Fmi2Boolean>(c, "fmi2SetBoolean", BaseType::Boolean, vr, n, v, |x| if x != 0 { 1.0 } else { 0.0 })
+pub unsafe fn set_boolean<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    v: *const Fmi2Boolean,
+) -> Fmi2Status {
+    set_typed::<M, Fmi2Boolean>(c, "fmi2SetBoolean", BaseType::Boolean, vr, n, v, |x| {
+        if x != 0 {
+            1.0
+        } else {
+            0.0
+        }
+    })
 }
 
 /// String variables are not used by the project's models: every reference is refused by name.
-unsafe fn strings_unsupported<M: Model>(c: Fmi2Component, call: &str, vr: *const Fmi2ValueReference, n: usize) -> Fmi2Status {
+unsafe fn strings_unsupported<M: Model>(
+    c: Fmi2Component,
+    call: &str,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+) -> Fmi2Status {
     with::<M>(c, call, |_| {
         let vrs = slice(call, "vr", vr, n)?;
         match vrs.first().map(|&r| (r, M::info().variable(r))) {
@@ -320,13 +383,23 @@ unsafe fn strings_unsupported<M: Model>(c: Fmi2Component, call: &str, vr: *const
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _v: *mut Fmi2String) -> Fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    _v: *mut Fmi2String,
+) -> Fmi2Status {
     strings_unsupported::<M>(c, "fmi2GetString", vr, n)
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_string<M: Model>(c: Fmi2Component, vr: *const Fmi2ValueReference, n: usize, _v: *const Fmi2String) -> Fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: Fmi2Component,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    _v: *const Fmi2String,
+) -> Fmi2Status {
     strings_unsupported::<M>(c, "fmi2SetString", vr, n)
 }
 
@@ -339,7 +412,9 @@ pub unsafe fn do_step<M: Model>(c: Fmi2Component, t: f64, h: f64, _no_set_prior:
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
-    with::<M>(c, "fmi2CancelStep", |_| error("fmi2CancelStep: fmi2DoStep never returns fmi2Pending here"))
+    with::<M>(c, "fmi2CancelStep", |_| {
+        error("fmi2CancelStep: fmi2DoStep never returns fmi2Pending here")
+    })
 }
 
 unsafe fn snapshot<'a>(call: &str, s: Fmi2FmuState) -> CallResult<&'a mut SnapshotHandle> {
@@ -351,14 +426,19 @@ unsafe fn snapshot<'a>(call: &str, s: Fmi2FmuState) -> CallResult<&'a mut Snapsh
 }
 
 fn new_snapshot(s: Snapshot) -> Fmi2FmuState {
-    Box::into_raw(Box::new(SnapshotHandle { magic: SNAPSHOT_MAGIC, snapshot: s })) as Fmi2FmuState
+    Box::into_raw(Box::new(SnapshotHandle {
+        magic: SNAPSHOT_MAGIC,
+        snapshot: s,
+    })) as Fmi2FmuState
 }
 
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     with::<M>(c, "fmi2GetFMUstate", |i| {
-        let Some(slot) = state.as_mut() else { return error("fmi2GetFMUstate: FMUstate* is null") };
+        let Some(slot) = state.as_mut() else {
+            return error("fmi2GetFMUstate: FMUstate* is null");
+        };
         let s = i.save_state();
         if slot.is_null() {
             *slot = new_snapshot(s);
@@ -372,7 +452,9 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
-    with::<M>(c, "fmi2SetFMUstate", |i| i.restore_state(&snapshot("fmi2SetFMUstate", state)?.snapshot))
+    with::<M>(c, "fmi2SetFMUstate", |i| {
+        i.restore_state(&snapshot("fmi2SetFMUstate", state)?.snapshot)
+    })
 }
 
 /// # Safety
@@ -393,10 +475,16 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     with::<M>(c, "fmi2SerializedFMUstateSize", |_| {
         let s = snapshot("fmi2SerializedFMUstateSize", state)?;
-        let Some(size) = size.as_mut() else { return error("fmi2SerializedFMUstateSize: size* is null") };
+        let Some(size) = size.as_mut() else {
+            return error("fmi2SerializedFMUstateSize: size* is null");
+        };
         *size = s.snapshot.bytes.len();
         Ok(())
     })
@@ -404,12 +492,19 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: Fmi2Component, state: Fmi2F
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut Fmi2Byte, size: usize) -> Fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    state: Fmi2FmuState,
+    bytes: *mut Fmi2Byte,
+    size: usize,
+) -> Fmi2Status {
     with::<M>(c, "fmi2SerializeFMUstate", |_| {
         let s = snapshot("fmi2SerializeFMUstate", state)?;
         let need = s.snapshot.bytes.len();
         if size < need {
-            return error(format!("fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {need}"));
+            return error(format!(
+                "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {need}"
+            ));
         }
         let out = slice_mut("fmi2SerializeFMUstate", "serializedState", bytes as *mut u8, need)?;
         out.copy_from_slice(&s.snapshot.bytes);
@@ -419,9 +514,16 @@ pub unsafe fn serialize_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuStat
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn deserialize_fmu_state<M: Model>(c: Fmi2Component, bytes: *const Fmi2Byte, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: Fmi2Component,
+    bytes: *const Fmi2Byte,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     with::<M>(c, "fmi2DeSerializeFMUstate", |_| {
-        let Some(slot) = state.as_mut() else { return error("fmi2DeSerializeFMUstate: FMUstate* is null") };
+        let Some(slot) = state.as_mut() else {
+            return error("fmi2DeSerializeFMUstate: FMUstate* is null");
+        };
         let data = slice("fmi2DeSerializeFMUstate", "serializedState", bytes as *const u8, size)?;
         let s = Instance::<M>::check_serialized(data)?;
         if slot.is_null() {
@@ -452,9 +554,13 @@ pub unsafe fn get_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut Fm
 /// FMI 2.0 contract.
 pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut Fmi2Real) -> Fmi2Status {
     with::<M>(c, "fmi2GetRealStatus", |i| {
-        let Some(v) = value.as_mut() else { return error("fmi2GetRealStatus: value* is null") };
+        let Some(v) = value.as_mut() else {
+            return error("fmi2GetRealStatus: value* is null");
+        };
         if kind != Fmi2StatusKind::LastSuccessfulTime as c_int {
-            return error(format!("fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)"));
+            return error(format!(
+                "fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)"
+            ));
         }
         *v = i.last_successful_time();
         Ok(())
@@ -465,9 +571,13 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *m
 /// FMI 2.0 contract.
 pub unsafe fn get_boolean_status<M: Model>(c: Fmi2Component, kind: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
     with::<M>(c, "fmi2GetBooleanStatus", |_| {
-        let Some(v) = value.as_mut() else { return error("fmi2GetBooleanStatus: value* is null") };
+        let Some(v) = value.as_mut() else {
+            return error("fmi2GetBooleanStatus: value* is null");
+        };
         if kind != Fmi2StatusKind::Terminated as c_int {
-            return error(format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)"));
+            return error(format!(
+                "fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)"
+            ));
         }
         // the model never asks the master to stop
         *v = FMI2_FALSE;

@@ -22,9 +22,16 @@ pub enum Mode {
 impl Mode {
     fn from_u8(m: u8) -> Option<Mode> {
         use Mode::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]
-            .into_iter()
-            .find(|x| *x as u8 == m)
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ]
+        .into_iter()
+        .find(|x| *x as u8 == m)
     }
 }
 
@@ -38,7 +45,10 @@ pub struct CallError {
 pub type CallResult<T = ()> = Result<T, CallError>;
 
 pub(crate) fn error<T>(message: impl Into<String>) -> CallResult<T> {
-    Err(CallError { status: Fmi2Status::Error, message: message.into() })
+    Err(CallError {
+        status: Fmi2Status::Error,
+        message: message.into(),
+    })
 }
 
 /// A snapshot for `fmi2GetFMUstate`: the serialized instance (so serializing it is a copy).
@@ -99,7 +109,10 @@ impl<M: Model> Instance<M> {
         if allowed.contains(&self.mode) {
             Ok(())
         } else {
-            error(format!("{call} is not allowed in mode {:?} (allowed: {allowed:?})", self.mode))
+            error(format!(
+                "{call} is not allowed in mode {:?} (allowed: {allowed:?})",
+                self.mode
+            ))
         }
     }
 
@@ -110,7 +123,9 @@ impl<M: Model> Instance<M> {
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return error(format!("fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"));
+                return error(format!(
+                    "fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"
+                ));
             }
         }
         if let Some(tol) = tolerance {
@@ -192,9 +207,14 @@ impl<M: Model> Instance<M> {
     pub fn get(&mut self, call: &str, ty: BaseType, vrs: &[u32], out: &mut [f64]) -> CallResult {
         use Mode::*;
         self.require(call, &[InitializationMode, StepComplete, StepFailed, Terminated, Error])?;
-        let vars: Vec<&Variable> = vrs.iter().map(|&vr| self.lookup(call, vr, ty)).collect::<CallResult<_>>()?;
+        let vars: Vec<&Variable> = vrs
+            .iter()
+            .map(|&vr| self.lookup(call, vr, ty))
+            .collect::<CallResult<_>>()?;
         if self.mode == InitializationMode
-            && vars.iter().any(|v| matches!(v.causality, Causality::Output | Causality::Local))
+            && vars
+                .iter()
+                .any(|v| matches!(v.causality, Causality::Output | Causality::Local))
         {
             self.initialize_model()?;
         }
@@ -223,7 +243,10 @@ impl<M: Model> Instance<M> {
             }
             (c, var) => format!("its causality is {c:?} and variability {var:?}"),
         };
-        error(format!("{call}: cannot set {:?} in mode {:?}: {why}", v.name, self.mode))
+        error(format!(
+            "{call}: cannot set {:?} in mode {:?}: {why}",
+            v.name, self.mode
+        ))
     }
 
     fn check_value(call: &str, v: &Variable, x: f64) -> CallResult {
@@ -262,7 +285,9 @@ impl<M: Model> Instance<M> {
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         if self.mode != Mode::StepComplete {
             let hint = match self.mode {
-                Mode::Instantiated | Mode::InitializationMode => ": initialize first (fmi2EnterInitializationMode, fmi2ExitInitializationMode)",
+                Mode::Instantiated | Mode::InitializationMode => {
+                    ": initialize first (fmi2EnterInitializationMode, fmi2ExitInitializationMode)"
+                }
                 Mode::StepFailed => ": the last step was discarded; restore a state (fmi2SetFMUstate) or reset",
                 Mode::Error => ": the instance is in error; restore a state (fmi2SetFMUstate) or reset",
                 _ => "",
@@ -290,7 +315,10 @@ impl<M: Model> Instance<M> {
             }
             StepOutcome::Discard(why) => {
                 self.mode = Mode::StepFailed;
-                Err(CallError { status: Fmi2Status::Discard, message: format!("step at t = {t} discarded: {why}") })
+                Err(CallError {
+                    status: Fmi2Status::Discard,
+                    message: format!("step at t = {t} discarded: {why}"),
+                })
             }
             StepOutcome::Error(why) => {
                 self.mode = Mode::Error;
@@ -315,7 +343,9 @@ impl<M: Model> Instance<M> {
             values: self.values.as_slice().to_vec(),
             model: self.model.save(),
         };
-        Snapshot { bytes: encode_instance(&saved) }
+        Snapshot {
+            bytes: encode_instance(&saved),
+        }
     }
 
     /// Check serialized bytes without applying them (fmi2DeSerializeFMUstate).
@@ -328,7 +358,10 @@ impl<M: Model> Instance<M> {
         let saved = decode_instance(bytes, M::info().guid).or_else(error)?;
         let n = M::info().variables.len();
         if saved.values.len() != n {
-            return error(format!("FMU state holds {} values, this FMU has {n} variables", saved.values.len()));
+            return error(format!(
+                "FMU state holds {} values, this FMU has {n} variables",
+                saved.values.len()
+            ));
         }
         let Some(mode) = Mode::from_u8(saved.mode) else {
             return error(format!("FMU state holds an unknown mode {}", saved.mode));
@@ -347,7 +380,8 @@ impl<M: Model> Instance<M> {
         self.stop_time = saved.stop_time;
         self.values = Values::from_vec(saved.values);
         self.init_dirty = true;
-        self.logger.event(&format!("state restored at t = {} in mode {mode:?}", self.time));
+        self.logger
+            .event(&format!("state restored at t = {} in mode {mode:?}", self.time));
         Ok(())
     }
 

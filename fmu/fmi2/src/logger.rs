@@ -51,9 +51,7 @@ impl Logger {
     }
 
     fn category_enabled(&self, category: &str) -> bool {
-        self.logging_on
-            && (self.enabled.is_empty()
-                || self.enabled.iter().any(|c| c == category || c == "logAll"))
+        self.logging_on && (self.enabled.is_empty() || self.enabled.iter().any(|c| c == category || c == "logAll"))
     }
 
     /// Send a message. Errors and discards always go out (an importer must learn why a call

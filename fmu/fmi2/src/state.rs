@@ -34,7 +34,10 @@ pub(crate) fn encode_instance(saved: &SavedInstance) -> Vec<u8> {
 
 pub(crate) fn decode_instance(bytes: &[u8], guid: &str) -> Result<SavedInstance, String> {
     if bytes.len() < MAGIC.len() + 4 {
-        return Err(format!("serialized FMU state is {} bytes: too short (truncated?)", bytes.len()));
+        return Err(format!(
+            "serialized FMU state is {} bytes: too short (truncated?)",
+            bytes.len()
+        ));
     }
     if &bytes[..MAGIC.len()] != MAGIC {
         return Err("serialized FMU state does not start with the FMI2STAT marker: not a state of this FMU".into());
@@ -47,8 +50,8 @@ pub(crate) fn decode_instance(bytes: &[u8], guid: &str) -> Result<SavedInstance,
             bytes.len()
         ));
     }
-    let saved: SavedInstance = decode(&body[MAGIC.len()..])
-        .map_err(|e| format!("serialized FMU state is malformed: {e}"))?;
+    let saved: SavedInstance =
+        decode(&body[MAGIC.len()..]).map_err(|e| format!("serialized FMU state is malformed: {e}"))?;
     if saved.format_version != FORMAT_VERSION {
         return Err(format!(
             "serialized FMU state has format version {}, this FMU reads version {FORMAT_VERSION}",

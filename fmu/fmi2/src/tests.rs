@@ -18,11 +18,56 @@ static INFO: ModelInfo = ModelInfo {
     guid: "{test-guid}",
     log_categories: &crate::logger::CATEGORIES,
     variables: &[
-        Variable { name: "u", vr: 0, base_type: BaseType::Real, causality: Causality::Input, variability: Variability::Continuous, start: 0.0, min: -10.0, max: 10.0 },
-        Variable { name: "k", vr: 1, base_type: BaseType::Real, causality: Causality::Parameter, variability: Variability::Fixed, start: 1.0, min: f64::NEG_INFINITY, max: f64::INFINITY },
-        Variable { name: "g", vr: 2, base_type: BaseType::Real, causality: Causality::Parameter, variability: Variability::Tunable, start: 1.0, min: 0.0, max: 5.0 },
-        Variable { name: "y", vr: 3, base_type: BaseType::Real, causality: Causality::Output, variability: Variability::Continuous, start: 0.0, min: f64::NEG_INFINITY, max: f64::INFINITY },
-        Variable { name: "flag", vr: 4, base_type: BaseType::Boolean, causality: Causality::Parameter, variability: Variability::Tunable, start: 0.0, min: f64::NEG_INFINITY, max: f64::INFINITY },
+        Variable {
+            name: "u",
+            vr: 0,
+            base_type: BaseType::Real,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: 0.0,
+            min: -10.0,
+            max: 10.0,
+        },
+        Variable {
+            name: "k",
+            vr: 1,
+            base_type: BaseType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            start: 1.0,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+        },
+        Variable {
+            name: "g",
+            vr: 2,
+            base_type: BaseType::Real,
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+            start: 1.0,
+            min: 0.0,
+            max: 5.0,
+        },
+        Variable {
+            name: "y",
+            vr: 3,
+            base_type: BaseType::Real,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            start: 0.0,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+        },
+        Variable {
+            name: "flag",
+            vr: 4,
+            base_type: BaseType::Boolean,
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+            start: 0.0,
+            min: f64::NEG_INFINITY,
+            max: f64::INFINITY,
+        },
     ],
 };
 
@@ -70,7 +115,14 @@ crate::export_fmu!(Integrator);
 use __fmi2_exports as c;
 
 fn new_instance() -> Instance<Integrator> {
-    Instance::new(Context { instance_name: "i".into(), resources: None }, Logger::silent()).unwrap()
+    Instance::new(
+        Context {
+            instance_name: "i".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap()
 }
 
 fn initialized() -> Instance<Integrator> {
@@ -104,7 +156,11 @@ fn fixed_parameter_only_before_exit_initialization() {
     i.exit_initialization_mode().unwrap();
     assert_eq!(get(&mut i, vr::Y), 3.0);
     let e = i.set("set", BaseType::Real, &[vr::K], &[4.0]).unwrap_err();
-    assert!(e.message.contains("\"k\"") && e.message.contains("fixed parameter"), "{}", e.message);
+    assert!(
+        e.message.contains("\"k\"") && e.message.contains("fixed parameter"),
+        "{}",
+        e.message
+    );
     i.set("set", BaseType::Real, &[vr::G], &[4.0]).unwrap();
 }
 
@@ -131,8 +187,16 @@ fn bad_values_are_refused_and_change_nothing() {
 #[test]
 fn step_size_and_time_are_checked() {
     let mut i = initialized();
-    assert!(i.do_step(0.0, 0.0).unwrap_err().message.contains("must be finite and > 0"));
-    assert!(i.do_step(0.0, -0.1).unwrap_err().message.contains("must be finite and > 0"));
+    assert!(i
+        .do_step(0.0, 0.0)
+        .unwrap_err()
+        .message
+        .contains("must be finite and > 0"));
+    assert!(i
+        .do_step(0.0, -0.1)
+        .unwrap_err()
+        .message
+        .contains("must be finite and > 0"));
     assert!(i.do_step(0.0, f64::NAN).is_err());
     assert!(i.do_step(0.5, 0.1).unwrap_err().message.contains("FMU is at time 0"));
     for _ in 0..10 {
@@ -164,7 +228,8 @@ fn state_round_trip_is_bit_exact_and_includes_mode_and_time() {
     let snap = a.save_state();
     let bytes = snap.bytes.clone();
     let mut b = new_instance(); // fresh, not initialized
-    b.restore_state(&Instance::<Integrator>::check_serialized(&bytes).unwrap()).unwrap();
+    b.restore_state(&Instance::<Integrator>::check_serialized(&bytes).unwrap())
+        .unwrap();
     assert_eq!(b.mode(), Mode::StepComplete);
     assert_eq!(b.time(), a.time());
     for _ in 0..5 {
@@ -193,9 +258,18 @@ fn discard_and_panic_move_to_failed_modes_and_a_state_recovers() {
 type Messages = std::sync::Mutex<Vec<String>>;
 
 /// Stand-in for the variadic logger: the layer always passes "%s" and one string.
-unsafe extern "C" fn record(env: *mut c_void, _n: *const c_char, _s: Fmi2Status, _c: *const c_char, _f: *const c_char, msg: *const c_char) {
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    _n: *const c_char,
+    _s: Fmi2Status,
+    _c: *const c_char,
+    _f: *const c_char,
+    msg: *const c_char,
+) {
     let log = &*(env as *const Messages);
-    log.lock().unwrap().push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
+    log.lock()
+        .unwrap()
+        .push(std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned());
 }
 
 fn callbacks(log: &Messages) -> Fmi2CallbackFunctions {
@@ -219,7 +293,15 @@ fn c_api_logs_errors_and_never_crashes() {
         assert!(bad_guid.is_null());
         let me = c::fmi2Instantiate(c"a".as_ptr(), 0, c"{test-guid}".as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(me.is_null());
-        let comp = c::fmi2Instantiate(c"a".as_ptr(), 1, c"{test-guid}".as_ptr(), c"file:///tmp/x%20y".as_ptr(), &cb, 0, 0);
+        let comp = c::fmi2Instantiate(
+            c"a".as_ptr(),
+            1,
+            c"{test-guid}".as_ptr(),
+            c"file:///tmp/x%20y".as_ptr(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!comp.is_null());
         assert_eq!(c::fmi2DoStep(comp, 0.0, 0.1, 0), Fmi2Status::Error);
         assert_eq!(c::fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
@@ -234,10 +316,16 @@ fn c_api_logs_errors_and_never_crashes() {
         let mut size = 0usize;
         assert_eq!(c::fmi2SerializedFMUstateSize(comp, s, &mut size), Fmi2Status::Ok);
         let mut buf = vec![0 as c_char; size];
-        assert_eq!(c::fmi2SerializeFMUstate(comp, s, buf.as_mut_ptr(), size), Fmi2Status::Ok);
+        assert_eq!(
+            c::fmi2SerializeFMUstate(comp, s, buf.as_mut_ptr(), size),
+            Fmi2Status::Ok
+        );
         buf[size / 2] ^= 1;
         let mut s2: Fmi2FmuState = std::ptr::null_mut();
-        assert_eq!(c::fmi2DeSerializeFMUstate(comp, buf.as_ptr(), size, &mut s2), Fmi2Status::Error);
+        assert_eq!(
+            c::fmi2DeSerializeFMUstate(comp, buf.as_ptr(), size, &mut s2),
+            Fmi2Status::Error
+        );
         assert!(s2.is_null());
         assert_eq!(c::fmi2FreeFMUstate(comp, &mut s), Fmi2Status::Ok);
         assert!(s.is_null());
@@ -247,7 +335,14 @@ fn c_api_logs_errors_and_never_crashes() {
         c::fmi2FreeInstance(comp);
     }
     let msgs = log.lock().unwrap().join("\n");
-    for needle in ["GUID \"{nope}\"", "fmuType 0", "initialize first", "seven is not allowed", "checksum", "logNothing"] {
+    for needle in [
+        "GUID \"{nope}\"",
+        "fmuType 0",
+        "initialize first",
+        "seven is not allowed",
+        "checksum",
+        "logNothing",
+    ] {
         assert!(msgs.contains(needle), "missing {needle:?} in:\n{msgs}");
     }
 }

@@ -43,7 +43,9 @@ pub struct Values {
 
 impl Values {
     pub fn from_start(info: &ModelInfo) -> Self {
-        Values { values: info.variables.iter().map(|v| v.start).collect() }
+        Values {
+            values: info.variables.iter().map(|v| v.start).collect(),
+        }
     }
 
     pub(crate) fn from_vec(values: Vec<f64>) -> Self {

@@ -16,7 +16,13 @@ use std::path::Path;
 pub fn const_name(name: &str) -> String {
     let mut s: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_uppercase() } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_uppercase()
+            } else {
+                '_'
+            }
+        })
         .collect();
     if s.starts_with(|c: char| c.is_ascii_digit()) {
         s.insert(0, '_');
@@ -41,8 +47,16 @@ pub fn generate(md: &ModelDescription) -> Result<String, DescriptionError> {
     let cs = md.co_simulation.as_ref().expect("validated");
     let mut out = String::new();
     let w = &mut out;
-    writeln!(w, "// @generated from modelDescription by fmi2-model-description; do not edit.").unwrap();
-    writeln!(w, "pub static MODEL: fmi2_export::ModelInfo = fmi2_export::ModelInfo {{").unwrap();
+    writeln!(
+        w,
+        "// @generated from modelDescription by fmi2-model-description; do not edit."
+    )
+    .unwrap();
+    writeln!(
+        w,
+        "pub static MODEL: fmi2_export::ModelInfo = fmi2_export::ModelInfo {{"
+    )
+    .unwrap();
     writeln!(w, "    model_identifier: {:?},", cs.model_identifier).unwrap();
     writeln!(w, "    guid: {:?},", md.guid).unwrap();
     writeln!(w, "    log_categories: &{:?},", md.log_category_names()).unwrap();

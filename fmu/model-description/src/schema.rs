@@ -194,8 +194,8 @@ pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
 
 /// Read and parse a model description file.
 pub fn read(path: &Path) -> Result<ModelDescription, DescriptionError> {
-    let xml = std::fs::read_to_string(path)
-        .map_err(|e| DescriptionError(format!("cannot read {}: {e}", path.display())))?;
+    let xml =
+        std::fs::read_to_string(path).map_err(|e| DescriptionError(format!("cannot read {}: {e}", path.display())))?;
     parse(&xml).map_err(|e| DescriptionError(format!("{}: {e}", path.display())))
 }
 
@@ -294,6 +294,10 @@ impl ModelDescription {
 
     /// Map name → 0-based index, for importers.
     pub fn name_index(&self) -> HashMap<&str, usize> {
-        self.variables().iter().enumerate().map(|(i, v)| (v.name.as_str(), i)).collect()
+        self.variables()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.as_str(), i))
+            .collect()
     }
 }

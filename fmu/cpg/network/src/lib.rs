@@ -19,7 +19,7 @@ pub mod sensors;
 mod sigmoid;
 
 pub use network::{Inputs, Network, Outputs};
-pub use params::{CpgParams, Params, ParamError, RgParams, SensorParams, Weights};
+pub use params::{CpgParams, ParamError, Params, RgParams, SensorParams, Weights};
 pub use sigmoid::sigmoid;
 
 /// Right (0) and left (1).

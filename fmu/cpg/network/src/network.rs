@@ -123,8 +123,19 @@ impl Network {
             }
         }
         let s = &params.sensors;
-        let load = [0, 1].map(|side| [sensors::load(s, inputs.heel_force[side]), sensors::load(s, inputs.toe_force[side])]);
-        let mut net = Network { params, rg, load, cycle, outputs: Outputs::default() };
+        let load = [0, 1].map(|side| {
+            [
+                sensors::load(s, inputs.heel_force[side]),
+                sensors::load(s, inputs.toe_force[side]),
+            ]
+        });
+        let mut net = Network {
+            params,
+            rg,
+            load,
+            cycle,
+            outputs: Outputs::default(),
+        };
         net.compute_outputs(inputs);
         Ok(net)
     }
@@ -165,7 +176,12 @@ impl Network {
         let n = (dt / p.rg.step - 1e-9).ceil().max(1.0);
         let h = dt / n;
         let s = &p.sensors;
-        let target = [0, 1].map(|side| [sensors::load(s, inputs.heel_force[side]), sensors::load(s, inputs.toe_force[side])]);
+        let target = [0, 1].map(|side| {
+            [
+                sensors::load(s, inputs.heel_force[side]),
+                sensors::load(s, inputs.toe_force[side]),
+            ]
+        });
         for _ in 0..n as usize {
             for pairs in self.rg.iter_mut() {
                 for pair in pairs.iter_mut() {
@@ -217,7 +233,8 @@ impl Network {
                 let pair = &self.rg[side][c];
                 for x in 0..2 {
                     let v = pair.v[x];
-                    let pf = sigmoid(cp.pf_alpha * inputs.mlr_alpha * (v + drive[c][x] - cp.pf_theta - inputs.mlr_theta));
+                    let pf =
+                        sigmoid(cp.pf_alpha * inputs.mlr_alpha * (v + drive[c][x] - cp.pf_theta - inputs.mlr_theta));
                     let mn = sigmoid(cp.mn_alpha * (pf + cp.w_ia * ia[c][x] - cp.mn_theta));
                     o.rg[side][c][x] = v;
                     o.pf[side][c][x] = pf;

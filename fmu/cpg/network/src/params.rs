@@ -23,7 +23,7 @@ fn check(name: &str, x: f64, ok: bool, rule: &str) -> Result<(), ParamError> {
     if x.is_finite() && ok {
         Ok(())
     } else {
-        Err(ParamError(format!("parameter {name} = {x}: must be {rule}")))
+        Err(ParamError(format!("{name} = {x}: must be {rule}")))
     }
 }
 
@@ -50,7 +50,16 @@ pub struct RgParams {
 
 impl Default for RgParams {
     fn default() -> Self {
-        RgParams { tau_m: 0.35, tau_s: 3.5, sigma_f: 1.5, amplitude: 1.0, w_inh: 0.3, frequency: 0.9, step: 0.001, epsilon: 0.0 }
+        RgParams {
+            tau_m: 0.35,
+            tau_s: 3.5,
+            sigma_f: 1.5,
+            amplitude: 1.0,
+            w_inh: 0.3,
+            frequency: 0.9,
+            step: 0.001,
+            epsilon: 0.0,
+        }
     }
 }
 
@@ -82,7 +91,12 @@ impl RgParams {
         check("rg.amplitude", self.amplitude, self.amplitude > 0.0, "> 0")?;
         check("rg.w_inh", self.w_inh, self.w_inh >= 0.0, ">= 0")?;
         check("rg.frequency", self.frequency, self.frequency > 0.0, "> 0")?;
-        check("rg.step", self.step, self.step > 0.0 && self.step <= 0.05, "in (0, 0.05] s")?;
+        check(
+            "rg.step",
+            self.step,
+            self.step > 0.0 && self.step <= 0.05,
+            "in (0, 0.05] s",
+        )?;
         check("rg.epsilon", self.epsilon, self.epsilon >= 0.0, ">= 0")
     }
 }
@@ -105,8 +119,16 @@ pub struct CpgParams {
 }
 
 impl CpgParams {
-    const DEFAULT: CpgParams =
-        CpgParams { pf_alpha: 5.0, pf_theta: 0.0, mn_alpha: 8.0, mn_theta: 0.5, w_ia: 0.5, w_m: 1.0, phase: 0.0, ia_theta: 0.1 };
+    const DEFAULT: CpgParams = CpgParams {
+        pf_alpha: 5.0,
+        pf_theta: 0.0,
+        mn_alpha: 8.0,
+        mn_theta: 0.5,
+        w_ia: 0.5,
+        w_m: 1.0,
+        phase: 0.0,
+        ia_theta: 0.1,
+    };
 
     fn validate(&self, cpg: &str) -> Result<(), ParamError> {
         let all = [
@@ -118,11 +140,15 @@ impl CpgParams {
             ("w_m", self.w_m),
             ("ia.theta", self.ia_theta),
         ];
+        // names are formatted only on failure: this runs at every FMU step
+        let named = |n: &str, x: f64, ok: bool, rule: &str| {
+            check(n, x, ok, rule).map_err(|e| ParamError(format!("{cpg}.{}", e.0)))
+        };
         for (n, x) in all {
-            check(&format!("{cpg}.{n}"), x, true, "finite")?;
+            named(n, x, true, "finite")?;
         }
-        check(&format!("{cpg}.w_m"), self.w_m, self.w_m >= 0.0, ">= 0")?;
-        check(&format!("{cpg}.phase"), self.phase, (0.0..=1.0).contains(&self.phase), "in [0, 1]")
+        named("w_m", self.w_m, self.w_m >= 0.0, ">= 0")?;
+        named("phase", self.phase, (0.0..=1.0).contains(&self.phase), "in [0, 1]")
     }
 }
 
@@ -247,7 +273,12 @@ impl Default for Params {
         let mut cpg = [CpgParams::DEFAULT; 4];
         cpg[crate::KNEE].phase = 0.95;
         cpg[crate::ANKLE].phase = 0.05;
-        Params { rg: RgParams::default(), cpg, weights: Weights::uniform(0.5), sensors: SensorParams::default() }
+        Params {
+            rg: RgParams::default(),
+            cpg,
+            weights: Weights::uniform(0.5),
+            sensors: SensorParams::default(),
+        }
     }
 }
 

@@ -28,7 +28,11 @@ pub struct PairState {
 
 impl PairState {
     pub fn new(v: [f64; 2], q: [f64; 2], sigma_s: f64) -> Self {
-        PairState { v, q, sigma_s: [sigma_s; 2] }
+        PairState {
+            v,
+            q,
+            sigma_s: [sigma_s; 2],
+        }
     }
 
     fn axpy(&self, a: f64, d: &PairState) -> PairState {
@@ -47,7 +51,11 @@ const MIN_STIFFNESS: f64 = 1e-6;
 #[inline]
 pub fn derivative(p: &RgParams, s: &PairState, r: f64) -> PairState {
     let k = 8.0 / p.amplitude;
-    let mut d = PairState { v: [0.0; 2], q: [0.0; 2], sigma_s: [0.0; 2] };
+    let mut d = PairState {
+        v: [0.0; 2],
+        q: [0.0; 2],
+        sigma_s: [0.0; 2],
+    };
     for x in 0..2 {
         let sign = if x == 0 { 1.0 } else { -1.0 };
         let v = s.v[x];

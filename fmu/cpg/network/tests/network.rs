@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)] // [side][cpg][half] loops read like the equations
 //! Properties of the network that `shared/design/cpg.md` and the seed state, checked by
 //! simulation.
 
@@ -25,7 +26,12 @@ fn frequency(series: &[f64], level: f64, dt: f64) -> f64 {
 }
 
 /// Run the network for `duration`, recording `pick(outputs)` after each step.
-fn record(net: &mut Network, duration: f64, mut inputs: impl FnMut(f64) -> Inputs, mut pick: impl FnMut(&Outputs) -> f64) -> Vec<f64> {
+fn record(
+    net: &mut Network,
+    duration: f64,
+    mut inputs: impl FnMut(f64) -> Inputs,
+    mut pick: impl FnMut(&Outputs) -> f64,
+) -> Vec<f64> {
     let n = (duration / DT).round() as usize;
     let mut t = 0.0;
     (0..n)
@@ -53,7 +59,11 @@ fn rg_frequency_matches_closed_form_from_half_to_two_hertz() {
         let measured = frequency(&v, 0.0, DT);
         assert!((measured / f - 1.0).abs() < 0.02, "f = {f}: measured {measured}");
         // a single cell (no inhibition) too
-        let q = RgParams { w_inh: 0.0, frequency: f, ..RgParams::default() };
+        let q = RgParams {
+            w_inh: 0.0,
+            frequency: f,
+            ..RgParams::default()
+        };
         let mut s = PairState::new([0.5, 0.0], [0.0; 2], q.sigma_s());
         let v: Vec<f64> = (0..30_000)
             .map(|_| {
@@ -62,7 +72,10 @@ fn rg_frequency_matches_closed_form_from_half_to_two_hertz() {
             })
             .collect();
         let single = frequency(&v[10_000..], 0.0, DT);
-        assert!((single / f - 1.0).abs() < 0.02, "single cell f = {f}: measured {single}");
+        assert!(
+            (single / f - 1.0).abs() < 0.02,
+            "single cell f = {f}: measured {single}"
+        );
     }
 }
 
@@ -73,7 +86,13 @@ fn oscillating_or_damped_as_the_hopf_condition_says() {
     let mut checked = 0;
     for sigma_f in [0.8, 1.0, 1.04, 1.2, 1.5, 2.0, 3.0] {
         for sigma_s in [0.0, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 20.0, 50.0] {
-            let p = RgParams { tau_m, tau_s, sigma_f, w_inh: 0.0, ..RgParams::default() };
+            let p = RgParams {
+                tau_m,
+                tau_s,
+                sigma_f,
+                w_inh: 0.0,
+                ..RgParams::default()
+            };
             let threshold = if sigma_f > 1.0 {
                 let z = sigma_f.sqrt().acosh();
                 sigma_f * z.tanh() / z - 1.0
@@ -95,7 +114,10 @@ fn oscillating_or_damped_as_the_hopf_condition_says() {
             }
             let ptp = late.1 - late.0;
             let oscillating = ptp > 0.2;
-            assert!(oscillating || ptp < 0.01, "σf {sigma_f} σs {sigma_s}: ambiguous amplitude {ptp}");
+            assert!(
+                oscillating || ptp < 0.01,
+                "σf {sigma_f} σs {sigma_s}: ambiguous amplitude {ptp}"
+            );
             assert_eq!(oscillating, predicted, "σf {sigma_f} σs {sigma_s}: amplitude {ptp}");
             checked += 1;
         }
@@ -105,7 +127,10 @@ fn oscillating_or_damped_as_the_hopf_condition_says() {
 
 #[test]
 fn flexor_and_extensor_run_in_antiphase_from_random_starts() {
-    let p = RgParams { w_inh: 0.3, ..RgParams::default() };
+    let p = RgParams {
+        w_inh: 0.3,
+        ..RgParams::default()
+    };
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     for trial in 0..10 {
         let mut s = PairState::new(
@@ -142,21 +167,36 @@ fn hebbian_learning_finds_and_keeps_the_teaching_frequency() {
     let p = params_with(|p| p.rg.epsilon = 0.5);
     assert_eq!(p.rg.frequency, 0.9);
     let mut net = Network::new(p, &Inputs::default()).unwrap();
-    let teach = |t: f64| Inputs { mlr_rhythm: (std::f64::consts::TAU * target * t).sin(), ..Inputs::default() };
+    let teach = |t: f64| Inputs {
+        mlr_rhythm: (std::f64::consts::TAU * target * t).sin(),
+        ..Inputs::default()
+    };
     let learned = record(&mut net, 60.0, teach, |o| o.learned_frequency);
     let at_60 = *learned.last().unwrap();
     assert!((at_60 / target - 1.0).abs() < 0.02, "learned {at_60} Hz after 60 s");
     // the rhythm stops: the frequency stays, in the σs read-out and in the oscillation
     let mut readout = Vec::new();
-    let v = record(&mut net, 20.0, |_| Inputs::default(), |o| {
-        readout.push(o.learned_frequency);
-        o.rg[RIGHT][KNEE][EXT]
-    });
+    let v = record(
+        &mut net,
+        20.0,
+        |_| Inputs::default(),
+        |o| {
+            readout.push(o.learned_frequency);
+            o.rg[RIGHT][KNEE][EXT]
+        },
+    );
     for (k, f) in readout.iter().enumerate() {
-        assert!((f / target - 1.0).abs() < 0.02, "read-out {f} Hz at {} s after the rhythm stopped", k as f64 * DT);
+        assert!(
+            (f / target - 1.0).abs() < 0.02,
+            "read-out {f} Hz at {} s after the rhythm stopped",
+            k as f64 * DT
+        );
     }
     let free = frequency(&v, 0.0, DT);
-    assert!((free / target - 1.0).abs() < 0.02, "oscillation at {free} Hz after the rhythm stopped");
+    assert!(
+        (free / target - 1.0).abs() < 0.02,
+        "oscillation at {free} Hz after the rhythm stopped"
+    );
     // without learning (ε = 0) the teaching rhythm changes nothing of the frequency
     let mut fixed = Network::new(Params::default(), &Inputs::default()).unwrap();
     record(&mut fixed, 20.0, teach, |o| o.rg[RIGHT][HIP1][FLEX]);
@@ -169,7 +209,10 @@ fn theta_mlr_five_silences_every_pf_and_the_rhythm_resumes() {
     let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
     let all_pf = |o: &Outputs| o.pf.iter().flatten().flatten().fold(0.0f64, |m, &x| m.max(x));
     let before = record(&mut net, 6.0, |_| Inputs::default(), |o| o.pf[RIGHT][HIP1][FLEX]);
-    let frozen = Inputs { mlr_theta: 5.0, ..Inputs::default() };
+    let frozen = Inputs {
+        mlr_theta: 5.0,
+        ..Inputs::default()
+    };
     let during = record(&mut net, 4.0, |_| frozen, all_pf);
     let after_20ms = &during[19..];
     let worst = after_20ms.iter().fold(0.0f64, |m, &x| m.max(x));
@@ -183,7 +226,10 @@ fn theta_mlr_five_silences_every_pf_and_the_rhythm_resumes() {
 fn larger_alpha_mlr_makes_pf_bursts_squarer() {
     let share_above = |alpha: f64| {
         let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
-        let i = Inputs { mlr_alpha: alpha, ..Inputs::default() };
+        let i = Inputs {
+            mlr_alpha: alpha,
+            ..Inputs::default()
+        };
         let pf = record(&mut net, 10.0, |_| i, |o| o.pf[RIGHT][ANKLE][EXT]);
         pf.iter().filter(|&&x| x > 0.9).count() as f64 / pf.len() as f64
     };
@@ -218,7 +264,12 @@ fn phase_lags_match_the_phase_parameters_and_the_left_leg_is_half_a_period_behin
             let expected = (phases[c] + 0.5 * side as f64).rem_euclid(1.0);
             let d = (measured - expected).rem_euclid(1.0);
             let d = d.min(1.0 - d);
-            assert!(d < 0.02, "{}.{}: phase {measured}, expected {expected}", SIDES[side], CPGS[c]);
+            assert!(
+                d < 0.02,
+                "{}.{}: phase {measured}, expected {expected}",
+                SIDES[side],
+                CPGS[c]
+            );
         }
     }
 }
@@ -294,7 +345,12 @@ fn every_connection_moves_its_target_in_the_stated_direction_and_nothing_else() 
                         let global = matches!(src, Fb | Ff);
                         let expected = pf_table
                             .iter()
-                            .filter(|e| format!("{:?}", e.0) == format!("{src:?}") && e.1 == c && e.2 == x && (global || s == side))
+                            .filter(|e| {
+                                format!("{:?}", e.0) == format!("{src:?}")
+                                    && e.1 == c
+                                    && e.2 == x
+                                    && (global || s == side)
+                            })
                             .map(|e| e.3)
                             .next();
                         let name = format!("{src:?} ({}) → {}.{}.{} PF", SIDES[side], SIDES[s], CPGS[c], HALVES[x]);
@@ -308,7 +364,13 @@ fn every_connection_moves_its_target_in_the_stated_direction_and_nothing_else() 
             // Ia → own MN, excitatory
             if let Ia(c, x) = src {
                 let d = on.mn[side][c][x] - off.mn[side][c][x];
-                assert!(d > 1e-3, "Ia → own MN {}.{}.{}: changed by {d}", SIDES[side], CPGS[c], HALVES[x]);
+                assert!(
+                    d > 1e-3,
+                    "Ia → own MN {}.{}.{}: changed by {d}",
+                    SIDES[side],
+                    CPGS[c],
+                    HALVES[x]
+                );
             }
         }
     }
@@ -319,8 +381,24 @@ fn runs_are_bit_identical_and_clones_independent() {
     let run = || {
         let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
         let mut other = net.clone();
-        other.step(&Inputs { mlr_theta: 5.0, ..Inputs::default() }, DT).unwrap();
-        record(&mut net, 3.0, |t| Inputs { heel_force: [300.0 * t, 0.0], ..Inputs::default() }, |o| o.excitation[LEFT][ANKLE][EXT])
+        other
+            .step(
+                &Inputs {
+                    mlr_theta: 5.0,
+                    ..Inputs::default()
+                },
+                DT,
+            )
+            .unwrap();
+        record(
+            &mut net,
+            3.0,
+            |t| Inputs {
+                heel_force: [300.0 * t, 0.0],
+                ..Inputs::default()
+            },
+            |o| o.excitation[LEFT][ANKLE][EXT],
+        )
     };
     let (a, b) = (run(), run());
     assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
@@ -335,7 +413,15 @@ fn bad_parameters_and_inputs_are_named() {
     let e = Network::new(params_with(|p| p.weights.ankle_gf = -1.0), &Inputs::default()).unwrap_err();
     assert!(e.0.contains("ankle.w_gf"), "{e}");
     let mut net = Network::new(Params::default(), &Inputs::default()).unwrap();
-    assert!(net.step(&Inputs { trunk_pitch: f64::NAN, ..Inputs::default() }, DT).is_err());
+    assert!(net
+        .step(
+            &Inputs {
+                trunk_pitch: f64::NAN,
+                ..Inputs::default()
+            },
+            DT
+        )
+        .is_err());
     assert!(net.step(&Inputs::default(), 0.0).is_err());
     assert!(net.step(&Inputs::default(), -1.0).is_err());
 }

@@ -1,0 +1,176 @@
+//! SSP 1.0 parameter-set files (`.ssv`): named sets of parameter values, read and written with
+//! serde. fmpy and other SSP tools read the same files.
+
+use quick_xml::de::from_str;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// A named parameter set: (parameter name, value), in file order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParameterSet {
+    pub name: String,
+    pub values: Vec<(String, f64)>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(rename = "ssv:ParameterSet")]
+struct XmlSet {
+    #[serde(rename = "@xmlns:ssv", default)]
+    xmlns: String,
+    #[serde(rename = "@version")]
+    version: String,
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "ssv:Parameters", alias = "Parameters")]
+    parameters: XmlParameters,
+}
+
+#[derive(Debug, Default, Serialize, Deserialize)]
+struct XmlParameters {
+    #[serde(rename = "ssv:Parameter", alias = "Parameter", default)]
+    parameter: Vec<XmlParameter>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct XmlParameter {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(
+        rename = "ssv:Real",
+        alias = "Real",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    real: Option<XmlValue>,
+    #[serde(
+        rename = "ssv:Integer",
+        alias = "Integer",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    integer: Option<XmlValue>,
+    #[serde(
+        rename = "ssv:Boolean",
+        alias = "Boolean",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    boolean: Option<XmlBool>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct XmlValue {
+    #[serde(rename = "@value")]
+    value: f64,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct XmlBool {
+    #[serde(rename = "@value")]
+    value: bool,
+}
+
+impl ParameterSet {
+    pub fn parse(xml: &str) -> Result<ParameterSet, String> {
+        let set: XmlSet = from_str(xml).map_err(|e| format!("not an SSP parameter set: {e}"))?;
+        let mut values = Vec::with_capacity(set.parameters.parameter.len());
+        for p in set.parameters.parameter {
+            let v = match (p.real, p.integer, p.boolean) {
+                (Some(r), None, None) => r.value,
+                (None, Some(i), None) => i.value,
+                (None, None, Some(b)) => b.value as u8 as f64,
+                _ => {
+                    return Err(format!(
+                        "parameter {:?} needs exactly one Real, Integer or Boolean value",
+                        p.name
+                    ))
+                }
+            };
+            if !v.is_finite() {
+                return Err(format!("parameter {:?} has the value {v}, not a finite number", p.name));
+            }
+            values.push((p.name, v));
+        }
+        Ok(ParameterSet { name: set.name, values })
+    }
+
+    pub fn read(path: &Path) -> Result<ParameterSet, String> {
+        let xml = std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        Self::parse(&xml).map_err(|e| format!("{}: {e}", path.display()))
+    }
+
+    /// The file's text; every value is written as a Real with Rust's shortest exact form.
+    pub fn to_xml(&self) -> String {
+        let set = XmlSet {
+            xmlns: NS_SSV.into(),
+            version: "1.0".into(),
+            name: self.name.clone(),
+            parameters: XmlParameters {
+                parameter: self
+                    .values
+                    .iter()
+                    .map(|(n, v)| XmlParameter {
+                        name: n.clone(),
+                        real: Some(XmlValue { value: *v }),
+                        integer: None,
+                        boolean: None,
+                    })
+                    .collect(),
+            },
+        };
+        let mut body = String::new();
+        let mut ser = quick_xml::se::Serializer::new(&mut body);
+        ser.indent(' ', 2);
+        set.serialize(ser).expect("serializing to a String cannot fail");
+        format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
+    }
+
+    /// Every parameter of a model description at its start value.
+    pub fn defaults_of(md: &fmi2_model_description::ModelDescription, name: &str) -> ParameterSet {
+        let values = md
+            .variables()
+            .iter()
+            .filter(|v| v.causality == fmi2_model_description::Causality::Parameter)
+            .filter_map(|v| v.start().map(|s| (v.name.clone(), s)))
+            .collect();
+        ParameterSet {
+            name: name.into(),
+            values,
+        }
+    }
+
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.values.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_is_exact() {
+        let set = ParameterSet {
+            name: "t".into(),
+            values: vec![("a.b".into(), 0.1), ("c".into(), -1e-300), ("d".into(), 738.8)],
+        };
+        let xml = set.to_xml();
+        assert!(xml.contains("<ssv:Parameter name=\"a.b\">"), "{xml}");
+        assert_eq!(ParameterSet::parse(&xml).unwrap(), set);
+    }
+
+    #[test]
+    fn reads_integer_and_boolean_and_names_bad_values() {
+        let xml = r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="x">
+          <ssv:Parameters>
+            <ssv:Parameter name="n"><ssv:Integer value="3"/></ssv:Parameter>
+            <ssv:Parameter name="on"><ssv:Boolean value="true"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>"#;
+        let set = ParameterSet::parse(xml).unwrap();
+        assert_eq!(set.values, vec![("n".into(), 3.0), ("on".into(), 1.0)]);
+        let bad = xml.replace(r#"<ssv:Integer value="3"/>"#, "");
+        assert!(ParameterSet::parse(&bad).unwrap_err().contains("\"n\""));
+    }
+}

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what the project needs and is missing: Debian packages (as root or with sudo) and a
+# Python venv in .venv with the tools of tools/requirements.txt. Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+apt_packages=()
+command -v cc >/dev/null 2>&1 || apt_packages+=(build-essential)
+command -v python3 >/dev/null 2>&1 || apt_packages+=(python3)
+python3 -c "import venv, ensurepip" >/dev/null 2>&1 || apt_packages+=(python3-venv)
+if ((${#apt_packages[@]})); then
+    echo "setup: installing Debian packages: ${apt_packages[*]}"
+    sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${apt_packages[@]}"
+fi
+
+if ! .venv/bin/python -c "import fmpy, pytest, matplotlib, numpy" >/dev/null 2>&1; then
+    echo "setup: creating .venv with $(tr '\n' ' ' < tools/requirements.txt | sed 's/#[^f]*//')"
+    python3 -m venv .venv
+    .venv/bin/pip install -q --disable-pip-version-check -r tools/requirements.txt
+fi
+echo "setup: ready"
