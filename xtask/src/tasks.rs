@@ -41,11 +41,13 @@ pub fn main_job() -> Result<()> {
 
 pub fn test_all() -> Result<()> {
     check_python_packages()?;
-    run(cargo().args(["test", "--workspace"]))?;
+    // the importer's tests load the packaged FMUs: package first
     package::package(&[])?;
+    let fmu_dir = package::target_dir().join("fmu");
+    run(cargo().args(["test", "--workspace"]).env("GAIT_FMU_DIR", &fmu_dir))?;
     run(Command::new(python())
         .args(["-m", "pytest", "-q", "tests/python"])
-        .env("GAIT_FMU_DIR", package::target_dir().join("fmu"))
+        .env("GAIT_FMU_DIR", &fmu_dir)
         .current_dir(root()))?;
     Ok(())
 }
