@@ -165,3 +165,18 @@ def test_truncated_or_corrupted_serialized_state(cpg):
     fresh.enterInitializationMode()
     fresh.exitInitializationMode()
     fresh.doStep(0.0, H)
+
+
+def test_debug_logging_categories_filter_the_messages(cpg):
+    quiet = cpg.slave("quiet")
+    quiet.doStep(0.0, H)
+    assert not any("initialized" in m for _, _, m in cpg.messages)
+    loud = cpg.slave("loud", initialize=False, logging_on=True)
+    loud.setDebugLogging(True, ["logEvents"])
+    loud.setupExperiment(startTime=0.0)
+    loud.enterInitializationMode()
+    loud.exitInitializationMode()
+    events = [(c, m) for _, c, m in cpg.messages if c == "logEvents"]
+    assert any("RG limit cycle: period" in m for _, m in events), events
+    assert any("initialized at t = 0" in m for _, m in events), events
+    expect_error(cpg, lambda: loud.setDebugLogging(True, ["logEverything"]), "unknown log category \"logEverything\"")
