@@ -1,0 +1,88 @@
+//! Muscle curves of De Groote et al. 2016 (with OpenSim's DeGrooteFregly2016Muscle constants)
+//! and first-order activation dynamics. Lengths normalized by l_opt (fiber) or the tendon slack
+//! length (tendon); velocities by v_max (ṽ ∈ [−1, 1], + = lengthening).
+
+/// Active force–length multiplier: the sum of three Gaussian-like terms.
+pub fn active_force_length(l: f64) -> f64 {
+    const B: [[f64; 4]; 3] = [
+        [0.8150671134243542, 1.055033428970575, 0.162384573599574, 0.063303448465465],
+        [0.433004984392647, 0.716775413397760, -0.029947116970696, 0.200356847296188],
+        [0.1, 1.0, 0.353_553_390_593_273_8, 0.0], // 0.5·√0.5
+    ];
+    B.iter()
+        .map(|b| {
+            let w = b[2] + b[3] * l;
+            b[0] * (-0.5 * (l - b[1]).powi(2) / (w * w)).exp()
+        })
+        .sum()
+}
+
+const D1: f64 = -0.3211346127989808;
+const D2: f64 = -8.149;
+const D3: f64 = -0.374;
+const D4: f64 = 0.8825327733249912;
+
+/// Force–velocity multiplier fV(ṽ); fV(0) = 1, fV(−1) = 0.
+pub fn force_velocity(v: f64) -> f64 {
+    let x = D2 * v + D3;
+    D1 * (x + (x * x + 1.0).sqrt()).ln() + D4
+}
+
+/// d fV / d ṽ.
+pub fn force_velocity_slope(v: f64) -> f64 {
+    let x = D2 * v + D3;
+    D1 * D2 / (x * x + 1.0).sqrt()
+}
+
+/// The inverse of [`force_velocity`].
+pub fn force_velocity_inverse(f: f64) -> f64 {
+    (((f - D4) / D1).sinh() - D3) / D2
+}
+
+const K_PE: f64 = 4.0;
+const MIN_FIBER: f64 = 0.2;
+
+/// Passive force–length multiplier, zero at l̃ = 0.2 and 1 at l̃ = 1 + e0.
+pub fn passive_force_length(l: f64, e0: f64) -> f64 {
+    let offset = (K_PE * (MIN_FIBER - 1.0) / e0).exp();
+    (((K_PE * (l - 1.0) / e0).exp() - offset) / (K_PE.exp() - offset)).max(0.0)
+}
+
+const K_T: f64 = 35.0;
+
+/// Tendon force–length multiplier f̃T(l̃T) = 0.2·exp(kT(l̃T − 0.995)) − 0.25, clamped at 0.
+pub fn tendon_force_length(l: f64) -> f64 {
+    (0.2 * (K_T * (l - 0.995)).exp() - 0.25).max(0.0)
+}
+
+/// Activation dynamics (Millard/Thelen with a smooth switch, b = 10):
+/// ȧ = [(f+½)/(τa(0.5+1.5a)) + (0.5+1.5a)(½−f)/τd]·(e−a), f = ½·tanh(b(e−a)).
+pub fn activation_rate(excitation: f64, a: f64, tau_act: f64, tau_deact: f64) -> f64 {
+    let f = 0.5 * (10.0 * (excitation - a)).tanh();
+    let k = 0.5 + 1.5 * a;
+    ((f + 0.5) / (tau_act * k) + k * (0.5 - f) / tau_deact) * (excitation - a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn curve_identities() {
+        assert!((active_force_length(1.0) - 1.0).abs() < 1e-3, "fL(1) = {}", active_force_length(1.0));
+        assert!((force_velocity(0.0) - 1.0).abs() < 1e-12);
+        assert!(force_velocity(-1.0).abs() < 1e-12);
+        for i in 0..=200 {
+            let v = -1.0 + i as f64 * 0.01;
+            assert!((force_velocity_inverse(force_velocity(v)) - v).abs() < 1e-10, "v = {v}");
+            let e = 1e-6;
+            let fd = (force_velocity(v + e) - force_velocity(v - e)) / (2.0 * e);
+            assert!((force_velocity_slope(v) - fd).abs() < 1e-6);
+        }
+        assert_eq!(tendon_force_length(1.0), 0.0);
+        let at_fmax = 0.995 + (1.25f64 / 0.2).ln() / 35.0; // ≈ 4.7 % strain
+        assert!((tendon_force_length(at_fmax) - 1.0).abs() < 1e-12);
+        assert_eq!(passive_force_length(0.2, 0.6), 0.0);
+        assert!((passive_force_length(1.6, 0.6) - 1.0).abs() < 1e-12);
+    }
+}
