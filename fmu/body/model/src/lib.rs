@@ -3,4 +3,7 @@
 
 pub mod curves;
 pub mod data;
+pub mod kinematics;
+pub mod path;
 pub mod spline;
+pub mod wrap;

@@ -1,0 +1,171 @@
+//! Planar kinematics of the 7-segment body: poses, point positions and point Jacobians.
+//!
+//! Coordinates (OpenSim names and signs): `q = [pelvis_tilt, pelvis_tx, pelvis_ty, hip_r, knee_r,
+//! ankle_r, hip_l, knee_l, ankle_l]`; knee flexion + is a rotation about −z. Every rotation is
+//! about z, so a point keeps its z: muscle paths are 3-D polylines whose points move in x, y.
+
+use crate::data::ModelData;
+
+pub const NQ: usize = 9;
+pub const TILT: usize = 0;
+pub const TX: usize = 1;
+pub const TY: usize = 2;
+/// Index of the hip coordinate of a side (0 = right, 1 = left); knee = +1, ankle = +2.
+pub const fn hip(side: usize) -> usize {
+    3 + 3 * side
+}
+
+/// The segments: 0 = pelvis (HAT), then thigh, shank, foot of the right and of the left leg.
+pub const NSEG: usize = 7;
+pub const PELVIS: usize = 0;
+pub const fn thigh(side: usize) -> usize {
+    1 + 3 * side
+}
+pub const fn shank(side: usize) -> usize {
+    2 + 3 * side
+}
+pub const fn foot(side: usize) -> usize {
+    3 + 3 * side
+}
+
+/// Side of a segment (pelvis: none).
+pub fn side_of(seg: usize) -> Option<usize> {
+    (seg > 0).then(|| (seg - 1) / 3)
+}
+
+/// Joint offsets, per side (left = right with z mirrored).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Geometry {
+    pub hip_in_pelvis: [[f64; 3]; 2],
+    pub knee_in_femur: [[f64; 3]; 2],
+    pub knee_in_tibia: [[f64; 3]; 2],
+    pub ankle_in_tibia: [[f64; 3]; 2],
+    /// Frame z of each segment in ground (constant: all rotations are about z).
+    pub segment_z: [f64; NSEG],
+}
+
+fn mirror(v: [f64; 3], side: usize) -> [f64; 3] {
+    if side == 0 {
+        v
+    } else {
+        [v[0], v[1], -v[2]]
+    }
+}
+
+/// A 2-D rotation by `a` applied to (x, y).
+#[inline]
+pub fn rotate(a: f64, v: [f64; 2]) -> [f64; 2] {
+    let (s, c) = a.sin_cos();
+    [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+}
+
+/// Poses of all segments for one q.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    pub origin: [[f64; 2]; NSEG],
+    pub angle: [f64; NSEG],
+    /// Hip, knee, ankle centres in ground, per side.
+    pub joints: [[[f64; 2]; 3]; 2],
+}
+
+impl Geometry {
+    pub fn new(d: &ModelData) -> Geometry {
+        let per_side = |v: [f64; 3]| [mirror(v, 0), mirror(v, 1)];
+        let hip = per_side(d.hip_in_pelvis);
+        let kf = per_side(d.knee_in_femur);
+        let kt = per_side(d.knee_in_tibia);
+        let at = per_side(d.ankle_in_tibia);
+        let mut z = [0.0; NSEG];
+        for s in 0..2 {
+            z[thigh(s)] = hip[s][2];
+            z[shank(s)] = z[thigh(s)] + kf[s][2] - kt[s][2];
+            z[foot(s)] = z[shank(s)] + at[s][2];
+        }
+        Geometry { hip_in_pelvis: hip, knee_in_femur: kf, knee_in_tibia: kt, ankle_in_tibia: at, segment_z: z }
+    }
+
+    pub fn pose(&self, q: &[f64; NQ]) -> Pose {
+        let mut origin = [[0.0; 2]; NSEG];
+        let mut angle = [0.0; NSEG];
+        let mut joints = [[[0.0; 2]; 3]; 2];
+        origin[PELVIS] = [q[TX], q[TY]];
+        angle[PELVIS] = q[TILT];
+        let add = |a: [f64; 2], b: [f64; 2]| [a[0] + b[0], a[1] + b[1]];
+        let xy = |v: [f64; 3]| [v[0], v[1]];
+        for s in 0..2 {
+            let h = hip(s);
+            let hip_c = add(origin[PELVIS], rotate(angle[PELVIS], xy(self.hip_in_pelvis[s])));
+            angle[thigh(s)] = angle[PELVIS] + q[h];
+            origin[thigh(s)] = hip_c;
+            let knee_c = add(hip_c, rotate(angle[thigh(s)], xy(self.knee_in_femur[s])));
+            angle[shank(s)] = angle[thigh(s)] - q[h + 1];
+            let kt = rotate(angle[shank(s)], xy(self.knee_in_tibia[s]));
+            origin[shank(s)] = [knee_c[0] - kt[0], knee_c[1] - kt[1]];
+            let ankle_c = add(origin[shank(s)], rotate(angle[shank(s)], xy(self.ankle_in_tibia[s])));
+            angle[foot(s)] = angle[shank(s)] + q[h + 2];
+            origin[foot(s)] = ankle_c;
+            joints[s] = [hip_c, knee_c, ankle_c];
+        }
+        Pose { origin, angle, joints }
+    }
+}
+
+impl Pose {
+    /// Ground (x, y) of a point given in a segment's frame.
+    #[inline]
+    pub fn point(&self, seg: usize, local: [f64; 2]) -> [f64; 2] {
+        let r = rotate(self.angle[seg], local);
+        [self.origin[seg][0] + r[0], self.origin[seg][1] + r[1]]
+    }
+
+    /// ∂p/∂q of a point fixed to `seg` at ground position `p`: column j is ∂(x, y)/∂q_j.
+    pub fn jacobian(&self, seg: usize, p: [f64; 2]) -> [[f64; 2]; NQ] {
+        let mut j = [[0.0; 2]; NQ];
+        j[TX] = [1.0, 0.0];
+        j[TY] = [0.0, 1.0];
+        // rotation by +1 about centre c moves p by ẑ × (p − c)
+        let spin = |c: [f64; 2], sign: f64| [-sign * (p[1] - c[1]), sign * (p[0] - c[0])];
+        j[TILT] = spin(self.origin[PELVIS], 1.0);
+        if let Some(s) = side_of(seg) {
+            let h = hip(s);
+            let level = seg - thigh(s); // 0 thigh, 1 shank, 2 foot
+            j[h] = spin(self.joints[s][0], 1.0);
+            if level >= 1 {
+                j[h + 1] = spin(self.joints[s][1], -1.0);
+            }
+            if level >= 2 {
+                j[h + 2] = spin(self.joints[s][2], 1.0);
+            }
+        }
+        j
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jacobians_match_finite_differences() {
+        let d = ModelData::load();
+        let g = Geometry::new(&d);
+        let q = [0.1, 0.3, 0.95, 0.4, 0.7, -0.2, -0.3, 0.2, 0.15];
+        for seg in 0..NSEG {
+            let local = [0.03, -0.12];
+            let pose = g.pose(&q);
+            let p = pose.point(seg, local);
+            let jac = pose.jacobian(seg, p);
+            for k in 0..NQ {
+                let e = 1e-6;
+                let (mut qp, mut qm) = (q, q);
+                qp[k] += e;
+                qm[k] -= e;
+                let (a, b) = (g.pose(&qp).point(seg, local), g.pose(&qm).point(seg, local));
+                for c in 0..2 {
+                    let fd = (a[c] - b[c]) / (2.0 * e);
+                    assert!((jac[k][c] - fd).abs() < 1e-8, "segment {seg}, q{k}: {} vs {fd}", jac[k][c]);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,332 @@
+//! Muscle paths: via points on segments, knee-angle-driven patella points, cylinder wraps; the
+//! MTU length L(q) and its gradient ∂L/∂q (the generalized force of a tension T is −T·∂L/∂q).
+//!
+//! Gradient: by the envelope theorem a wrap's tangent points act as via points fixed to the wrap
+//! segment, so ∂L/∂q = Σ over straight parts of ê·(J_b − J_a). Patella points p(θ) in the femur
+//! frame (patellofemoral splines of the knee angle θ) add R·∂p/∂θ to the knee column.
+
+use crate::data::{ModelData, MuscleData, WrapData};
+use crate::kinematics::{foot, hip, rotate, shank, thigh, Geometry, Pose, NQ, PELVIS};
+use crate::spline::Spline;
+use crate::wrap::{wrap, Quadrant};
+
+#[derive(Debug, Clone, PartialEq)]
+enum Anchor {
+    /// fixed to a segment, in its frame (z relative to the segment frame)
+    Fixed { seg: usize, local: [f64; 3] },
+    /// on a patella: moves in the femur frame with the knee angle
+    Patella { side: usize, local: [f64; 3] },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cylinder {
+    pub name: String,
+    seg: usize,
+    /// cylinder origin in the segment frame
+    origin: [f64; 3],
+    /// columns: cylinder axes in the segment frame
+    axes: [[f64; 3]; 3],
+    radius: f64,
+    quadrant: Quadrant,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MusclePath {
+    anchors: Vec<Anchor>,
+    /// (cylinder, range of path points 0-based inclusive)
+    wraps: Vec<(usize, Option<(usize, usize)>)>,
+}
+
+/// Patellofemoral kinematics, shared by all patella points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Patella {
+    origin_in_femur: [[f64; 3]; 2],
+    rotation: Spline,
+    tx: Spline,
+    ty: Spline,
+}
+
+impl Patella {
+    /// A patella point in the femur frame (x, y) and its derivative by the knee angle.
+    fn in_femur(&self, side: usize, local: [f64; 3], knee: f64) -> ([f64; 2], [f64; 2]) {
+        let (r, dr) = self.rotation.eval(knee);
+        let (tx, dtx) = self.tx.eval(knee);
+        let (ty, dty) = self.ty.eval(knee);
+        let o = self.origin_in_femur[side];
+        let rl = rotate(r, [local[0], local[1]]);
+        let p = [o[0] + tx + rl[0], o[1] + ty + rl[1]];
+        // d/dθ of R(r)·l = r'·ẑ × (R·l)
+        let dp = [dtx - dr * rl[1], dty + dr * rl[0]];
+        (p, dp)
+    }
+}
+
+fn rotation_xyz(a: [f64; 3]) -> [[f64; 3]; 3] {
+    let (sx, cx) = a[0].sin_cos();
+    let (sy, cy) = a[1].sin_cos();
+    let (sz, cz) = a[2].sin_cos();
+    // R = Rx·Ry·Rz (body-fixed x, y, z), stored as columns
+    let r = [
+        [cy * cz, -cy * sz, sy],
+        [cx * sz + sx * sy * cz, cx * cz - sx * sy * sz, -sx * cy],
+        [sx * sz - cx * sy * cz, sx * cz + cx * sy * sz, cx * cy],
+    ];
+    [[r[0][0], r[1][0], r[2][0]], [r[0][1], r[1][1], r[2][1]], [r[0][2], r[1][2], r[2][2]]]
+}
+
+/// Where the data's body names sit in the planar model.
+struct BodyMap<'a> {
+    d: &'a ModelData,
+}
+
+impl BodyMap<'_> {
+    /// (segment, offset of the data body's origin in the segment frame) for a body name.
+    fn locate(&self, body: &str) -> Result<(usize, [f64; 3]), String> {
+        let side = if body.ends_with("_l") { 1 } else { 0 };
+        let m = |v: [f64; 3]| if side == 0 { v } else { [v[0], v[1], -v[2]] };
+        let add = |a: [f64; 3], b: [f64; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+        Ok(match body.trim_end_matches("_r").trim_end_matches("_l") {
+            "pelvis" => (PELVIS, [0.0; 3]),
+            "femur" => (thigh(side), [0.0; 3]),
+            "tibia" => (shank(side), [0.0; 3]),
+            "talus" => (foot(side), [0.0; 3]),
+            "calcn" => (foot(side), m(self.d.calcn_in_talus)),
+            "toes" => (foot(side), m(add(self.d.calcn_in_talus, self.d.toes_in_calcn))),
+            other => return Err(format!("no segment for body {other:?}")),
+        })
+    }
+}
+
+/// All paths and what they need to evaluate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathModel {
+    pub geometry: Geometry,
+    pub patella: Patella,
+    pub cylinders: Vec<Cylinder>,
+    pub paths: Vec<MusclePath>,
+}
+
+/// A node of an evaluated path.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    p: [f64; 3],
+    jac: [[f64; 2]; NQ],
+    /// position along the original path (anchor k = k; tangent points in between)
+    rank: f64,
+    /// the next part (to the following node) is an arc of this length on this cylinder
+    arc: Option<(f64, usize)>,
+}
+
+/// MTU length and its gradient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathState {
+    pub length: f64,
+    pub gradient: [f64; NQ],
+}
+
+impl PathModel {
+    pub fn new(d: &ModelData) -> Result<PathModel, String> {
+        let geometry = Geometry::new(d);
+        let s = |(x, y): &(Vec<f64>, Vec<f64>)| Spline::new(x.clone(), y.clone());
+        let o = d.patella_in_femur;
+        let patella = Patella {
+            origin_in_femur: [
+                [o[0], o[1], o[2] + d.patella_tz],
+                [o[0], o[1], -(o[2] + d.patella_tz)],
+            ],
+            rotation: s(&d.patella_rotation)?,
+            tx: s(&d.patella_tx)?,
+            ty: s(&d.patella_ty)?,
+        };
+        let map = BodyMap { d };
+        let cylinder = |w: &WrapData| -> Result<Cylinder, String> {
+            let (seg, off) = map.locate(&w.body)?;
+            let t = w.translation;
+            Ok(Cylinder {
+                name: w.name.clone(),
+                seg,
+                origin: [off[0] + t[0], off[1] + t[1], off[2] + t[2]],
+                axes: rotation_xyz(w.rotation),
+                radius: w.radius,
+                quadrant: Quadrant::parse(&w.quadrant).map_err(|e| format!("{}: {e}", w.name))?,
+            })
+        };
+        let mut cylinders: Vec<Cylinder> = Vec::new();
+        let mut paths = Vec::new();
+        for m in &d.muscles {
+            paths.push(Self::path(&map, m, d, &mut cylinders, &cylinder).map_err(|e| format!("{}: {e}", m.name))?);
+        }
+        Ok(PathModel { geometry, patella, cylinders, paths })
+    }
+
+    fn path(
+        map: &BodyMap,
+        m: &MuscleData,
+        d: &ModelData,
+        cylinders: &mut Vec<Cylinder>,
+        make: &dyn Fn(&WrapData) -> Result<Cylinder, String>,
+    ) -> Result<MusclePath, String> {
+        let anchors = m
+            .points
+            .iter()
+            .map(|(body, local)| {
+                if body.starts_with("patella") {
+                    let side = if body.ends_with("_l") { 1 } else { 0 };
+                    Ok(Anchor::Patella { side, local: *local })
+                } else {
+                    let (seg, off) = map.locate(body)?;
+                    Ok(Anchor::Fixed { seg, local: [off[0] + local[0], off[1] + local[1], off[2] + local[2]] })
+                }
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        let mut wraps = Vec::new();
+        for (name, range) in &m.wraps {
+            let w = d.wraps.iter().find(|w| &w.name == name).ok_or_else(|| format!("unknown wrap {name}"))?;
+            let idx = match cylinders.iter().position(|c| &c.name == name) {
+                Some(i) => i,
+                None => {
+                    cylinders.push(make(w)?);
+                    cylinders.len() - 1
+                }
+            };
+            wraps.push((idx, range.map(|(a, b)| (a - 1, b - 1))));
+        }
+        Ok(MusclePath { anchors, wraps })
+    }
+
+    fn node(&self, pose: &Pose, q: &[f64; NQ], anchor: &Anchor, rank: f64) -> Node {
+        let g = &self.geometry;
+        match anchor {
+            Anchor::Fixed { seg, local } => {
+                let xy = pose.point(*seg, [local[0], local[1]]);
+                Node { p: [xy[0], xy[1], g.segment_z[*seg] + local[2]], jac: pose.jacobian(*seg, xy), rank, arc: None }
+            }
+            Anchor::Patella { side, local } => {
+                let knee = hip(*side) + 1;
+                let seg = thigh(*side);
+                let (pf, dpf) = self.patella.in_femur(*side, *local, q[knee]);
+                let xy = pose.point(seg, pf);
+                let mut jac = pose.jacobian(seg, xy);
+                let d = rotate(pose.angle[seg], dpf);
+                jac[knee] = [jac[knee][0] + d[0], jac[knee][1] + d[1]];
+                let z = g.segment_z[seg] + self.patella.origin_in_femur[*side][2] + local[2];
+                Node { p: [xy[0], xy[1], z], jac, rank, arc: None }
+            }
+        }
+    }
+
+    /// Try the cylinder on the segment nodes[i] → nodes[i+1]; the two tangent nodes if it wraps.
+    fn try_wrap(&self, pose: &Pose, c: &Cylinder, a: &Node, b: &Node) -> Option<(Node, Node, f64)> {
+        let to_cyl = |p: [f64; 3]| {
+            let o = pose.origin[c.seg];
+            let l = rotate(-pose.angle[c.seg], [p[0] - o[0], p[1] - o[1]]);
+            let v = [l[0] - c.origin[0], l[1] - c.origin[1], p[2] - self.geometry.segment_z[c.seg] - c.origin[2]];
+            // axes are columns: coordinates along each axis
+            [0, 1, 2].map(|k| c.axes[k][0] * v[0] + c.axes[k][1] * v[1] + c.axes[k][2] * v[2])
+        };
+        let w = wrap(to_cyl(a.p), to_cyl(b.p), c.radius, c.quadrant)?;
+        let to_ground = |t: [f64; 3], rank: f64| {
+            let v = [0, 1, 2].map(|r| c.axes[0][r] * t[0] + c.axes[1][r] * t[1] + c.axes[2][r] * t[2]);
+            let local = [v[0] + c.origin[0], v[1] + c.origin[1]];
+            let xy = pose.point(c.seg, local);
+            let z = self.geometry.segment_z[c.seg] + c.origin[2] + v[2];
+            Node { p: [xy[0], xy[1], z], jac: pose.jacobian(c.seg, xy), rank, arc: None }
+        };
+        let step = (b.rank - a.rank) / 3.0;
+        let t1 = to_ground(w.t1, a.rank + step);
+        let t2 = to_ground(w.t2, a.rank + 2.0 * step);
+        let straight = dist(a.p, t1.p) + dist(t2.p, b.p);
+        Some((t1, t2, (w.length - straight).max(0.0)))
+    }
+
+    /// Length and gradient of muscle `m`'s path at `q`.
+    pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
+        let path = &self.paths[m];
+        let mut nodes: Vec<Node> =
+            path.anchors.iter().enumerate().map(|(k, a)| self.node(pose, q, a, k as f64)).collect();
+        for (ci, range) in &path.wraps {
+            let c = &self.cylinders[*ci];
+            for i in 0..nodes.len() - 1 {
+                if nodes[i].arc.is_some() {
+                    continue;
+                }
+                if let Some((lo, hi)) = range {
+                    if nodes[i].rank < *lo as f64 || nodes[i + 1].rank > *hi as f64 {
+                        continue;
+                    }
+                }
+                if let Some((mut t1, t2, arc)) = self.try_wrap(pose, c, &nodes[i], &nodes[i + 1]) {
+                    t1.arc = Some((arc, *ci));
+                    nodes.insert(i + 1, t1);
+                    nodes.insert(i + 2, t2);
+                    break;
+                }
+            }
+        }
+        if path.wraps.len() > 1 {
+            self.settle_wraps(pose, &mut nodes);
+        }
+        let mut length = 0.0;
+        let mut gradient = [0.0; NQ];
+        for w in nodes.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            if let Some((arc, _)) = a.arc {
+                length += arc;
+                continue;
+            }
+            let d = [b.p[0] - a.p[0], b.p[1] - a.p[1], b.p[2] - a.p[2]];
+            let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            length += l;
+            if l > 0.0 {
+                let e = [d[0] / l, d[1] / l];
+                for (j, g) in gradient.iter_mut().enumerate() {
+                    *g += e[0] * (b.jac[j][0] - a.jac[j][0]) + e[1] * (b.jac[j][1] - a.jac[j][1]);
+                }
+            }
+        }
+        PathState { length, gradient }
+    }
+
+    /// With several wraps in a row, each wrap's tangent points were found for its neighbours'
+    /// first guess; re-solve each against the current neighbours until the path stops moving, so
+    /// that it is a geodesic and the envelope-theorem gradient holds.
+    fn settle_wraps(&self, pose: &Pose, nodes: &mut Vec<Node>) {
+        for _ in 0..50 {
+            let mut moved = 0.0f64;
+            let mut i = 1;
+            while i + 2 < nodes.len() + 1 && i + 1 < nodes.len() {
+                let Some((_, ci)) = nodes[i].arc else {
+                    i += 1;
+                    continue;
+                };
+                let (before, after) = (nodes[i - 1], nodes[i + 2]);
+                match self.try_wrap(pose, &self.cylinders[ci], &before, &after) {
+                    Some((mut t1, mut t2, arc)) => {
+                        moved = moved.max(dist(t1.p, nodes[i].p)).max(dist(t2.p, nodes[i + 1].p));
+                        (t1.rank, t2.rank) = (nodes[i].rank, nodes[i + 1].rank);
+                        t1.arc = Some((arc, ci));
+                        nodes[i] = t1;
+                        nodes[i + 1] = t2;
+                        i += 2;
+                    }
+                    None => {
+                        nodes.drain(i..i + 2);
+                        moved = f64::INFINITY;
+                    }
+                }
+            }
+            if moved < 1e-14 {
+                break;
+            }
+        }
+    }
+
+    /// Names of the wraps a muscle uses.
+    pub fn wrap_names(&self, m: usize) -> Vec<&str> {
+        self.paths[m].wraps.iter().map(|(c, _)| self.cylinders[*c].name.as_str()).collect()
+    }
+}
+
+fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}

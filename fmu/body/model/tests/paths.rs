@@ -1,0 +1,118 @@
+//! Muscle paths: the gradient is −(generalized force of unit tension) and must equal the central
+//! difference of L(q); lengths and moment arms against OpenSim 4.6 on Rajagopal2016.
+
+use body_model::data::{ModelData, OPENSIM_GEOMETRY};
+use body_model::kinematics::{hip, NQ};
+use body_model::path::PathModel;
+
+fn model() -> (ModelData, PathModel) {
+    let d = ModelData::load();
+    let p = PathModel::new(&d).unwrap();
+    (d, p)
+}
+
+fn length(p: &PathModel, m: usize, q: &[f64; NQ]) -> f64 {
+    p.evaluate(m, &p.geometry.pose(q), q).length
+}
+
+#[test]
+fn gradient_equals_central_differences_for_all_muscles_and_coordinates() {
+    let (d, p) = model();
+    let poses = [
+        [0.0, 0.0, 0.94, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.1, 0.2, 0.9, 0.5, 1.0, 0.3, -0.3, 0.2, -0.4],
+        [-0.2, -0.1, 1.0, 1.2, 1.6, -0.5, 0.8, 0.6, 0.2],
+        [0.05, 0.0, 0.95, -0.4, 0.1, 0.45, 1.7, 2.0, -0.6],
+    ];
+    let h = 1e-6;
+    let mut worst = (0.0f64, String::new());
+    for q in &poses {
+        let pose = p.geometry.pose(q);
+        for m in 0..d.muscles.len() {
+            let g = p.evaluate(m, &pose, q).gradient;
+            for j in 0..NQ {
+                let (mut qp, mut qm) = (*q, *q);
+                qp[j] += h;
+                qm[j] -= h;
+                let fd = (length(&p, m, &qp) - length(&p, m, &qm)) / (2.0 * h);
+                let err = (g[j] - fd).abs();
+                if err > worst.0 {
+                    worst = (err, format!("{} q{j} at {q:?}: {} vs {fd}", d.muscles[m].name, g[j]));
+                }
+            }
+        }
+    }
+    assert!(worst.0 < 1e-7, "worst gradient error {:.2e}: {}", worst.0, worst.1);
+}
+
+#[derive(Debug, serde::Deserialize)]
+struct OracleRow {
+    hip_flexion_deg: f64,
+    knee_angle_deg: f64,
+    ankle_angle_deg: f64,
+    muscle: String,
+    mtu_length_m: f64,
+    moment_arm_hip_m: f64,
+    moment_arm_knee_m: f64,
+    moment_arm_ankle_m: f64,
+}
+
+/// Muscles whose OpenSim geometry the planar model does not reproduce within 2 mm / 3 mm, with
+/// the reason (see fmu/body/README.md).
+/// All of them cross the knee: OpenSim's Walker knee translates the tibia up to 6.8 mm and rotates
+/// it up to 15° about its long axis as the knee flexes (instant centre ≈ 5 mm off a fixed pin),
+/// which the design's pin knee cannot do; the gastrocnemii also differ in their two wraps.
+const KNOWN_MISSES: &[&str] =
+    &["bflh_r", "bfsh_r", "gaslat_r", "gasmed_r", "recfem_r", "semimem_r", "semiten_r", "vasint_r", "vaslat_r", "vasmed_r"];
+/// How far a known miss may be off (so it cannot silently get worse).
+const MISS_BOUNDS: (f64, f64) = (7e-3, 11e-3);
+
+#[test]
+fn lengths_and_moment_arms_match_opensim() {
+    let (d, p) = model();
+    let rows: Vec<OracleRow> =
+        csv::Reader::from_reader(OPENSIM_GEOMETRY.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
+    let mut report = Vec::new();
+    let mut misses = std::collections::BTreeSet::new();
+    for r in &rows {
+        let m = d.muscles.iter().position(|x| x.name == r.muscle).unwrap_or_else(|| panic!("{}", r.muscle));
+        let mut q = [0.0; NQ];
+        q[2] = 0.94;
+        let deg = std::f64::consts::PI / 180.0;
+        q[hip(0)] = r.hip_flexion_deg * deg;
+        q[hip(0) + 1] = r.knee_angle_deg * deg;
+        q[hip(0) + 2] = r.ankle_angle_deg * deg;
+        let s = p.evaluate(m, &p.geometry.pose(&q), &q);
+        // OpenSim's moment arm is −∂L/∂q
+        let arms = [-s.gradient[hip(0)], -s.gradient[hip(0) + 1], -s.gradient[hip(0) + 2]];
+        let want = [r.moment_arm_hip_m, r.moment_arm_knee_m, r.moment_arm_ankle_m];
+        let dl = s.length - r.mtu_length_m;
+        let da: Vec<f64> = arms.iter().zip(&want).map(|(a, b)| a - b).collect();
+        let bad = dl.abs() > 2e-3 || da.iter().any(|x| x.abs() > 3e-3);
+        report.push(format!(
+            "{:>10} at ({:>3},{:>3},{:>3}) ΔL {:+6.1} mm  Δr hip {:+5.1} knee {:+5.1} ankle {:+5.1} mm{}",
+            r.muscle,
+            r.hip_flexion_deg,
+            r.knee_angle_deg,
+            r.ankle_angle_deg,
+            dl * 1e3,
+            da[0] * 1e3,
+            da[1] * 1e3,
+            da[2] * 1e3,
+            if bad { "  MISS" } else { "" }
+        ));
+        if bad {
+            misses.insert(r.muscle.clone());
+        }
+        assert!(
+            dl.abs() < MISS_BOUNDS.0 && da.iter().all(|x| x.abs() < MISS_BOUNDS.1),
+            "{} beyond even the known-miss bounds: {}",
+            r.muscle,
+            report.last().unwrap()
+        );
+    }
+    let unexpected: Vec<&String> = misses.iter().filter(|m| !KNOWN_MISSES.contains(&m.as_str())).collect();
+    assert!(unexpected.is_empty(), "outside 2 mm / 3 mm: {unexpected:?}\n{}", report.join("\n"));
+    let fixed: Vec<&&str> = KNOWN_MISSES.iter().filter(|m| !misses.contains(**m)).collect();
+    assert!(fixed.is_empty(), "now within tolerance, remove from KNOWN_MISSES: {fixed:?}");
+}
