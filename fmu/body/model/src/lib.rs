@@ -1,9 +1,12 @@
 //! The seed's sagittal musculoskeletal body as plain Rust (no Simbody): the parts the FMU's
 //! Simbody system calls back into for every force.
 
+pub mod body;
+pub mod contact;
 pub mod curves;
 pub mod data;
 pub mod kinematics;
+pub mod muscle;
 pub mod path;
 pub mod spline;
 pub mod wrap;

@@ -1,0 +1,331 @@
+//! The whole body model's forces: 44 muscles, foot contact, harness, joint limits, as
+//! generalized forces on the 9 coordinates, plus the muscle state derivatives. The multibody
+//! dynamics (mass matrix, gravity, integration) is the caller's (Simbody in the FMU).
+//!
+//! Muscle states `z`: 44 activations, then the normalized fiber length of every compliant muscle
+//! in muscle order.
+
+use crate::contact::{sphere_force, ContactParams};
+use crate::data::{ModelData, SegmentData};
+use crate::kinematics::{foot, hip, shank, thigh, Pose, NQ, NSEG, PELVIS, TY};
+use crate::muscle::{activation_derivative, Muscle, MuscleState, MIN_ACTIVATION};
+use crate::path::PathModel;
+
+pub const NMUSCLES: usize = 44;
+/// Joint ranges (rad): hip flexion [−30°, 120°], knee flexion [0°, 120°], ankle [−40°, 30°].
+pub const JOINT_RANGES: [(f64, f64); 3] = [(-0.5235987755982988, 2.0943951023931953), (0.0, 2.0943951023931953), (-0.6981317007977318, 0.5235987755982988)];
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HarnessParams {
+    pub enabled: bool,
+    pub stiffness: f64,
+    pub damping: f64,
+    /// Height (m) of the HAT centre of mass below which the harness pulls.
+    pub rest_height: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitParams {
+    pub enabled: bool,
+    /// N·m/rad past the limit.
+    pub stiffness: f64,
+    /// N·m·s/rad, faded in over the first degree past the limit.
+    pub damping: f64,
+}
+
+/// Switches and constants of the force model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyParams {
+    pub muscles: bool,
+    pub all_rigid_tendons: bool,
+    pub contact_enabled: bool,
+    pub contact: ContactParams,
+    pub harness: HarnessParams,
+    pub limits: LimitParams,
+}
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        BodyParams {
+            muscles: true,
+            all_rigid_tendons: false,
+            contact_enabled: true,
+            contact: ContactParams::default(),
+            harness: HarnessParams { enabled: true, stiffness: 2000.0, damping: 200.0, rest_height: 0.95 },
+            limits: LimitParams { enabled: true, stiffness: 5000.0, damping: 20.0 },
+        }
+    }
+}
+
+/// Everything worth reporting at one state.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Report {
+    pub activation: Vec<f64>,
+    pub muscles: Vec<MuscleState>,
+    pub mtu_length: Vec<f64>,
+    /// Per side: (fx, fy) of heel, toe 1, toe 2.
+    pub spheres: [[[f64; 2]; 3]; 2],
+    pub harness_force: f64,
+    /// Per joint hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l (OpenSim signs).
+    pub limit_torque: [f64; 6],
+    pub com: [f64; 2],
+    pub com_velocity: [f64; 2],
+    /// head, then per side hip, knee, ankle, heel, toe: (x, y, vx).
+    pub markers: Vec<(String, [f64; 3])>,
+}
+
+#[derive(Debug, Clone)]
+pub struct BodyModel {
+    pub data: ModelData,
+    pub paths: PathModel,
+    pub muscles: Vec<Muscle>,
+    /// For each muscle, the index of its fiber-length state among the compliant ones.
+    fiber_state: Vec<Option<usize>>,
+    pub params: BodyParams,
+    /// Sphere centres in the foot frame per side, and radii.
+    spheres: [[[f64; 3]; 3]; 2],
+    radii: [f64; 3],
+}
+
+/// Segment parameters in the order of the kinematics (pelvis/HAT, thigh, shank, foot × 2).
+pub fn segments(d: &ModelData) -> [SegmentData; NSEG] {
+    [d.hat, d.thigh, d.shank, d.foot, d.thigh, d.shank, d.foot]
+}
+
+fn limit_torque(p: &LimitParams, q: f64, qd: f64, (lo, hi): (f64, f64)) -> f64 {
+    let fade = |d: f64| (d / DEG).min(1.0);
+    if q > hi {
+        let d = q - hi;
+        (-p.stiffness * d - p.damping * qd * fade(d)).min(0.0)
+    } else if q < lo {
+        let d = lo - q;
+        (p.stiffness * d - p.damping * qd * fade(d)).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+impl BodyModel {
+    pub fn new(params: BodyParams) -> Result<BodyModel, String> {
+        let data = ModelData::load();
+        let paths = PathModel::new(&data)?;
+        let muscles: Vec<Muscle> = data.muscles.iter().map(|m| Muscle::new(m, params.all_rigid_tendons)).collect();
+        let mut n = 0;
+        let fiber_state = muscles
+            .iter()
+            .map(|m| {
+                (!m.rigid).then(|| {
+                    n += 1;
+                    n - 1
+                })
+            })
+            .collect();
+        let mut spheres = [[[0.0; 3]; 3]; 2];
+        let mut radii = [0.0; 3];
+        for (k, s) in data.spheres.iter().enumerate() {
+            spheres[0][k] = s.center;
+            spheres[1][k] = [s.center[0], s.center[1], -s.center[2]];
+            radii[k] = s.radius;
+        }
+        Ok(BodyModel { data, paths, muscles, fiber_state, params, spheres, radii })
+    }
+
+    pub fn nz(&self) -> usize {
+        NMUSCLES + self.fiber_state.iter().flatten().count()
+    }
+
+    pub fn pose(&self, q: &[f64; NQ]) -> Pose {
+        self.paths.geometry.pose(q)
+    }
+
+    fn muscle_state(&self, m: usize, a: f64, length: f64, speed: f64, z: &[f64]) -> MuscleState {
+        let a = a.clamp(MIN_ACTIVATION, 1.0);
+        match self.fiber_state[m] {
+            None => self.muscles[m].rigid_state(a, length, speed),
+            Some(k) => self.muscles[m].compliant_state(a, length, z[NMUSCLES + k]),
+        }
+    }
+
+    /// Generalized forces (added to `gen`) and muscle state derivatives at (q, u, z).
+    pub fn dynamics(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64], excitation: &[f64], gen: &mut [f64; NQ], zdot: &mut [f64]) {
+        let pose = self.pose(q);
+        for m in 0..NMUSCLES {
+            zdot[m] = activation_derivative(excitation[m], z[m]);
+        }
+        if self.params.muscles {
+            for m in 0..NMUSCLES {
+                let path = self.paths.evaluate(m, &pose, q);
+                let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
+                let s = self.muscle_state(m, z[m], path.length, speed, z);
+                for (g, d) in gen.iter_mut().zip(&path.gradient) {
+                    *g -= s.force * d;
+                }
+                if let Some(k) = self.fiber_state[m] {
+                    zdot[NMUSCLES + k] = s.fiber_velocity;
+                }
+            }
+        } else {
+            for k in self.fiber_state.iter().flatten() {
+                zdot[NMUSCLES + k] = 0.0;
+            }
+        }
+        self.external(&pose, q, u, gen, None);
+    }
+
+    /// Contact, harness and limits; with `report`, their values are recorded.
+    fn external(&self, pose: &Pose, q: &[f64; NQ], u: &[f64; NQ], gen: &mut [f64; NQ], mut report: Option<&mut Report>) {
+        let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| {
+            let j = pose.jacobian(seg, p);
+            for (g, c) in gen.iter_mut().zip(&j) {
+                *g += c[0] * f[0] + c[1] * f[1];
+            }
+        };
+        let velocity = |seg: usize, p: [f64; 2]| {
+            let j = pose.jacobian(seg, p);
+            let mut v = [0.0; 2];
+            for (c, ui) in j.iter().zip(u) {
+                v[0] += c[0] * ui;
+                v[1] += c[1] * ui;
+            }
+            v
+        };
+        if self.params.contact_enabled {
+            for side in 0..2 {
+                for k in 0..3 {
+                    let c = self.spheres[side][k];
+                    let centre = pose.point(foot(side), [c[0], c[1]]);
+                    let r = self.radii[k];
+                    if centre[1] >= r {
+                        continue;
+                    }
+                    let bottom = [centre[0], centre[1] - r];
+                    let v = velocity(foot(side), bottom);
+                    let f = sphere_force(&self.params.contact, r, centre[1], v[0], v[1]);
+                    apply(gen, foot(side), bottom, f);
+                    if let Some(rep) = report.as_deref_mut() {
+                        rep.spheres[side][k] = f;
+                    }
+                }
+            }
+        }
+        let h = &self.params.harness;
+        if h.enabled {
+            let com = self.data.hat.com;
+            let p = pose.point(PELVIS, [com[0], com[1]]);
+            let vy = velocity(PELVIS, p)[1];
+            if p[1] < h.rest_height {
+                let f = (h.stiffness * (h.rest_height - p[1]) - h.damping * vy).max(0.0);
+                apply(gen, PELVIS, p, [0.0, f]);
+                if let Some(rep) = report.as_deref_mut() {
+                    rep.harness_force = f;
+                }
+            }
+        }
+        if self.params.limits.enabled {
+            for side in 0..2 {
+                for j in 0..3 {
+                    let i = hip(side) + j;
+                    let tau = limit_torque(&self.params.limits, q[i], u[i], JOINT_RANGES[j]);
+                    gen[i] += tau;
+                    if let Some(rep) = report.as_deref_mut() {
+                        rep.limit_torque[3 * side + j] = tau;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Everything the FMU reports at (q, u, z).
+    pub fn report(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64]) -> Report {
+        let pose = self.pose(q);
+        let mut rep = Report { activation: z[..NMUSCLES].to_vec(), ..Report::default() };
+        for m in 0..NMUSCLES {
+            let path = self.paths.evaluate(m, &pose, q);
+            let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
+            let s = if self.params.muscles {
+                self.muscle_state(m, z[m], path.length, speed, z)
+            } else {
+                MuscleState { force: 0.0, ..self.muscle_state(m, z[m], path.length, speed, z) }
+            };
+            rep.muscles.push(s);
+            rep.mtu_length.push(path.length);
+        }
+        let mut scratch = [0.0; NQ];
+        self.external(&pose, q, u, &mut scratch, Some(&mut rep));
+        let segs = segments(&self.data);
+        let total: f64 = segs.iter().map(|s| s.mass).sum();
+        for (k, s) in segs.iter().enumerate() {
+            let p = pose.point(k, [s.com[0], s.com[1]]);
+            let j = pose.jacobian(k, p);
+            for c in 0..2 {
+                rep.com[c] += s.mass * p[c] / total;
+                rep.com_velocity[c] += s.mass * j.iter().zip(u).map(|(jc, ui)| jc[c] * ui).sum::<f64>() / total;
+            }
+        }
+        let marker = |name: String, seg: usize, local: [f64; 2]| {
+            let p = pose.point(seg, local);
+            let j = pose.jacobian(seg, p);
+            let vx: f64 = j.iter().zip(u).map(|(jc, ui)| jc[0] * ui).sum();
+            (name, [p[0], p[1], vx])
+        };
+        rep.markers.push(marker("head".into(), PELVIS, HEAD_IN_PELVIS));
+        for (side, s) in ["r", "l"].iter().enumerate() {
+            let g = &self.paths.geometry;
+            let kf = g.knee_in_femur[side];
+            let at = g.ankle_in_tibia[side];
+            let heel = self.spheres[side][0];
+            let toe = [0.5 * (self.spheres[side][1][0] + self.spheres[side][2][0]), self.spheres[side][1][1]];
+            rep.markers.push(marker(format!("hip_{s}"), thigh(side), [0.0, 0.0]));
+            rep.markers.push(marker(format!("knee_{s}"), thigh(side), [kf[0], kf[1]]));
+            rep.markers.push(marker(format!("ankle_{s}"), shank(side), [at[0], at[1]]));
+            rep.markers.push(marker(format!("heel_{s}"), foot(side), [heel[0], heel[1]]));
+            rep.markers.push(marker(format!("toe_{s}"), foot(side), toe));
+        }
+        rep
+    }
+
+    /// Muscle states at rest: activation `a` and, for compliant muscles, the static-equilibrium
+    /// fiber length at this pose.
+    pub fn initial_z(&self, q: &[f64; NQ], a: f64) -> Vec<f64> {
+        let pose = self.pose(q);
+        let mut z = vec![a; NMUSCLES];
+        z.resize(self.nz(), 1.0);
+        for m in 0..NMUSCLES {
+            if let Some(k) = self.fiber_state[m] {
+                let length = self.paths.evaluate(m, &pose, q).length;
+                z[NMUSCLES + k] = self.muscles[m].equilibrium_fiber_length(a.max(MIN_ACTIVATION), length);
+            }
+        }
+        z
+    }
+
+    /// Height of the lowest point of the six contact spheres at q.
+    pub fn lowest_foot_point(&self, q: &[f64; NQ]) -> f64 {
+        let pose = self.pose(q);
+        let mut low = f64::INFINITY;
+        for side in 0..2 {
+            for k in 0..3 {
+                let c = self.spheres[side][k];
+                low = low.min(pose.point(foot(side), [c[0], c[1]])[1] - self.radii[k]);
+            }
+        }
+        low
+    }
+
+    /// q with the pelvis height set so the lowest sphere sinks `depth` into the floor.
+    pub fn on_ground(&self, mut q: [f64; NQ], depth: f64) -> [f64; NQ] {
+        q[TY] -= self.lowest_foot_point(&q) + depth;
+        q
+    }
+
+    /// Height of the HAT centre of mass at q (the harness attachment).
+    pub fn harness_point_height(&self, q: &[f64; NQ]) -> f64 {
+        let c = self.data.hat.com;
+        self.pose(q).point(PELVIS, [c[0], c[1]])[1]
+    }
+}
+
+/// Head marker in the pelvis frame: top of the head of Rajagopal's torso, approximately.
+const HEAD_IN_PELVIS: [f64; 2] = [-0.09, 0.78];
+

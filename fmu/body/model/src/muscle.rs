@@ -1,0 +1,200 @@
+//! Hill-type muscle–tendon units with De Groote 2016 curves: rigid tendon (fiber length follows
+//! the path) or compliant tendon (normalized fiber length l̃ is a state; its rate comes from the
+//! damped force equilibrium a·fL·fV(ṽ) + β·ṽ = F_T/(Fmax·cos α) − fPE, solved for ṽ).
+//! Pennation keeps the fiber thickness h = l_opt·sin α0 constant.
+
+use crate::curves::*;
+use crate::data::MuscleData;
+
+/// v_max in optimal fiber lengths per second.
+pub const MAX_CONTRACTION_VELOCITY: f64 = 10.0;
+pub const MIN_ACTIVATION: f64 = 0.01;
+pub const TAU_ACTIVATION: f64 = 0.01;
+pub const TAU_DEACTIVATION: f64 = 0.04;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Muscle {
+    pub name: String,
+    pub max_force: f64,
+    pub optimal_length: f64,
+    pub slack_length: f64,
+    pub thickness: f64,
+    pub damping: f64,
+    pub rigid: bool,
+    pub passive_strain: f64,
+}
+
+/// A muscle's state of the moment.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MuscleState {
+    /// Tendon force (N).
+    pub force: f64,
+    /// Fiber length (m).
+    pub fiber_length: f64,
+    /// Fiber velocity (l_opt/s, + = lengthening).
+    pub fiber_velocity: f64,
+}
+
+impl Muscle {
+    pub fn new(d: &MuscleData, all_rigid: bool) -> Muscle {
+        Muscle {
+            name: d.name.clone(),
+            max_force: d.max_force,
+            optimal_length: d.optimal_fiber_length,
+            slack_length: d.tendon_slack_length,
+            thickness: d.optimal_fiber_length * d.pennation.sin(),
+            damping: d.damping,
+            rigid: d.rigid_tendon || all_rigid,
+            passive_strain: d.passive_strain,
+        }
+    }
+
+    fn cos_pennation(&self, fiber_length: f64) -> f64 {
+        let r = (self.thickness / fiber_length).min(0.999_999);
+        (1.0 - r * r).sqrt()
+    }
+
+    /// Fiber force multiplier (force along the fiber / Fmax) at normalized length and velocity.
+    pub fn fiber_multiplier(&self, a: f64, l: f64, v: f64) -> f64 {
+        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0)) + passive_force_length(l, self.passive_strain) + self.damping * v
+    }
+
+    /// Rigid tendon: state from the MTU length and lengthening speed.
+    pub fn rigid_state(&self, a: f64, mtu_length: f64, mtu_speed: f64) -> MuscleState {
+        let x = (mtu_length - self.slack_length).max(1e-4 * self.optimal_length);
+        let lf = (x * x + self.thickness * self.thickness).sqrt();
+        let v = x * mtu_speed / lf / self.optimal_length; // l_opt/s
+        let cos = x / lf;
+        let f = self.fiber_multiplier(a, lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
+        MuscleState { force: (self.max_force * f * cos).max(0.0), fiber_length: lf, fiber_velocity: v }
+    }
+
+    /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
+    pub fn compliant_state(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> MuscleState {
+        let lf = (norm_fiber_length * self.optimal_length).max(self.thickness * 1.001);
+        let l = lf / self.optimal_length;
+        let cos = self.cos_pennation(lf);
+        let tendon = (mtu_length - lf * cos) / self.slack_length;
+        let ft = tendon_force_length(tendon);
+        let target = ft / cos - passive_force_length(l, self.passive_strain);
+        let fl = a * active_force_length(l);
+        // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
+        let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
+        let v = if g(-1.0) >= 0.0 {
+            -1.0
+        } else if g(1.0) <= 0.0 {
+            1.0
+        } else {
+            let (mut lo, mut hi, mut v) = (-1.0, 1.0, 0.0);
+            for _ in 0..60 {
+                let gv = g(v);
+                if gv.abs() < 1e-13 {
+                    break;
+                }
+                if gv > 0.0 {
+                    hi = v;
+                } else {
+                    lo = v;
+                }
+                let next = v - gv / (fl * force_velocity_slope(v) + self.damping);
+                v = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
+            }
+            v
+        };
+        MuscleState { force: self.max_force * ft, fiber_length: lf, fiber_velocity: v * MAX_CONTRACTION_VELOCITY }
+    }
+
+    /// Normalized fiber length in static equilibrium (ṽ = 0) at this MTU length and activation.
+    pub fn equilibrium_fiber_length(&self, a: f64, mtu_length: f64) -> f64 {
+        let h = |l: f64| {
+            let lf = l * self.optimal_length;
+            let cos = self.cos_pennation(lf);
+            let ft = tendon_force_length((mtu_length - lf * cos) / self.slack_length);
+            ft - self.fiber_multiplier(a, l, 0.0) * cos
+        };
+        // tendon force falls and fiber force rises with l near the solution: first sign change
+        let (mut lo, mut hi) = (0.3, 0.3);
+        let mut found = false;
+        while hi < 2.0 {
+            let next = hi + 0.01;
+            if h(hi) > 0.0 && h(next) <= 0.0 {
+                (lo, hi) = (hi, next);
+                found = true;
+                break;
+            }
+            hi = next;
+        }
+        if !found {
+            // slack tendon: the fiber takes the whole length
+            let x = (mtu_length - self.slack_length).max(1e-4);
+            return (x * x + self.thickness * self.thickness).sqrt() / self.optimal_length;
+        }
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if h(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}
+
+/// ȧ for excitation e (clamped to [0, 1]) and activation a.
+pub fn activation_derivative(excitation: f64, a: f64) -> f64 {
+    activation_rate(excitation.clamp(0.0, 1.0), a, TAU_ACTIVATION, TAU_DEACTIVATION)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::data::ModelData;
+
+    #[test]
+    fn isometric_active_fiber_force_at_optimal_length_is_fmax() {
+        let d = ModelData::load();
+        for m in d.muscles.iter().map(|m| Muscle::new(m, false)) {
+            let active = m.max_force * (m.fiber_multiplier(1.0, 1.0, 0.0) - passive_force_length(1.0, m.passive_strain));
+            assert!((active / m.max_force - 1.0).abs() < 0.01, "{}: {active}", m.name);
+        }
+    }
+
+    #[test]
+    fn tendon_force_is_zero_at_slack_and_equilibrium_balances() {
+        let d = ModelData::load();
+        let m = Muscle::new(d.muscles.iter().find(|m| m.name == "soleus_r").unwrap(), false);
+        // fiber at optimal length along the line, tendon exactly slack
+        let cos = m.cos_pennation(m.optimal_length);
+        let mtu = m.slack_length + m.optimal_length * cos;
+        assert_eq!(m.compliant_state(1.0, mtu, 1.0).force, 0.0);
+        let l = m.equilibrium_fiber_length(0.5, mtu + 0.01);
+        let s = m.compliant_state(0.5, mtu + 0.01, l);
+        assert!(s.fiber_velocity.abs() < 1e-6, "{s:?}");
+        assert!(s.force > 0.0);
+    }
+
+    #[test]
+    fn activation_rises_in_10_to_20_ms_and_decays_with_the_deactivation_time() {
+        let h = 1e-5;
+        let (mut a, mut t) = (MIN_ACTIVATION, 0.0);
+        while a < MIN_ACTIVATION + 0.63 * (1.0 - MIN_ACTIVATION) {
+            a += h * activation_derivative(1.0, a);
+            t += h;
+        }
+        assert!((0.010..=0.020).contains(&t), "63 % after {t} s");
+        // 1 → 0: far from the excitation ȧ = −(0.5 + 1.5a)·a/τd, whose solution reaches
+        // a = 0.37 after 2τd·ln((a/(0.5+1.5a)) at 1 / at 0.37) ≈ 0.71·τd
+        let rate = activation_derivative(0.0, 0.8);
+        let expected = -(0.5 + 1.5 * 0.8) * 0.8 / TAU_DEACTIVATION;
+        assert!((rate / expected - 1.0).abs() < 1e-3, "{rate} vs {expected}");
+        let (mut a, mut t) = (1.0, 0.0);
+        while a > 0.37 {
+            a += h * activation_derivative(0.0, a);
+            t += h;
+        }
+        let k = |a: f64| (a / (0.5 + 1.5 * a)).ln();
+        let closed = 2.0 * TAU_DEACTIVATION * (k(1.0) - k(0.37));
+        assert!((t / closed - 1.0).abs() < 0.05, "37 % after {t} s, pure deactivation {closed} s");
+    }
+}
