@@ -154,7 +154,7 @@ impl Model for CpgModel {
         state::encode(self)
     }
 
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn restore(&mut self, bytes: &[u8], _values: &Values) -> Result<(), String> {
         *self = state::decode(bytes)?;
         Ok(())
     }

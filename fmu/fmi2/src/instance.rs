@@ -371,14 +371,15 @@ impl<M: Model> Instance<M> {
 
     pub fn restore_state(&mut self, snapshot: &Snapshot) -> CallResult {
         let (saved, mode) = Self::decode(&snapshot.bytes)?;
+        let values = Values::from_vec(saved.values);
         self.model
-            .restore(&saved.model)
+            .restore(&saved.model, &values)
             .or_else(|e| error(format!("FMU state: the model state does not fit: {e}")))?;
         self.mode = mode;
         self.time = saved.time;
         self.start_time = saved.start_time;
         self.stop_time = saved.stop_time;
-        self.values = Values::from_vec(saved.values);
+        self.values = values;
         self.init_dirty = true;
         self.logger
             .event(&format!("state restored at t = {} in mode {mode:?}", self.time));

@@ -44,6 +44,8 @@ pub trait Model: Sized + 'static {
     /// The model's own state (everything not in [`Values`]), e.g. with [`crate::state::encode`].
     fn save(&self) -> Vec<u8>;
 
-    /// Restore what [`Model::save`] produced. On error the model must be left unchanged.
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String>;
+    /// Restore what [`Model::save`] produced, together with the variable values saved with it
+    /// (a model may need its parameters to rebuild itself, e.g. in a fresh instance). On error
+    /// the model must be left unchanged.
+    fn restore(&mut self, bytes: &[u8], values: &Values) -> Result<(), String>;
 }

@@ -105,7 +105,7 @@ impl Model for Integrator {
     fn save(&self) -> Vec<u8> {
         state::encode(self)
     }
-    fn restore(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn restore(&mut self, bytes: &[u8], _values: &Values) -> Result<(), String> {
         *self = state::decode(bytes)?;
         Ok(())
     }

@@ -291,7 +291,7 @@ impl PathModel {
     /// first guess; re-solve each against the current neighbours until the path stops moving, so
     /// that it is a geodesic and the envelope-theorem gradient holds.
     fn settle_wraps(&self, pose: &Pose, nodes: &mut Vec<Node>) {
-        for _ in 0..50 {
+        for _ in 0..SETTLE_PASSES {
             let mut moved = 0.0f64;
             let mut i = 1;
             while i + 2 < nodes.len() + 1 && i + 1 < nodes.len() {
@@ -315,7 +315,7 @@ impl PathModel {
                     }
                 }
             }
-            if moved < 1e-14 {
+            if moved < SETTLE_TOLERANCE {
                 break;
             }
         }
@@ -326,6 +326,10 @@ impl PathModel {
         self.paths[m].wraps.iter().map(|(c, _)| self.cylinders[*c].name.as_str()).collect()
     }
 }
+
+/// Tangent points move less than this (m) in the last pass of [`PathModel::settle_wraps`].
+const SETTLE_TOLERANCE: f64 = 1e-12;
+const SETTLE_PASSES: usize = 100;
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()

@@ -1,0 +1,201 @@
+// Simbody multibody system of body.fmu. Built with -UNDEBUG on purpose: Debian's Simbody 3.7
+// headers change a struct's layout under NDEBUG and crash at the first State copy.
+#include "body/include/body_system.h"
+#include "body/src/bridge.rs.h"
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace SimTK;
+
+namespace gait {
+
+namespace {
+constexpr int NQ = 9;
+}
+
+// All forces of the model, computed in Rust as generalized forces; the muscle states are Simbody
+// z variables whose derivatives come from the same call.
+class RustForces : public Force::Custom::Implementation {
+public:
+    RustForces(const ForceModel& model, const GeneralForceSubsystem& subsystem, int nz,
+               const std::vector<double>& excitation, long& evaluations)
+        : model(model), subsystem(subsystem), nz(nz), excitation(excitation), evaluations(evaluations) {}
+
+    void realizeTopology(State& state) const override {
+        zStart = state.allocateZ(subsystem.getMySubsystemIndex(), Vector(nz, 0.0));
+    }
+
+    void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
+        const Vector& q = state.getQ();
+        const Vector& u = state.getU();
+        const Vector& zAll = state.getZ(subsystem.getMySubsystemIndex());
+        double qa[NQ], ua[NQ], gen[NQ] = {0};
+        for (int i = 0; i < NQ; ++i) {
+            qa[i] = q[i];
+            ua[i] = u[i];
+        }
+        z.resize(nz);
+        zdot.resize(nz);
+        for (int i = 0; i < nz; ++i) z[i] = zAll[zStart + i];
+        ++evaluations;
+        bool ok = model.compute(rust::Slice<const double>(qa, NQ), rust::Slice<const double>(ua, NQ),
+                                rust::Slice<const double>(z.data(), z.size()),
+                                rust::Slice<const double>(excitation.data(), excitation.size()),
+                                rust::Slice<double>(gen, NQ), rust::Slice<double>(zdot.data(), zdot.size()));
+        if (!ok) throw std::runtime_error("the force model produced a non-finite value");
+        for (int i = 0; i < NQ; ++i) mobilityForces[i] += gen[i];
+    }
+
+    void realizeAcceleration(const State& state) const override {
+        // calcForce ran at Dynamics stage for this same state
+        Vector& zd = state.updZDot(subsystem.getMySubsystemIndex());
+        for (int i = 0; i < nz; ++i) zd[zStart + i] = zdot[i];
+    }
+
+    Real calcPotentialEnergy(const State&) const override { return 0; }
+
+    int zOffset() const { return int(zStart); }
+
+private:
+    const ForceModel& model;
+    const GeneralForceSubsystem& subsystem;
+    int nz;
+    const std::vector<double>& excitation;
+    long& evaluations;
+    mutable ZIndex zStart;
+    mutable std::vector<double> z, zdot;
+};
+
+class BodySystemImpl {
+public:
+    BodySystemImpl(const SystemSpec& spec, rust::Box<ForceModel> forcesIn)
+        : forces(std::move(forcesIn)), nz(int(spec.nz)), excitation(spec.nmuscles, 0.0), matter(system), general(system) {
+        if (spec.segments.size() != 7 * 4 || spec.joints.size() != 2 * 8)
+            throw std::invalid_argument("body spec: 7 segments × (mass, com x, com y, izz) and 2 × 8 joint numbers expected");
+        auto mass = [&](int k) {
+            const double m = spec.segments[4 * k], cx = spec.segments[4 * k + 1], cy = spec.segments[4 * k + 2],
+                         izz = spec.segments[4 * k + 3];
+            const Vec3 com(cx, cy, 0);
+            return MassProperties(m, com, Inertia(izz).shiftFromMassCenter(com, m));
+        };
+        Force::Gravity(general, matter, -YAxis, spec.gravity);
+        MobilizedBody::Planar pelvis(matter.Ground(), Transform(), Body::Rigid(mass(0)), Transform());
+        // knee flexion + is a rotation about −z: flip both pin frames by π about x
+        const Rotation flip(Pi, XAxis);
+        for (int s = 0; s < 2; ++s) {
+            const double* j = &spec.joints[8 * s];  // hip xy, knee-in-femur xy, knee-in-tibia xy, ankle-in-tibia xy
+            MobilizedBody::Pin thigh(pelvis, Transform(Vec3(j[0], j[1], 0)), Body::Rigid(mass(1 + 3 * s)), Transform());
+            MobilizedBody::Pin shank(thigh, Transform(flip, Vec3(j[2], j[3], 0)), Body::Rigid(mass(2 + 3 * s)),
+                                     Transform(flip, Vec3(j[4], j[5], 0)));
+            MobilizedBody::Pin foot(shank, Transform(Vec3(j[6], j[7], 0)), Body::Rigid(mass(3 + 3 * s)), Transform());
+        }
+        custom = new RustForces(*forces, general, nz, excitation, evaluations);
+        Force::Custom(general, custom);
+        system.realizeTopology();
+        state = system.getDefaultState();
+        if (state.getNQ() != NQ || state.getNU() != NQ) throw std::logic_error("the body must have 9 coordinates");
+        switch (spec.integrator) {
+            case 0: integ.reset(new SemiExplicitEuler2Integrator(system)); break;
+            case 1: integ.reset(new RungeKuttaMersonIntegrator(system)); break;
+            case 2: integ.reset(new SemiExplicitEulerIntegrator(system, spec.fixed_step)); break;
+            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0, 1 or 2");
+        }
+        if (spec.integrator != 2) {
+            integ->setAccuracy(spec.accuracy);
+            integ->setMaximumStepSize(spec.max_step);
+        }
+        integ->setAllowInterpolation(false);
+        integ->setProjectEveryStep(false);
+        integ->setReturnEveryInternalStep(false);
+        system.realize(state, Stage::Acceleration);
+    }
+
+    // what the force element refers to comes first, so it outlives the system
+    rust::Box<ForceModel> forces;
+    int nz;
+    std::vector<double> excitation;
+    long evaluations = 0;
+    long steps = 0;
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter;
+    GeneralForceSubsystem general;
+    RustForces* custom = nullptr;  // owned by the force subsystem
+    State state;  // the current state while `fresh`, else the integrator holds it
+    bool fresh = true;
+    std::unique_ptr<Integrator> integ;
+
+    const State& current() const { return fresh ? state : integ->getState(); }
+};
+
+BodySystem::BodySystem(const SystemSpec& spec, rust::Box<ForceModel> forces)
+    : impl(new BodySystemImpl(spec, std::move(forces))) {}
+BodySystem::~BodySystem() = default;
+
+void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<const double> u,
+                           rust::Slice<const double> z) {
+    if (!impl->fresh) impl->state = impl->integ->getState();
+    impl->fresh = true;
+    auto& s = impl->state;
+    if (q.size() != NQ || u.size() != NQ || z.size() != size_t(impl->nz))
+        throw std::invalid_argument("set_state: wrong sizes");
+    s.setTime(t);
+    for (int i = 0; i < NQ; ++i) {
+        s.updQ()[i] = q[i];
+        s.updU()[i] = u[i];
+    }
+    Vector& zs = s.updZ(impl->general.getMySubsystemIndex());
+    for (int i = 0; i < impl->nz; ++i) zs[impl->custom->zOffset() + i] = z[i];
+    impl->system.realize(s, Stage::Acceleration);
+}
+
+void BodySystem::get_state(rust::Slice<double> q, rust::Slice<double> u, rust::Slice<double> z) const {
+    const auto& s = impl->current();
+    for (int i = 0; i < NQ; ++i) {
+        q[i] = s.getQ()[i];
+        u[i] = s.getU()[i];
+    }
+    const Vector& zs = s.getZ(impl->general.getMySubsystemIndex());
+    for (int i = 0; i < impl->nz; ++i) z[i] = zs[impl->custom->zOffset() + i];
+}
+
+double BodySystem::time() const { return impl->current().getTime(); }
+
+void BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
+    if (excitation.size() != impl->excitation.size()) throw std::invalid_argument("advance: wrong number of excitations");
+    std::copy(excitation.begin(), excitation.end(), impl->excitation.begin());
+    Integrator& integ = *impl->integ;
+    if (impl->fresh) {
+        integ.initialize(impl->state);
+        impl->fresh = false;
+    } else {
+        // the excitations changed: restart from the current state
+        integ.reinitialize(Stage::Dynamics, false);
+    }
+    for (int guard = 0; integ.getTime() < t_end; ++guard) {
+        if (guard > 1000000) throw std::runtime_error("the integrator made no progress");
+        Integrator::SuccessfulStepStatus st = integ.stepTo(t_end, t_end);
+        if (st == Integrator::StartOfContinuousInterval) continue;
+        if (integ.isSimulationOver() && integ.getTime() < t_end)
+            throw std::runtime_error(std::string("integration stopped: ") +
+                                     Integrator::getTerminationReasonString(integ.getTerminationReason()));
+    }
+    impl->steps = integ.getNumStepsTaken();
+}
+
+double BodySystem::energy() const {
+    return impl->system.calcEnergy(impl->current());
+}
+
+int64_t BodySystem::steps_taken() const { return impl->steps; }
+int64_t BodySystem::force_evaluations() const { return impl->evaluations; }
+
+std::unique_ptr<BodySystem> new_body_system(const SystemSpec& spec, rust::Box<ForceModel> forces) {
+    return std::unique_ptr<BodySystem>(new BodySystem(spec, std::move(forces)));
+}
+
+}  // namespace gait

@@ -1,0 +1,288 @@
+//! `body.fmu`: the seed's sagittal musculoskeletal body. Simbody (C++, [`bridge`]) integrates
+//! the 9-coordinate tree and the muscle states; every force comes from the Rust
+//! [`body_model::body::BodyModel`]. Variables come from `modelDescription/body.xml`.
+//!
+//! Excitations outside [0, 1] (and NaN) are refused by the FMI layer with fmi2Error and a logged
+//! message (the XML bounds them); an integrator failure or a non-finite state gives fmi2Discard
+//! with the reason, and the instance can be rolled back with fmi2SetFMUstate.
+
+pub mod bridge;
+
+use body_model::body::{BodyModel, BodyParams, HarnessParams, LimitParams, NMUSCLES};
+use body_model::contact::ContactParams;
+use body_model::kinematics::{hip, NQ, TILT, TX, TY};
+use bridge::ffi;
+use fmi2_export::{state, Context, Logger, Model, ModelInfo, StepOutcome, Values};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+
+include!(concat!(env!("OUT_DIR"), "/model_description.rs"));
+
+/// Value references per muscle, joint, foot and marker, generated from the XML.
+pub mod tables {
+    use super::vr;
+    include!(concat!(env!("OUT_DIR"), "/tables.rs"));
+}
+
+/// Depth (m) of the lowest foot sphere in the floor for a pose placed on the ground: about the
+/// static deflection under body weight.
+const STANDING_DEPTH: f64 = 0.0015;
+/// A pose placed by hand whose feet are deeper than this is refused.
+const MAX_INITIAL_PENETRATION: f64 = 0.02;
+
+fn flag(v: &Values, r: u32) -> bool {
+    v.flag(r)
+}
+
+/// The force model's parameters from the FMU's parameter values (harness height set later).
+pub fn body_params(v: &Values) -> BodyParams {
+    BodyParams {
+        muscles: flag(v, vr::MUSCLES_ENABLED),
+        all_rigid_tendons: flag(v, vr::MUSCLES_RIGID_TENDONS),
+        contact_enabled: flag(v, vr::CONTACT_ENABLED),
+        contact: ContactParams {
+            stiffness: v.get(vr::CONTACT_STIFFNESS),
+            dissipation: v.get(vr::CONTACT_DISSIPATION),
+            static_friction: v.get(vr::CONTACT_MU_STATIC),
+            dynamic_friction: v.get(vr::CONTACT_MU_DYNAMIC),
+            viscous_friction: v.get(vr::CONTACT_MU_VISCOUS),
+            transition_velocity: v.get(vr::CONTACT_TRANSITION_VELOCITY),
+        },
+        harness: HarnessParams {
+            enabled: flag(v, vr::HARNESS_ENABLED),
+            stiffness: v.get(vr::HARNESS_STIFFNESS),
+            damping: v.get(vr::HARNESS_DAMPING),
+            rest_height: 0.0,
+        },
+        limits: LimitParams {
+            enabled: flag(v, vr::LIMITS_ENABLED),
+            stiffness: v.get(vr::LIMITS_STIFFNESS),
+            damping: v.get(vr::LIMITS_DAMPING),
+        },
+    }
+}
+
+/// Initial coordinates and speeds from the parameters (before placing on the ground).
+pub fn initial_pose(v: &Values) -> ([f64; NQ], [f64; NQ]) {
+    let mut q = [0.0; NQ];
+    let mut u = [0.0; NQ];
+    q[TILT] = v.get(vr::INIT_PELVIS_TILT);
+    q[TX] = v.get(vr::INIT_PELVIS_TX);
+    q[TY] = v.get(vr::INIT_PELVIS_TY);
+    u[TILT] = v.get(vr::INIT_PELVIS_TILT_SPEED);
+    u[TX] = v.get(vr::INIT_PELVIS_VX);
+    u[TY] = v.get(vr::INIT_PELVIS_VY);
+    for j in 0..6 {
+        let i = hip(j / 3) + j % 3;
+        q[i] = v.get(tables::INIT_JOINT_ANGLE[j]);
+        u[i] = v.get(tables::INIT_JOINT_SPEED[j]);
+    }
+    (q, u)
+}
+
+/// A built simulation: the Rust force model and the Simbody system around it.
+struct Simulation {
+    model: Arc<BodyModel>,
+    system: cxx::UniquePtr<ffi::BodySystem>,
+    /// the fixed parameter values it was built from
+    built_from: Vec<f64>,
+}
+
+/// The FMU state of the simulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct SavedBody {
+    time: f64,
+    q: Vec<f64>,
+    u: Vec<f64>,
+    z: Vec<f64>,
+}
+
+fn parameter_values(v: &Values) -> Vec<f64> {
+    MODEL.variables.iter().filter(|x| x.causality == fmi2_export::Causality::Parameter).map(|x| v.get(x.vr)).collect()
+}
+
+impl Simulation {
+    fn build(values: &Values, harness_rest_height: f64) -> Result<Simulation, String> {
+        let mut params = body_params(values);
+        params.harness.rest_height = harness_rest_height;
+        let model = Arc::new(BodyModel::new(params)?);
+        let segs = body_model::body::segments(&model.data);
+        let g = &model.paths.geometry;
+        let spec = ffi::SystemSpec {
+            segments: segs.iter().flat_map(|s| [s.mass, s.com[0], s.com[1], s.izz]).collect(),
+            joints: (0..2)
+                .flat_map(|s| {
+                    let (h, kf, kt, at) = (g.hip_in_pelvis[s], g.knee_in_femur[s], g.knee_in_tibia[s], g.ankle_in_tibia[s]);
+                    [h[0], h[1], kf[0], kf[1], kt[0], kt[1], at[0], at[1]]
+                })
+                .collect(),
+            gravity: values.get(vr::GRAVITY),
+            nz: model.nz(),
+            nmuscles: NMUSCLES,
+            integrator: values.get(vr::INTEGRATOR_METHOD) as i32,
+            accuracy: values.get(vr::INTEGRATOR_ACCURACY),
+            max_step: values.get(vr::INTEGRATOR_MAX_STEP),
+            fixed_step: values.get(vr::INTEGRATOR_FIXED_STEP),
+        };
+        let system = ffi::new_body_system(&spec, Box::new(bridge::ForceModel(model.clone())))
+            .map_err(|e| format!("building the Simbody system: {e}"))?;
+        Ok(Simulation { model, system, built_from: parameter_values(values) })
+    }
+
+    fn state(&self) -> SavedBody {
+        let nz = self.model.nz();
+        let (mut q, mut u, mut z) = (vec![0.0; NQ], vec![0.0; NQ], vec![0.0; nz]);
+        self.system.get_state(&mut q, &mut u, &mut z);
+        SavedBody { time: self.system.time(), q, u, z }
+    }
+
+    fn write_outputs(&self, v: &mut Values) {
+        let s = self.state();
+        let q: [f64; NQ] = s.q.clone().try_into().expect("9 coordinates");
+        let u: [f64; NQ] = s.u.clone().try_into().expect("9 speeds");
+        let rep = self.model.report(&q, &u, &s.z);
+        for j in 0..6 {
+            let i = hip(j / 3) + j % 3;
+            v.set(tables::JOINT_ANGLE[j], q[i]);
+            v.set(tables::JOINT_SPEED[j], u[i]);
+            v.set(tables::JOINT_LIMIT_TORQUE[j], rep.limit_torque[j]);
+        }
+        v.set(vr::PELVIS_TILT, q[TILT]);
+        v.set(vr::PELVIS_TX, q[TX]);
+        v.set(vr::PELVIS_TY, q[TY]);
+        v.set(vr::PELVIS_VX, u[TX]);
+        v.set(vr::PELVIS_VY, u[TY]);
+        v.set(vr::COM_X, rep.com[0]);
+        v.set(vr::COM_Y, rep.com[1]);
+        v.set(vr::COM_VX, rep.com_velocity[0]);
+        for side in 0..2 {
+            let sp = &rep.spheres[side];
+            v.set(tables::FOOT_HEEL_FORCE[side], sp[0][1]);
+            v.set(tables::FOOT_TOE_FORCE[side], sp[1][1] + sp[2][1]);
+            v.set(tables::FOOT_GRF_X[side], sp.iter().map(|f| f[0]).sum());
+            v.set(tables::FOOT_GRF_Y[side], sp.iter().map(|f| f[1]).sum());
+        }
+        for m in 0..NMUSCLES {
+            v.set(tables::MUSCLE_ACTIVATION[m], rep.activation[m]);
+            v.set(tables::MUSCLE_FIBER_VELOCITY[m], rep.muscles[m].fiber_velocity);
+            v.set(tables::MUSCLE_FORCE[m], rep.muscles[m].force);
+            v.set(tables::MUSCLE_LENGTH[m], rep.mtu_length[m]);
+        }
+        v.set(vr::HARNESS_FORCE, rep.harness_force);
+        for (k, (name, m)) in rep.markers.iter().enumerate() {
+            debug_assert_eq!(name, tables::MARKER_NAMES[k]);
+            v.set(tables::MARKER_X[k], m[0]);
+            v.set(tables::MARKER_Y[k], m[1]);
+            v.set(tables::MARKER_VX[k], m[2]);
+        }
+        v.set(vr::INTEGRATOR_STEPS, self.system.steps_taken() as f64);
+    }
+}
+
+/// The body as an FMI model.
+pub struct BodyFmu {
+    sim: Option<Simulation>,
+}
+
+impl BodyFmu {
+    /// Total energy (kinetic + gravitational) of the current state, for tests.
+    pub fn energy(&self) -> Option<f64> {
+        self.sim.as_ref().map(|s| s.system.energy())
+    }
+
+    /// Force evaluations so far, for benchmarks.
+    pub fn force_evaluations(&self) -> i64 {
+        self.sim.as_ref().map_or(0, |s| s.system.force_evaluations())
+    }
+}
+
+impl Model for BodyFmu {
+    fn info() -> &'static ModelInfo {
+        &MODEL
+    }
+
+    fn new(_: &Context) -> Result<Self, String> {
+        Ok(BodyFmu { sim: None })
+    }
+
+    fn initialize(&mut self, start: f64, values: &mut Values, log: &Logger) -> Result<(), String> {
+        let probe = BodyModel::new(body_params(values))?;
+        let (mut q, u) = initial_pose(values);
+        if flag(values, vr::INIT_ON_GROUND) {
+            q = probe.on_ground(q, STANDING_DEPTH);
+        } else {
+            let low = probe.lowest_foot_point(&q);
+            if low < -MAX_INITIAL_PENETRATION {
+                return Err(format!(
+                    "the initial pose puts a foot {:.1} cm through the floor (at most {:.0} cm allowed; \
+                     raise init.pelvis_ty or set init.on_ground)",
+                    -low * 100.0,
+                    MAX_INITIAL_PENETRATION * 100.0
+                ));
+            }
+        }
+        let rest = probe.harness_point_height(&q) - values.get(vr::HARNESS_DROP);
+        let z = probe.initial_z(&q, values.get(vr::INIT_ACTIVATION));
+        let mut sim = Simulation::build(values, rest)?;
+        sim.system.pin_mut().set_state(start, &q, &u, &z).map_err(|e| format!("initial state: {e}"))?;
+        sim.write_outputs(values);
+        log.event(&format!("body placed with the pelvis at {:.4} m, harness pulls below {:.4} m", q[TY], rest));
+        self.sim = Some(sim);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64, values: &mut Values, _log: &Logger) -> StepOutcome {
+        let Some(sim) = self.sim.as_mut() else {
+            return StepOutcome::Error("the body was not initialized".into());
+        };
+        let before = sim.state();
+        let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| values.get(r)).collect();
+        let t_end = before.time + h;
+        if let Err(e) = sim.system.pin_mut().advance(t_end, &excitation) {
+            // leave the state where the step began
+            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z);
+            return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
+        }
+        let after = sim.state();
+        if !after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite()) {
+            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z);
+            return StepOutcome::Discard(format!("the state became non-finite in the step from t = {}", before.time));
+        }
+        sim.write_outputs(values);
+        StepOutcome::Ok
+    }
+
+    fn save(&self) -> Vec<u8> {
+        state::encode(&self.sim.as_ref().map(|s| s.state()))
+    }
+
+    fn restore(&mut self, bytes: &[u8], values: &Values) -> Result<(), String> {
+        let saved: Option<SavedBody> = state::decode(bytes)?;
+        let Some(saved) = saved else {
+            self.sim = None;
+            return Ok(());
+        };
+        let params = parameter_values(values);
+        let rebuild = !matches!(&self.sim, Some(s) if s.built_from == params);
+        if rebuild {
+            // the harness height is part of the saved parameters' consequences: recompute it
+            let probe = BodyModel::new(body_params(values))?;
+            let (mut q, _) = initial_pose(values);
+            if flag(values, vr::INIT_ON_GROUND) {
+                q = probe.on_ground(q, STANDING_DEPTH);
+            }
+            let rest = probe.harness_point_height(&q) - values.get(vr::HARNESS_DROP);
+            self.sim = Some(Simulation::build(values, rest)?);
+        }
+        let sim = self.sim.as_mut().expect("built");
+        if saved.z.len() != sim.model.nz() || saved.q.len() != NQ || saved.u.len() != NQ {
+            return Err("the saved body state has the wrong size for these parameters".into());
+        }
+        sim.system.pin_mut().set_state(saved.time, &saved.q, &saved.u, &saved.z).map_err(|e| e.to_string())
+    }
+}
+
+fmi2_export::export_fmu!(BodyFmu);
+
+#[cfg(test)]
+mod tests;
