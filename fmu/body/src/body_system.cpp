@@ -120,13 +120,13 @@ public:
     int nz;
     std::vector<double> excitation;
     long evaluations = 0;
-    long steps = 0;
     MultibodySystem system;
     SimbodyMatterSubsystem matter;
     GeneralForceSubsystem general;
     RustForces* custom = nullptr;  // owned by the force subsystem
     State state;  // the current state while `fresh`, else the integrator holds it
     bool fresh = true;
+    double stepHint = 1e-4;
     std::unique_ptr<Integrator> integ;
 
     const State& current() const { return fresh ? state : integ->getState(); }
@@ -137,7 +137,10 @@ BodySystem::BodySystem(const SystemSpec& spec, rust::Box<ForceModel> forces)
 BodySystem::~BodySystem() = default;
 
 void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<const double> u,
-                           rust::Slice<const double> z) {
+                           rust::Slice<const double> z, double step_hint) {
+    if (!(step_hint > 0)) throw std::invalid_argument("set_state: the step hint must be > 0");
+    impl->integ->setInitialStepSize(step_hint);
+    impl->stepHint = step_hint;
     if (!impl->fresh) impl->state = impl->integ->getState();
     impl->fresh = true;
     auto& s = impl->state;
@@ -165,7 +168,11 @@ void BodySystem::get_state(rust::Slice<double> q, rust::Slice<double> u, rust::S
 
 double BodySystem::time() const { return impl->current().getTime(); }
 
-void BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
+double BodySystem::predicted_step() const {
+    return impl->fresh ? impl->stepHint : impl->integ->getPredictedNextStepSize();
+}
+
+int64_t BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
     if (excitation.size() != impl->excitation.size()) throw std::invalid_argument("advance: wrong number of excitations");
     std::copy(excitation.begin(), excitation.end(), impl->excitation.begin());
     Integrator& integ = *impl->integ;
@@ -176,6 +183,7 @@ void BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
         // the excitations changed: restart from the current state
         integ.reinitialize(Stage::Dynamics, false);
     }
+    const int before = integ.getNumStepsTaken();
     for (int guard = 0; integ.getTime() < t_end; ++guard) {
         if (guard > 1000000) throw std::runtime_error("the integrator made no progress");
         Integrator::SuccessfulStepStatus st = integ.stepTo(t_end, t_end);
@@ -184,14 +192,13 @@ void BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
             throw std::runtime_error(std::string("integration stopped: ") +
                                      Integrator::getTerminationReasonString(integ.getTerminationReason()));
     }
-    impl->steps = integ.getNumStepsTaken();
+    return integ.getNumStepsTaken() - before;
 }
 
 double BodySystem::energy() const {
     return impl->system.calcEnergy(impl->current());
 }
 
-int64_t BodySystem::steps_taken() const { return impl->steps; }
 int64_t BodySystem::force_evaluations() const { return impl->evaluations; }
 
 std::unique_ptr<BodySystem> new_body_system(const SystemSpec& spec, rust::Box<ForceModel> forces) {

@@ -30,12 +30,12 @@ pub mod ffi {
         include!("body/include/body_system.h");
         type BodySystem;
         fn new_body_system(spec: &SystemSpec, forces: Box<ForceModel>) -> Result<UniquePtr<BodySystem>>;
-        fn set_state(self: Pin<&mut BodySystem>, t: f64, q: &[f64], u: &[f64], z: &[f64]) -> Result<()>;
+        fn set_state(self: Pin<&mut BodySystem>, t: f64, q: &[f64], u: &[f64], z: &[f64], step_hint: f64) -> Result<()>;
+        fn predicted_step(self: &BodySystem) -> f64;
         fn get_state(self: &BodySystem, q: &mut [f64], u: &mut [f64], z: &mut [f64]);
         fn time(self: &BodySystem) -> f64;
-        fn advance(self: Pin<&mut BodySystem>, t_end: f64, excitation: &[f64]) -> Result<()>;
+        fn advance(self: Pin<&mut BodySystem>, t_end: f64, excitation: &[f64]) -> Result<i64>;
         fn energy(self: &BodySystem) -> f64;
-        fn steps_taken(self: &BodySystem) -> i64;
         fn force_evaluations(self: &BodySystem) -> i64;
     }
 }

@@ -27,6 +27,8 @@ pub mod tables {
 /// Depth (m) of the lowest foot sphere in the floor for a pose placed on the ground: about the
 /// static deflection under body weight.
 const STANDING_DEPTH: f64 = 0.0015;
+/// First integrator step after initialization (s).
+const FIRST_STEP: f64 = 1e-4;
 /// A pose placed by hand whose feet are deeper than this is refused.
 const MAX_INITIAL_PENETRATION: f64 = 0.02;
 
@@ -86,12 +88,17 @@ struct Simulation {
     system: cxx::UniquePtr<ffi::BodySystem>,
     /// the fixed parameter values it was built from
     built_from: Vec<f64>,
+    /// integrator steps since initialization
+    steps: i64,
 }
 
 /// The FMU state of the simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct SavedBody {
     time: f64,
+    /// the integrator's next step size
+    step: f64,
+    steps: i64,
     q: Vec<f64>,
     u: Vec<f64>,
     z: Vec<f64>,
@@ -126,14 +133,14 @@ impl Simulation {
         };
         let system = ffi::new_body_system(&spec, Box::new(bridge::ForceModel(model.clone())))
             .map_err(|e| format!("building the Simbody system: {e}"))?;
-        Ok(Simulation { model, system, built_from: parameter_values(values) })
+        Ok(Simulation { model, system, built_from: parameter_values(values), steps: 0 })
     }
 
     fn state(&self) -> SavedBody {
         let nz = self.model.nz();
         let (mut q, mut u, mut z) = (vec![0.0; NQ], vec![0.0; NQ], vec![0.0; nz]);
         self.system.get_state(&mut q, &mut u, &mut z);
-        SavedBody { time: self.system.time(), q, u, z }
+        SavedBody { time: self.system.time(), step: self.system.predicted_step(), steps: self.steps, q, u, z }
     }
 
     fn write_outputs(&self, v: &mut Values) {
@@ -175,7 +182,7 @@ impl Simulation {
             v.set(tables::MARKER_Y[k], m[1]);
             v.set(tables::MARKER_VX[k], m[2]);
         }
-        v.set(vr::INTEGRATOR_STEPS, self.system.steps_taken() as f64);
+        v.set(vr::INTEGRATOR_STEPS, self.steps as f64);
     }
 }
 
@@ -224,7 +231,7 @@ impl Model for BodyFmu {
         let rest = probe.harness_point_height(&q) - values.get(vr::HARNESS_DROP);
         let z = probe.initial_z(&q, values.get(vr::INIT_ACTIVATION));
         let mut sim = Simulation::build(values, rest)?;
-        sim.system.pin_mut().set_state(start, &q, &u, &z).map_err(|e| format!("initial state: {e}"))?;
+        sim.system.pin_mut().set_state(start, &q, &u, &z, FIRST_STEP).map_err(|e| format!("initial state: {e}"))?;
         sim.write_outputs(values);
         log.event(&format!("body placed with the pelvis at {:.4} m, harness pulls below {:.4} m", q[TY], rest));
         self.sim = Some(sim);
@@ -238,14 +245,17 @@ impl Model for BodyFmu {
         let before = sim.state();
         let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| values.get(r)).collect();
         let t_end = before.time + h;
-        if let Err(e) = sim.system.pin_mut().advance(t_end, &excitation) {
-            // leave the state where the step began
-            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z);
-            return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
+        match sim.system.pin_mut().advance(t_end, &excitation) {
+            Ok(n) => sim.steps += n,
+            Err(e) => {
+                // leave the state where the step began
+                let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z, before.step);
+                return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
+            }
         }
         let after = sim.state();
         if !after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite()) {
-            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z);
+            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z, before.step);
             return StepOutcome::Discard(format!("the state became non-finite in the step from t = {}", before.time));
         }
         sim.write_outputs(values);
@@ -278,7 +288,8 @@ impl Model for BodyFmu {
         if saved.z.len() != sim.model.nz() || saved.q.len() != NQ || saved.u.len() != NQ {
             return Err("the saved body state has the wrong size for these parameters".into());
         }
-        sim.system.pin_mut().set_state(saved.time, &saved.q, &saved.u, &saved.z).map_err(|e| e.to_string())
+        sim.steps = saved.steps;
+        sim.system.pin_mut().set_state(saved.time, &saved.q, &saved.u, &saved.z, saved.step).map_err(|e| e.to_string())
     }
 }
 

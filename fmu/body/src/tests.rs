@@ -28,46 +28,119 @@ pub(crate) fn run(i: &mut Instance<BodyFmu>, seconds: f64, h: f64) {
     }
 }
 
+fn body_weight() -> f64 {
+    let d = body_model::data::ModelData::load();
+    body_model::body::segments(&d).iter().map(|s| s.mass).sum::<f64>() * 9.80665
+}
+
 #[test]
-fn standing_smoke() {
+fn free_fall_conserves_energy() {
+    let off = [(vr::MUSCLES_ENABLED, 0.0), (vr::CONTACT_ENABLED, 0.0), (vr::HARNESS_ENABLED, 0.0), (vr::LIMITS_ENABLED, 0.0)];
+    let spin = [(vr::INIT_ON_GROUND, 0.0), (vr::INIT_PELVIS_TY, 2.0), (vr::INIT_PELVIS_VX, 1.0), (vr::INIT_PELVIS_TILT_SPEED, 1.0)];
+    let joints = [(tables::INIT_JOINT_SPEED[0], 3.0), (tables::INIT_JOINT_SPEED[1], -4.0), (tables::INIT_JOINT_SPEED[5], 5.0)];
+    let settings: Vec<(u32, f64)> = off.iter().chain(&spin).chain(&joints).copied().collect();
+    let mut i = instance(&settings);
+    let e0 = i.model().energy().unwrap();
+    let mut worst = 0.0f64;
+    for _ in 0..500 {
+        run(&mut i, 1e-3, 1e-3);
+        worst = worst.max((i.model().energy().unwrap() / e0 - 1.0).abs());
+    }
+    assert!(get(&mut i, vr::PELVIS_TY) < 1.0, "it did fall");
+    assert!(worst < 1e-3, "energy drifted by {:.3} %", worst * 100.0);
+}
+
+#[test]
+fn zero_excitation_with_the_harness_settles_without_nan() {
     let mut i = instance(&[]);
-    let t0 = std::time::Instant::now();
-    for k in 0..10 {
-        run(&mut i, 0.1, 1e-3);
-        eprintln!(
-            "t {:.1} ty {:.4} tilt {:.3} knee {:.3} heel_r {:.1} toe_r {:.1} harness {:.1} steps {}",
-            i.time(),
-            get(&mut i, vr::PELVIS_TY),
-            get(&mut i, vr::PELVIS_TILT),
-            get(&mut i, vr::JOINT_KNEE_R_ANGLE),
-            get(&mut i, vr::FOOT_R_HEEL_FORCE),
-            get(&mut i, vr::FOOT_R_TOE_FORCE),
-            get(&mut i, vr::HARNESS_FORCE),
-            i.values().get(vr::INTEGRATOR_STEPS),
-        );
-        let _ = k;
-    }
-    eprintln!("1 s in {:?}, {} force evaluations", t0.elapsed(), i.model().force_evaluations());
-    assert_eq!(i.mode(), Mode::StepComplete);
-}
-
-#[test]
-fn timing_probe() {
-    for (label, settings) in [
-        ("default", vec![]),
-        ("muscles off", vec![(vr::MUSCLES_ENABLED, 0.0)]),
-        ("all off", vec![(vr::MUSCLES_ENABLED, 0.0), (vr::CONTACT_ENABLED, 0.0), (vr::HARNESS_ENABLED, 0.0), (vr::LIMITS_ENABLED, 0.0)]),
-        ("rk merson", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
-    ] {
-        let mut i = instance(&settings);
-        let t0 = std::time::Instant::now();
-        run(&mut i, 0.5, 1e-3);
-        eprintln!("{label}: {:.1} µs per DoStep, {} evals, {} steps", t0.elapsed().as_secs_f64() / 500.0 * 1e6, i.model().force_evaluations(), i.values().get(vr::INTEGRATOR_STEPS));
-    }
-}
-
-#[test]
-fn timing_all_off() {
-    let mut i = instance(&[(vr::MUSCLES_ENABLED, 0.0), (vr::CONTACT_ENABLED, 0.0), (vr::HARNESS_ENABLED, 0.0), (vr::LIMITS_ENABLED, 0.0)]);
     run(&mut i, 3.0, 1e-3);
+    let outs: Vec<u32> = MODEL.variables.iter().filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real).map(|v| v.vr).collect();
+    let mut vals = vec![0.0; outs.len()];
+    i.get("get", BaseType::Real, &outs, &mut vals).unwrap();
+    assert!(vals.iter().all(|x| x.is_finite()));
+    assert!(get(&mut i, vr::HARNESS_FORCE) > 0.0, "collapsed into the harness");
 }
+
+/// Without muscle drive the default pose topples back into the harness and is still moving at
+/// 1 s, so the balance is taken on average over 2–3 s, once it hangs in the harness.
+#[test]
+fn standing_ground_forces_carry_body_weight_minus_the_harness() {
+    let mut i = instance(&[]);
+    run(&mut i, 2.0, 1e-3);
+    let (mut grf, mut harness) = (0.0, 0.0);
+    let n = 1000;
+    for _ in 0..n {
+        run(&mut i, 1e-3, 1e-3);
+        grf += (get(&mut i, tables::FOOT_GRF_Y[0]) + get(&mut i, tables::FOOT_GRF_Y[1])) / n as f64;
+        harness += get(&mut i, vr::HARNESS_FORCE) / n as f64;
+    }
+    let expected = body_weight() - harness;
+    assert!(harness > 0.0 && grf > 0.0);
+    assert!((grf / expected - 1.0).abs() < 0.1, "mean GRF {grf:.1} N, body weight − harness {expected:.1} N");
+}
+
+#[test]
+fn restored_state_continues_bit_exactly_in_a_fresh_instance() {
+    let mut a = instance(&[]);
+    let drive = |i: &mut Instance<BodyFmu>, n: usize| {
+        for _ in 0..n {
+            let t = i.time();
+            let e: Vec<f64> = (0..NMUSCLES).map(|m| 0.2 + 0.2 * (7.0 * t + m as f64).sin()).collect();
+            i.set("s", BaseType::Real, &tables::MUSCLE_EXCITATION, &e).unwrap();
+            i.do_step(t, 1e-3).unwrap();
+        }
+    };
+    drive(&mut a, 300);
+    let snap = a.save_state();
+    let mut b: Instance<BodyFmu> = Instance::new(Context { instance_name: "b".into(), resources: None }, Logger::silent()).unwrap();
+    b.restore_state(&Instance::<BodyFmu>::check_serialized(snap.bytes()).unwrap()).unwrap();
+    drive(&mut a, 300);
+    drive(&mut b, 300);
+    assert_eq!(a.time().to_bits(), b.time().to_bits());
+    let differing: Vec<&str> = MODEL
+        .variables
+        .iter()
+        .filter(|v| a.values().get(v.vr).to_bits() != b.values().get(v.vr).to_bits())
+        .map(|v| v.name)
+        .collect();
+    assert!(differing.is_empty(), "differ after restore: {differing:?}");
+}
+
+#[test]
+fn two_instances_are_independent_and_runs_deterministic() {
+    let reference = {
+        let mut i = instance(&[]);
+        run(&mut i, 0.3, 1e-3);
+        i.values().clone()
+    };
+    let mut a = instance(&[]);
+    let mut b = instance(&[(vr::HARNESS_ENABLED, 0.0), (tables::INIT_JOINT_ANGLE[0], 0.4)]);
+    for _ in 0..300 {
+        let t = a.time();
+        b.set("s", BaseType::Real, &tables::MUSCLE_EXCITATION, &[1.0; NMUSCLES]).unwrap();
+        b.do_step(t, 1e-3).unwrap();
+        a.do_step(t, 1e-3).unwrap();
+    }
+    assert_eq!(a.values(), &reference);
+}
+
+#[test]
+fn feet_through_the_floor_are_refused_with_the_depth() {
+    let mut i: Instance<BodyFmu> = Instance::new(Context { instance_name: "x".into(), resources: None }, Logger::silent()).unwrap();
+    i.set("s", BaseType::Boolean, &[vr::INIT_ON_GROUND], &[0.0]).unwrap();
+    i.set("s", BaseType::Real, &[vr::INIT_PELVIS_TY], &[0.8]).unwrap();
+    i.enter_initialization_mode().unwrap();
+    let e = i.exit_initialization_mode().unwrap_err();
+    assert!(e.message.contains("through the floor"), "{}", e.message);
+}
+
+#[test]
+fn excitation_out_of_range_or_nan_is_refused() {
+    let mut i = instance(&[]);
+    for bad in [f64::NAN, -0.1, 1.5] {
+        let e = i.set("fmi2SetReal", BaseType::Real, &[tables::MUSCLE_EXCITATION[3]], &[bad]).unwrap_err();
+        assert!(e.message.contains("muscle.glmax2_r.excitation"), "{}", e.message);
+    }
+    run(&mut i, 0.01, 1e-3);
+}
+

@@ -56,6 +56,13 @@ pub struct Snapshot {
     pub(crate) bytes: Vec<u8>,
 }
 
+impl Snapshot {
+    /// The serialized form (what fmi2SerializeFMUstate writes).
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
+    }
+}
+
 /// Relative tolerance on the communication point: importers accumulate time in floating point
 /// (fmpy sends 0.009999999999999998 for 0.01).
 const TIME_TOLERANCE: f64 = 1e-9;

@@ -21,7 +21,7 @@ pub struct HarnessParams {
     pub enabled: bool,
     pub stiffness: f64,
     pub damping: f64,
-    /// Height (m) of the HAT centre of mass below which the harness pulls.
+    /// Height (m) of the attachment point below which the harness pulls.
     pub rest_height: f64,
 }
 
@@ -52,7 +52,7 @@ impl Default for BodyParams {
             all_rigid_tendons: false,
             contact_enabled: true,
             contact: ContactParams::default(),
-            harness: HarnessParams { enabled: true, stiffness: 2000.0, damping: 200.0, rest_height: 0.95 },
+            harness: HarnessParams { enabled: true, stiffness: 2000.0, damping: 1000.0, rest_height: 1.3 },
             limits: LimitParams { enabled: true, stiffness: 5000.0, damping: 20.0 },
         }
     }
@@ -211,8 +211,7 @@ impl BodyModel {
         }
         let h = &self.params.harness;
         if h.enabled {
-            let com = self.data.hat.com;
-            let p = pose.point(PELVIS, [com[0], com[1]]);
+            let p = pose.point(PELVIS, HARNESS_IN_PELVIS);
             let vy = velocity(PELVIS, p)[1];
             if p[1] < h.rest_height {
                 let f = (h.stiffness * (h.rest_height - p[1]) - h.damping * vy).max(0.0);
@@ -319,12 +318,15 @@ impl BodyModel {
         q
     }
 
-    /// Height of the HAT centre of mass at q (the harness attachment).
+    /// Height of the harness attachment at q.
     pub fn harness_point_height(&self, q: &[f64; NQ]) -> f64 {
-        let c = self.data.hat.com;
-        self.pose(q).point(PELVIS, [c[0], c[1]])[1]
+        self.pose(q).point(PELVIS, HARNESS_IN_PELVIS)[1]
     }
 }
+
+/// The harness pulls vertically at the upper trunk (shoulder height, pelvis frame), above the
+/// trunk's centre of mass, so that a body hanging in it is held upright like a pendulum.
+pub const HARNESS_IN_PELVIS: [f64; 2] = [-0.10, 0.45];
 
 /// Head marker in the pelvis frame: top of the head of Rajagopal's torso, approximately.
 const HEAD_IN_PELVIS: [f64; 2] = [-0.09, 0.78];
