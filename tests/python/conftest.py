@@ -88,3 +88,18 @@ def cpg(tmp_path):
     f = Fmu("cpg", tmp_path)
     yield f
     f.close()
+
+
+@pytest.fixture
+def body(tmp_path):
+    f = Fmu("body", tmp_path)
+    yield f
+    f.close()
+
+
+@pytest.fixture(params=["cpg", "body"])
+def any_fmu(request, tmp_path):
+    """Each of the project's FMUs, for the checks every FMU must pass."""
+    f = Fmu(request.param, tmp_path)
+    yield f
+    f.close()

@@ -6,18 +6,33 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// An FMU of the project: its name, the cargo package, the cdylib's file stem.
+/// An FMU of the project: its name, the cargo package, the cdylib's file stem, and shared
+/// libraries bundled beside the binary (found through its `$ORIGIN` run path).
 pub struct FmuCrate {
     pub name: &'static str,
     pub package: &'static str,
     pub lib: &'static str,
+    pub bundle: &'static [&'static str],
 }
 
-pub const FMUS: &[FmuCrate] = &[FmuCrate {
-    name: "cpg",
-    package: "cpg-fmu",
-    lib: "cpg",
-}];
+pub const FMUS: &[FmuCrate] = &[
+    FmuCrate {
+        name: "cpg",
+        package: "cpg-fmu",
+        lib: "cpg",
+        bundle: &[],
+    },
+    FmuCrate {
+        name: "body",
+        package: "body-fmu",
+        lib: "body",
+        bundle: &[
+            "/usr/lib/x86_64-linux-gnu/libSimTKsimbody.so.3.7",
+            "/usr/lib/x86_64-linux-gnu/libSimTKmath.so.3.7",
+            "/usr/lib/x86_64-linux-gnu/libSimTKcommon.so.3.7",
+        ],
+    },
+];
 
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -101,6 +116,14 @@ fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
         opts.unix_permissions(0o755),
     )?;
     zip.write_all(&std::fs::read(&so).with_context(|| format!("cannot read {}", so.display()))?)?;
+    for lib in f.bundle {
+        let path = Path::new(lib);
+        let name = path.file_name().expect("a file").to_string_lossy();
+        zip.start_file(format!("binaries/linux64/{name}"), opts.unix_permissions(0o644))?;
+        zip.write_all(
+            &std::fs::read(path).with_context(|| format!("cannot read {lib} (is libsimbody-dev installed?)"))?,
+        )?;
+    }
     zip.finish()?;
     std::fs::rename(&tmp, &out)?;
     Ok(out)

@@ -23,14 +23,23 @@ pub mod ffi {
 
     extern "Rust" {
         type ForceModel;
-        fn compute(self: &ForceModel, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool;
+        fn compute(
+            self: &ForceModel,
+            q: &[f64],
+            u: &[f64],
+            z: &[f64],
+            excitation: &[f64],
+            gen: &mut [f64],
+            zdot: &mut [f64],
+        ) -> bool;
     }
 
     unsafe extern "C++" {
         include!("body/include/body_system.h");
         type BodySystem;
         fn new_body_system(spec: &SystemSpec, forces: Box<ForceModel>) -> Result<UniquePtr<BodySystem>>;
-        fn set_state(self: Pin<&mut BodySystem>, t: f64, q: &[f64], u: &[f64], z: &[f64], step_hint: f64) -> Result<()>;
+        fn set_state(self: Pin<&mut BodySystem>, t: f64, q: &[f64], u: &[f64], z: &[f64], step_hint: f64)
+            -> Result<()>;
         fn predicted_step(self: &BodySystem) -> f64;
         fn get_state(self: &BodySystem, q: &mut [f64], u: &mut [f64], z: &mut [f64]);
         fn time(self: &BodySystem) -> f64;
@@ -45,7 +54,11 @@ pub struct ForceModel(pub Arc<BodyModel>);
 
 impl ForceModel {
     fn compute(&self, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool {
-        let (Ok(q), Ok(u), Ok(g)) = (<&[f64; NQ]>::try_from(q), <&[f64; NQ]>::try_from(u), <&mut [f64; NQ]>::try_from(gen)) else {
+        let (Ok(q), Ok(u), Ok(g)) = (
+            <&[f64; NQ]>::try_from(q),
+            <&[f64; NQ]>::try_from(u),
+            <&mut [f64; NQ]>::try_from(gen),
+        ) else {
             return false;
         };
         g.fill(0.0);

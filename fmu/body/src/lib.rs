@@ -105,7 +105,12 @@ struct SavedBody {
 }
 
 fn parameter_values(v: &Values) -> Vec<f64> {
-    MODEL.variables.iter().filter(|x| x.causality == fmi2_export::Causality::Parameter).map(|x| v.get(x.vr)).collect()
+    MODEL
+        .variables
+        .iter()
+        .filter(|x| x.causality == fmi2_export::Causality::Parameter)
+        .map(|x| v.get(x.vr))
+        .collect()
 }
 
 impl Simulation {
@@ -119,7 +124,12 @@ impl Simulation {
             segments: segs.iter().flat_map(|s| [s.mass, s.com[0], s.com[1], s.izz]).collect(),
             joints: (0..2)
                 .flat_map(|s| {
-                    let (h, kf, kt, at) = (g.hip_in_pelvis[s], g.knee_in_femur[s], g.knee_in_tibia[s], g.ankle_in_tibia[s]);
+                    let (h, kf, kt, at) = (
+                        g.hip_in_pelvis[s],
+                        g.knee_in_femur[s],
+                        g.knee_in_tibia[s],
+                        g.ankle_in_tibia[s],
+                    );
                     [h[0], h[1], kf[0], kf[1], kt[0], kt[1], at[0], at[1]]
                 })
                 .collect(),
@@ -133,14 +143,26 @@ impl Simulation {
         };
         let system = ffi::new_body_system(&spec, Box::new(bridge::ForceModel(model.clone())))
             .map_err(|e| format!("building the Simbody system: {e}"))?;
-        Ok(Simulation { model, system, built_from: parameter_values(values), steps: 0 })
+        Ok(Simulation {
+            model,
+            system,
+            built_from: parameter_values(values),
+            steps: 0,
+        })
     }
 
     fn state(&self) -> SavedBody {
         let nz = self.model.nz();
         let (mut q, mut u, mut z) = (vec![0.0; NQ], vec![0.0; NQ], vec![0.0; nz]);
         self.system.get_state(&mut q, &mut u, &mut z);
-        SavedBody { time: self.system.time(), step: self.system.predicted_step(), steps: self.steps, q, u, z }
+        SavedBody {
+            time: self.system.time(),
+            step: self.system.predicted_step(),
+            steps: self.steps,
+            q,
+            u,
+            z,
+        }
     }
 
     fn write_outputs(&self, v: &mut Values) {
@@ -231,9 +253,15 @@ impl Model for BodyFmu {
         let rest = probe.harness_point_height(&q) - values.get(vr::HARNESS_DROP);
         let z = probe.initial_z(&q, values.get(vr::INIT_ACTIVATION));
         let mut sim = Simulation::build(values, rest)?;
-        sim.system.pin_mut().set_state(start, &q, &u, &z, FIRST_STEP).map_err(|e| format!("initial state: {e}"))?;
+        sim.system
+            .pin_mut()
+            .set_state(start, &q, &u, &z, FIRST_STEP)
+            .map_err(|e| format!("initial state: {e}"))?;
         sim.write_outputs(values);
-        log.event(&format!("body placed with the pelvis at {:.4} m, harness pulls below {:.4} m", q[TY], rest));
+        log.event(&format!(
+            "body placed with the pelvis at {:.4} m, harness pulls below {:.4} m",
+            q[TY], rest
+        ));
         self.sim = Some(sim);
         Ok(())
     }
@@ -249,14 +277,23 @@ impl Model for BodyFmu {
             Ok(n) => sim.steps += n,
             Err(e) => {
                 // leave the state where the step began
-                let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z, before.step);
+                let _ = sim
+                    .system
+                    .pin_mut()
+                    .set_state(before.time, &before.q, &before.u, &before.z, before.step);
                 return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
             }
         }
         let after = sim.state();
         if !after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite()) {
-            let _ = sim.system.pin_mut().set_state(before.time, &before.q, &before.u, &before.z, before.step);
-            return StepOutcome::Discard(format!("the state became non-finite in the step from t = {}", before.time));
+            let _ = sim
+                .system
+                .pin_mut()
+                .set_state(before.time, &before.q, &before.u, &before.z, before.step);
+            return StepOutcome::Discard(format!(
+                "the state became non-finite in the step from t = {}",
+                before.time
+            ));
         }
         sim.write_outputs(values);
         StepOutcome::Ok
@@ -289,7 +326,10 @@ impl Model for BodyFmu {
             return Err("the saved body state has the wrong size for these parameters".into());
         }
         sim.steps = saved.steps;
-        sim.system.pin_mut().set_state(saved.time, &saved.q, &saved.u, &saved.z, saved.step).map_err(|e| e.to_string())
+        sim.system
+            .pin_mut()
+            .set_state(saved.time, &saved.q, &saved.u, &saved.z, saved.step)
+            .map_err(|e| e.to_string())
     }
 }
 

@@ -4,7 +4,14 @@ use super::*;
 use fmi2_export::{BaseType, Instance, Mode};
 
 pub(crate) fn instance(settings: &[(u32, f64)]) -> Instance<BodyFmu> {
-    let mut i: Instance<BodyFmu> = Instance::new(Context { instance_name: "body".into(), resources: None }, Logger::silent()).unwrap();
+    let mut i: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "body".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
     for &(r, x) in settings {
         let ty = MODEL.variables[r as usize].base_type;
         i.set("set", ty, &[r], &[x]).unwrap();
@@ -35,9 +42,23 @@ fn body_weight() -> f64 {
 
 #[test]
 fn free_fall_conserves_energy() {
-    let off = [(vr::MUSCLES_ENABLED, 0.0), (vr::CONTACT_ENABLED, 0.0), (vr::HARNESS_ENABLED, 0.0), (vr::LIMITS_ENABLED, 0.0)];
-    let spin = [(vr::INIT_ON_GROUND, 0.0), (vr::INIT_PELVIS_TY, 2.0), (vr::INIT_PELVIS_VX, 1.0), (vr::INIT_PELVIS_TILT_SPEED, 1.0)];
-    let joints = [(tables::INIT_JOINT_SPEED[0], 3.0), (tables::INIT_JOINT_SPEED[1], -4.0), (tables::INIT_JOINT_SPEED[5], 5.0)];
+    let off = [
+        (vr::MUSCLES_ENABLED, 0.0),
+        (vr::CONTACT_ENABLED, 0.0),
+        (vr::HARNESS_ENABLED, 0.0),
+        (vr::LIMITS_ENABLED, 0.0),
+    ];
+    let spin = [
+        (vr::INIT_ON_GROUND, 0.0),
+        (vr::INIT_PELVIS_TY, 2.0),
+        (vr::INIT_PELVIS_VX, 1.0),
+        (vr::INIT_PELVIS_TILT_SPEED, 1.0),
+    ];
+    let joints = [
+        (tables::INIT_JOINT_SPEED[0], 3.0),
+        (tables::INIT_JOINT_SPEED[1], -4.0),
+        (tables::INIT_JOINT_SPEED[5], 5.0),
+    ];
     let settings: Vec<(u32, f64)> = off.iter().chain(&spin).chain(&joints).copied().collect();
     let mut i = instance(&settings);
     let e0 = i.model().energy().unwrap();
@@ -54,7 +75,12 @@ fn free_fall_conserves_energy() {
 fn zero_excitation_with_the_harness_settles_without_nan() {
     let mut i = instance(&[]);
     run(&mut i, 3.0, 1e-3);
-    let outs: Vec<u32> = MODEL.variables.iter().filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real).map(|v| v.vr).collect();
+    let outs: Vec<u32> = MODEL
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.vr)
+        .collect();
     let mut vals = vec![0.0; outs.len()];
     i.get("get", BaseType::Real, &outs, &mut vals).unwrap();
     assert!(vals.iter().all(|x| x.is_finite()));
@@ -76,7 +102,10 @@ fn standing_ground_forces_carry_body_weight_minus_the_harness() {
     }
     let expected = body_weight() - harness;
     assert!(harness > 0.0 && grf > 0.0);
-    assert!((grf / expected - 1.0).abs() < 0.1, "mean GRF {grf:.1} N, body weight − harness {expected:.1} N");
+    assert!(
+        (grf / expected - 1.0).abs() < 0.1,
+        "mean GRF {grf:.1} N, body weight − harness {expected:.1} N"
+    );
 }
 
 #[test]
@@ -92,8 +121,16 @@ fn restored_state_continues_bit_exactly_in_a_fresh_instance() {
     };
     drive(&mut a, 300);
     let snap = a.save_state();
-    let mut b: Instance<BodyFmu> = Instance::new(Context { instance_name: "b".into(), resources: None }, Logger::silent()).unwrap();
-    b.restore_state(&Instance::<BodyFmu>::check_serialized(snap.bytes()).unwrap()).unwrap();
+    let mut b: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "b".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
+    b.restore_state(&Instance::<BodyFmu>::check_serialized(snap.bytes()).unwrap())
+        .unwrap();
     drive(&mut a, 300);
     drive(&mut b, 300);
     assert_eq!(a.time().to_bits(), b.time().to_bits());
@@ -117,7 +154,8 @@ fn two_instances_are_independent_and_runs_deterministic() {
     let mut b = instance(&[(vr::HARNESS_ENABLED, 0.0), (tables::INIT_JOINT_ANGLE[0], 0.4)]);
     for _ in 0..300 {
         let t = a.time();
-        b.set("s", BaseType::Real, &tables::MUSCLE_EXCITATION, &[1.0; NMUSCLES]).unwrap();
+        b.set("s", BaseType::Real, &tables::MUSCLE_EXCITATION, &[1.0; NMUSCLES])
+            .unwrap();
         b.do_step(t, 1e-3).unwrap();
         a.do_step(t, 1e-3).unwrap();
     }
@@ -126,7 +164,14 @@ fn two_instances_are_independent_and_runs_deterministic() {
 
 #[test]
 fn feet_through_the_floor_are_refused_with_the_depth() {
-    let mut i: Instance<BodyFmu> = Instance::new(Context { instance_name: "x".into(), resources: None }, Logger::silent()).unwrap();
+    let mut i: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "x".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
     i.set("s", BaseType::Boolean, &[vr::INIT_ON_GROUND], &[0.0]).unwrap();
     i.set("s", BaseType::Real, &[vr::INIT_PELVIS_TY], &[0.8]).unwrap();
     i.enter_initialization_mode().unwrap();
@@ -138,9 +183,10 @@ fn feet_through_the_floor_are_refused_with_the_depth() {
 fn excitation_out_of_range_or_nan_is_refused() {
     let mut i = instance(&[]);
     for bad in [f64::NAN, -0.1, 1.5] {
-        let e = i.set("fmi2SetReal", BaseType::Real, &[tables::MUSCLE_EXCITATION[3]], &[bad]).unwrap_err();
+        let e = i
+            .set("fmi2SetReal", BaseType::Real, &[tables::MUSCLE_EXCITATION[3]], &[bad])
+            .unwrap_err();
         assert!(e.message.contains("muscle.glmax2_r.excitation"), "{}", e.message);
     }
     run(&mut i, 0.01, 1e-3);
 }
-

@@ -11,7 +11,10 @@ fn time(label: &str, n: usize, mut f: impl FnMut()) {
     for _ in 0..n {
         f();
     }
-    println!("body-model, {label}: {:.2} µs", start.elapsed().as_secs_f64() / n as f64 * 1e6);
+    println!(
+        "body-model, {label}: {:.2} µs",
+        start.elapsed().as_secs_f64() / n as f64 * 1e6
+    );
 }
 
 fn main() {

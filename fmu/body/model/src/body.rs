@@ -13,7 +13,11 @@ use crate::path::PathModel;
 
 pub const NMUSCLES: usize = 44;
 /// Joint ranges (rad): hip flexion [−30°, 120°], knee flexion [0°, 120°], ankle [−40°, 30°].
-pub const JOINT_RANGES: [(f64, f64); 3] = [(-0.5235987755982988, 2.0943951023931953), (0.0, 2.0943951023931953), (-0.6981317007977318, 0.5235987755982988)];
+pub const JOINT_RANGES: [(f64, f64); 3] = [
+    (-0.5235987755982988, 2.0943951023931953),
+    (0.0, 2.0943951023931953),
+    (-0.6981317007977318, 0.5235987755982988),
+];
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,8 +56,17 @@ impl Default for BodyParams {
             all_rigid_tendons: false,
             contact_enabled: true,
             contact: ContactParams::default(),
-            harness: HarnessParams { enabled: true, stiffness: 2000.0, damping: 1000.0, rest_height: 1.3 },
-            limits: LimitParams { enabled: true, stiffness: 5000.0, damping: 20.0 },
+            harness: HarnessParams {
+                enabled: true,
+                stiffness: 2000.0,
+                damping: 1000.0,
+                rest_height: 1.3,
+            },
+            limits: LimitParams {
+                enabled: true,
+                stiffness: 5000.0,
+                damping: 20.0,
+            },
         }
     }
 }
@@ -110,7 +123,11 @@ impl BodyModel {
     pub fn new(params: BodyParams) -> Result<BodyModel, String> {
         let data = ModelData::load();
         let paths = PathModel::new(&data)?;
-        let muscles: Vec<Muscle> = data.muscles.iter().map(|m| Muscle::new(m, params.all_rigid_tendons)).collect();
+        let muscles: Vec<Muscle> = data
+            .muscles
+            .iter()
+            .map(|m| Muscle::new(m, params.all_rigid_tendons))
+            .collect();
         let mut n = 0;
         let fiber_state = muscles
             .iter()
@@ -128,7 +145,15 @@ impl BodyModel {
             spheres[1][k] = [s.center[0], s.center[1], -s.center[2]];
             radii[k] = s.radius;
         }
-        Ok(BodyModel { data, paths, muscles, fiber_state, params, spheres, radii })
+        Ok(BodyModel {
+            data,
+            paths,
+            muscles,
+            fiber_state,
+            params,
+            spheres,
+            radii,
+        })
     }
 
     pub fn nz(&self) -> usize {
@@ -148,7 +173,15 @@ impl BodyModel {
     }
 
     /// Generalized forces (added to `gen`) and muscle state derivatives at (q, u, z).
-    pub fn dynamics(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64], excitation: &[f64], gen: &mut [f64; NQ], zdot: &mut [f64]) {
+    pub fn dynamics(
+        &self,
+        q: &[f64; NQ],
+        u: &[f64; NQ],
+        z: &[f64],
+        excitation: &[f64],
+        gen: &mut [f64; NQ],
+        zdot: &mut [f64],
+    ) {
         let pose = self.pose(q);
         for m in 0..NMUSCLES {
             zdot[m] = activation_derivative(excitation[m], z[m]);
@@ -174,7 +207,14 @@ impl BodyModel {
     }
 
     /// Contact, harness and limits; with `report`, their values are recorded.
-    fn external(&self, pose: &Pose, q: &[f64; NQ], u: &[f64; NQ], gen: &mut [f64; NQ], mut report: Option<&mut Report>) {
+    fn external(
+        &self,
+        pose: &Pose,
+        q: &[f64; NQ],
+        u: &[f64; NQ],
+        gen: &mut [f64; NQ],
+        mut report: Option<&mut Report>,
+    ) {
         let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| {
             let j = pose.jacobian(seg, p);
             for (g, c) in gen.iter_mut().zip(&j) {
@@ -238,14 +278,20 @@ impl BodyModel {
     /// Everything the FMU reports at (q, u, z).
     pub fn report(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64]) -> Report {
         let pose = self.pose(q);
-        let mut rep = Report { activation: z[..NMUSCLES].to_vec(), ..Report::default() };
+        let mut rep = Report {
+            activation: z[..NMUSCLES].to_vec(),
+            ..Report::default()
+        };
         for m in 0..NMUSCLES {
             let path = self.paths.evaluate(m, &pose, q);
             let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
             let s = if self.params.muscles {
                 self.muscle_state(m, z[m], path.length, speed, z)
             } else {
-                MuscleState { force: 0.0, ..self.muscle_state(m, z[m], path.length, speed, z) }
+                MuscleState {
+                    force: 0.0,
+                    ..self.muscle_state(m, z[m], path.length, speed, z)
+                }
             };
             rep.muscles.push(s);
             rep.mtu_length.push(path.length);
@@ -274,11 +320,17 @@ impl BodyModel {
             let kf = g.knee_in_femur[side];
             let at = g.ankle_in_tibia[side];
             let heel = self.spheres[side][0];
-            let toe = [0.5 * (self.spheres[side][1][0] + self.spheres[side][2][0]), self.spheres[side][1][1]];
+            let toe = [
+                0.5 * (self.spheres[side][1][0] + self.spheres[side][2][0]),
+                self.spheres[side][1][1],
+            ];
             rep.markers.push(marker(format!("hip_{s}"), thigh(side), [0.0, 0.0]));
-            rep.markers.push(marker(format!("knee_{s}"), thigh(side), [kf[0], kf[1]]));
-            rep.markers.push(marker(format!("ankle_{s}"), shank(side), [at[0], at[1]]));
-            rep.markers.push(marker(format!("heel_{s}"), foot(side), [heel[0], heel[1]]));
+            rep.markers
+                .push(marker(format!("knee_{s}"), thigh(side), [kf[0], kf[1]]));
+            rep.markers
+                .push(marker(format!("ankle_{s}"), shank(side), [at[0], at[1]]));
+            rep.markers
+                .push(marker(format!("heel_{s}"), foot(side), [heel[0], heel[1]]));
             rep.markers.push(marker(format!("toe_{s}"), foot(side), toe));
         }
         rep
@@ -330,4 +382,3 @@ pub const HARNESS_IN_PELVIS: [f64; 2] = [-0.10, 0.45];
 
 /// Head marker in the pelvis frame: top of the head of Rajagopal's torso, approximately.
 const HEAD_IN_PELVIS: [f64; 2] = [-0.09, 0.78];
-

@@ -36,7 +36,8 @@ pub fn sphere_force(p: &ContactParams, r: f64, y: f64, vx: f64, vy: f64) -> [f64
     let fn_ = (k * x.powf(1.5) * (1.0 + 1.5 * p.dissipation * (-vy))).max(0.0);
     let v = vx.abs();
     let slip = v / p.transition_velocity;
-    let mu = slip.min(1.0) * (p.dynamic_friction + 2.0 * (p.static_friction - p.dynamic_friction) / (1.0 + slip * slip))
+    let mu = slip.min(1.0)
+        * (p.dynamic_friction + 2.0 * (p.static_friction - p.dynamic_friction) / (1.0 + slip * slip))
         + p.viscous_friction * v;
     let ft = if v > 0.0 { -fn_ * mu * vx.signum() } else { 0.0 };
     [ft, fn_]

@@ -5,8 +5,18 @@
 /// Active force–length multiplier: the sum of three Gaussian-like terms.
 pub fn active_force_length(l: f64) -> f64 {
     const B: [[f64; 4]; 3] = [
-        [0.8150671134243542, 1.055033428970575, 0.162384573599574, 0.063303448465465],
-        [0.433004984392647, 0.716775413397760, -0.029947116970696, 0.200356847296188],
+        [
+            0.8150671134243542,
+            1.055033428970575,
+            0.162384573599574,
+            0.063303448465465,
+        ],
+        [
+            0.433004984392647,
+            0.716775413397760,
+            -0.029947116970696,
+            0.200356847296188,
+        ],
         [0.1, 1.0, 0.353_553_390_593_273_8, 0.0], // 0.5·√0.5
     ];
     B.iter()
@@ -69,7 +79,11 @@ mod tests {
 
     #[test]
     fn curve_identities() {
-        assert!((active_force_length(1.0) - 1.0).abs() < 1e-3, "fL(1) = {}", active_force_length(1.0));
+        assert!(
+            (active_force_length(1.0) - 1.0).abs() < 1e-3,
+            "fL(1) = {}",
+            active_force_length(1.0)
+        );
         assert!((force_velocity(0.0) - 1.0).abs() < 1e-12);
         assert!(force_velocity(-1.0).abs() < 1e-12);
         for i in 0..=200 {

@@ -208,10 +208,17 @@ impl ModelData {
             for sel in &chosen {
                 let base = sel.muscle.trim_end_matches("_r");
                 let name = format!("{base}_{side}");
-                let p = params.iter().find(|m| m.muscle == name).unwrap_or_else(|| panic!("muscles.csv has no {name}"));
+                let p = params
+                    .iter()
+                    .find(|m| m.muscle == name)
+                    .unwrap_or_else(|| panic!("muscles.csv has no {name}"));
                 let mut pts: Vec<&PointRow> = points.iter().filter(|r| r.muscle == name).collect();
                 pts.sort_by_key(|r| r.index);
-                let group = if sel.cpg_group.starts_with("none") { "KF".to_string() } else { sel.cpg_group.clone() };
+                let group = if sel.cpg_group.starts_with("none") {
+                    "KF".to_string()
+                } else {
+                    sel.cpg_group.clone()
+                };
                 muscles.push(MuscleData {
                     name: name.clone(),
                     group,
@@ -249,8 +256,15 @@ impl ModelData {
             .collect();
         let segments: Vec<SegmentRow> = rows("planar_segments.csv", SEGMENTS);
         let seg = |prefix: &str| {
-            let s = segments.iter().find(|s| s.segment.starts_with(prefix)).unwrap_or_else(|| panic!("no segment {prefix}"));
-            SegmentData { mass: s.mass_kg, com: [s.com_x, s.com_y, s.com_z], izz: s.izz_com }
+            let s = segments
+                .iter()
+                .find(|s| s.segment.starts_with(prefix))
+                .unwrap_or_else(|| panic!("no segment {prefix}"));
+            SegmentData {
+                mass: s.mass_kg,
+                com: [s.com_x, s.com_y, s.com_z],
+                izz: s.izz_com,
+            }
         };
         let spheres: Vec<SphereRow> = rows("foot_contact_spheres.csv", SPHERES);
         let spheres = spheres
@@ -263,7 +277,12 @@ impl ModelData {
             })
             .collect();
         let joints: Vec<JointRow> = rows("joints.csv", JOINTS);
-        let joint = |name: &str| joints.iter().find(|j| j.joint == name).unwrap_or_else(|| panic!("no joint {name}"));
+        let joint = |name: &str| {
+            joints
+                .iter()
+                .find(|j| j.joint == name)
+                .unwrap_or_else(|| panic!("no joint {name}"))
+        };
         let axes: Vec<AxisRow> = rows("custom_joint_axes.csv", JOINT_AXES);
         let axis = |ax: &str| {
             axes.iter()

@@ -81,7 +81,13 @@ impl Geometry {
             z[shank(s)] = z[thigh(s)] + kf[s][2] - kt[s][2];
             z[foot(s)] = z[shank(s)] + at[s][2];
         }
-        Geometry { hip_in_pelvis: hip, knee_in_femur: kf, knee_in_tibia: kt, ankle_in_tibia: at, segment_z: z }
+        Geometry {
+            hip_in_pelvis: hip,
+            knee_in_femur: kf,
+            knee_in_tibia: kt,
+            ankle_in_tibia: at,
+            segment_z: z,
+        }
     }
 
     pub fn pose(&self, q: &[f64; NQ]) -> Pose {
@@ -163,7 +169,11 @@ mod tests {
                 let (a, b) = (g.pose(&qp).point(seg, local), g.pose(&qm).point(seg, local));
                 for c in 0..2 {
                     let fd = (a[c] - b[c]) / (2.0 * e);
-                    assert!((jac[k][c] - fd).abs() < 1e-8, "segment {seg}, q{k}: {} vs {fd}", jac[k][c]);
+                    assert!(
+                        (jac[k][c] - fd).abs() < 1e-8,
+                        "segment {seg}, q{k}: {} vs {fd}",
+                        jac[k][c]
+                    );
                 }
             }
         }

@@ -56,7 +56,9 @@ impl Muscle {
 
     /// Fiber force multiplier (force along the fiber / Fmax) at normalized length and velocity.
     pub fn fiber_multiplier(&self, a: f64, l: f64, v: f64) -> f64 {
-        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0)) + passive_force_length(l, self.passive_strain) + self.damping * v
+        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0))
+            + passive_force_length(l, self.passive_strain)
+            + self.damping * v
     }
 
     /// Rigid tendon: state from the MTU length and lengthening speed.
@@ -66,7 +68,11 @@ impl Muscle {
         let v = x * mtu_speed / lf / self.optimal_length; // l_opt/s
         let cos = x / lf;
         let f = self.fiber_multiplier(a, lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
-        MuscleState { force: (self.max_force * f * cos).max(0.0), fiber_length: lf, fiber_velocity: v }
+        MuscleState {
+            force: (self.max_force * f * cos).max(0.0),
+            fiber_length: lf,
+            fiber_velocity: v,
+        }
     }
 
     /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
@@ -101,7 +107,11 @@ impl Muscle {
             }
             v
         };
-        MuscleState { force: self.max_force * ft, fiber_length: lf, fiber_velocity: v * MAX_CONTRACTION_VELOCITY }
+        MuscleState {
+            force: self.max_force * ft,
+            fiber_length: lf,
+            fiber_velocity: v * MAX_CONTRACTION_VELOCITY,
+        }
     }
 
     /// Normalized fiber length in static equilibrium (ṽ = 0) at this MTU length and activation.
@@ -155,7 +165,8 @@ mod tests {
     fn isometric_active_fiber_force_at_optimal_length_is_fmax() {
         let d = ModelData::load();
         for m in d.muscles.iter().map(|m| Muscle::new(m, false)) {
-            let active = m.max_force * (m.fiber_multiplier(1.0, 1.0, 0.0) - passive_force_length(1.0, m.passive_strain));
+            let active =
+                m.max_force * (m.fiber_multiplier(1.0, 1.0, 0.0) - passive_force_length(1.0, m.passive_strain));
             assert!((active / m.max_force - 1.0).abs() < 0.01, "{}: {active}", m.name);
         }
     }
@@ -195,6 +206,9 @@ mod tests {
         }
         let k = |a: f64| (a / (0.5 + 1.5 * a)).ln();
         let closed = 2.0 * TAU_DEACTIVATION * (k(1.0) - k(0.37));
-        assert!((t / closed - 1.0).abs() < 0.05, "37 % after {t} s, pure deactivation {closed} s");
+        assert!(
+            (t / closed - 1.0).abs() < 0.05,
+            "37 % after {t} s, pure deactivation {closed} s"
+        );
     }
 }

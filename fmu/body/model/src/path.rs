@@ -71,7 +71,11 @@ fn rotation_xyz(a: [f64; 3]) -> [[f64; 3]; 3] {
         [cx * sz + sx * sy * cz, cx * cz - sx * sy * sz, -sx * cy],
         [sx * sz - cx * sy * cz, sx * cz + cx * sy * sz, cx * cy],
     ];
-    [[r[0][0], r[1][0], r[2][0]], [r[0][1], r[1][1], r[2][1]], [r[0][2], r[1][2], r[2][2]]]
+    [
+        [r[0][0], r[1][0], r[2][0]],
+        [r[0][1], r[1][1], r[2][1]],
+        [r[0][2], r[1][2], r[2][2]],
+    ]
 }
 
 /// Where the data's body names sit in the planar model.
@@ -130,10 +134,7 @@ impl PathModel {
         let s = |(x, y): &(Vec<f64>, Vec<f64>)| Spline::new(x.clone(), y.clone());
         let o = d.patella_in_femur;
         let patella = Patella {
-            origin_in_femur: [
-                [o[0], o[1], o[2] + d.patella_tz],
-                [o[0], o[1], -(o[2] + d.patella_tz)],
-            ],
+            origin_in_femur: [[o[0], o[1], o[2] + d.patella_tz], [o[0], o[1], -(o[2] + d.patella_tz)]],
             rotation: s(&d.patella_rotation)?,
             tx: s(&d.patella_tx)?,
             ty: s(&d.patella_ty)?,
@@ -156,7 +157,12 @@ impl PathModel {
         for m in &d.muscles {
             paths.push(Self::path(&map, m, d, &mut cylinders, &cylinder).map_err(|e| format!("{}: {e}", m.name))?);
         }
-        Ok(PathModel { geometry, patella, cylinders, paths })
+        Ok(PathModel {
+            geometry,
+            patella,
+            cylinders,
+            paths,
+        })
     }
 
     fn path(
@@ -175,13 +181,20 @@ impl PathModel {
                     Ok(Anchor::Patella { side, local: *local })
                 } else {
                     let (seg, off) = map.locate(body)?;
-                    Ok(Anchor::Fixed { seg, local: [off[0] + local[0], off[1] + local[1], off[2] + local[2]] })
+                    Ok(Anchor::Fixed {
+                        seg,
+                        local: [off[0] + local[0], off[1] + local[1], off[2] + local[2]],
+                    })
                 }
             })
             .collect::<Result<Vec<_>, String>>()?;
         let mut wraps = Vec::new();
         for (name, range) in &m.wraps {
-            let w = d.wraps.iter().find(|w| &w.name == name).ok_or_else(|| format!("unknown wrap {name}"))?;
+            let w = d
+                .wraps
+                .iter()
+                .find(|w| &w.name == name)
+                .ok_or_else(|| format!("unknown wrap {name}"))?;
             let idx = match cylinders.iter().position(|c| &c.name == name) {
                 Some(i) => i,
                 None => {
@@ -199,7 +212,12 @@ impl PathModel {
         match anchor {
             Anchor::Fixed { seg, local } => {
                 let xy = pose.point(*seg, [local[0], local[1]]);
-                Node { p: [xy[0], xy[1], g.segment_z[*seg] + local[2]], jac: pose.jacobian(*seg, xy), rank, arc: None }
+                Node {
+                    p: [xy[0], xy[1], g.segment_z[*seg] + local[2]],
+                    jac: pose.jacobian(*seg, xy),
+                    rank,
+                    arc: None,
+                }
             }
             Anchor::Patella { side, local } => {
                 let knee = hip(*side) + 1;
@@ -210,7 +228,12 @@ impl PathModel {
                 let d = rotate(pose.angle[seg], dpf);
                 jac[knee] = [jac[knee][0] + d[0], jac[knee][1] + d[1]];
                 let z = g.segment_z[seg] + self.patella.origin_in_femur[*side][2] + local[2];
-                Node { p: [xy[0], xy[1], z], jac, rank, arc: None }
+                Node {
+                    p: [xy[0], xy[1], z],
+                    jac,
+                    rank,
+                    arc: None,
+                }
             }
         }
     }
@@ -220,7 +243,11 @@ impl PathModel {
         let to_cyl = |p: [f64; 3]| {
             let o = pose.origin[c.seg];
             let l = rotate(-pose.angle[c.seg], [p[0] - o[0], p[1] - o[1]]);
-            let v = [l[0] - c.origin[0], l[1] - c.origin[1], p[2] - self.geometry.segment_z[c.seg] - c.origin[2]];
+            let v = [
+                l[0] - c.origin[0],
+                l[1] - c.origin[1],
+                p[2] - self.geometry.segment_z[c.seg] - c.origin[2],
+            ];
             // axes are columns: coordinates along each axis
             [0, 1, 2].map(|k| c.axes[k][0] * v[0] + c.axes[k][1] * v[1] + c.axes[k][2] * v[2])
         };
@@ -230,7 +257,12 @@ impl PathModel {
             let local = [v[0] + c.origin[0], v[1] + c.origin[1]];
             let xy = pose.point(c.seg, local);
             let z = self.geometry.segment_z[c.seg] + c.origin[2] + v[2];
-            Node { p: [xy[0], xy[1], z], jac: pose.jacobian(c.seg, xy), rank, arc: None }
+            Node {
+                p: [xy[0], xy[1], z],
+                jac: pose.jacobian(c.seg, xy),
+                rank,
+                arc: None,
+            }
         };
         let step = (b.rank - a.rank) / 3.0;
         let t1 = to_ground(w.t1, a.rank + step);
@@ -242,8 +274,12 @@ impl PathModel {
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
         let path = &self.paths[m];
-        let mut nodes: Vec<Node> =
-            path.anchors.iter().enumerate().map(|(k, a)| self.node(pose, q, a, k as f64)).collect();
+        let mut nodes: Vec<Node> = path
+            .anchors
+            .iter()
+            .enumerate()
+            .map(|(k, a)| self.node(pose, q, a, k as f64))
+            .collect();
         for (ci, range) in &path.wraps {
             let c = &self.cylinders[*ci];
             for i in 0..nodes.len() - 1 {
@@ -323,7 +359,11 @@ impl PathModel {
 
     /// Names of the wraps a muscle uses.
     pub fn wrap_names(&self, m: usize) -> Vec<&str> {
-        self.paths[m].wraps.iter().map(|(c, _)| self.cylinders[*c].name.as_str()).collect()
+        self.paths[m]
+            .wraps
+            .iter()
+            .map(|(c, _)| self.cylinders[*c].name.as_str())
+            .collect()
     }
 }
 

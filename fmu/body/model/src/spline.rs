@@ -16,7 +16,11 @@ impl Spline {
     pub fn new(x: Vec<f64>, y: Vec<f64>) -> Result<Spline, String> {
         let n = x.len();
         if n < 2 || y.len() != n {
-            return Err(format!("spline needs ≥ 2 knots and as many values ({} x, {} y)", n, y.len()));
+            return Err(format!(
+                "spline needs ≥ 2 knots and as many values ({} x, {} y)",
+                n,
+                y.len()
+            ));
         }
         if x.windows(2).any(|w| w[1] <= w[0]) {
             return Err("spline knots must increase".into());
@@ -45,7 +49,10 @@ impl Spline {
 
     fn interval(&self, t: f64) -> usize {
         let n = self.x.len();
-        match self.x.binary_search_by(|v| v.partial_cmp(&t).unwrap_or(std::cmp::Ordering::Less)) {
+        match self
+            .x
+            .binary_search_by(|v| v.partial_cmp(&t).unwrap_or(std::cmp::Ordering::Less))
+        {
             Ok(i) => i.min(n - 2),
             Err(i) => i.saturating_sub(1).min(n - 2),
         }

@@ -12,7 +12,10 @@ use std::f64::consts::TAU;
 pub enum Quadrant {
     All,
     /// axis 0 = x, 1 = y; sign ±1
-    Half { axis: usize, sign: f64 },
+    Half {
+        axis: usize,
+        sign: f64,
+    },
 }
 
 impl Quadrant {
@@ -48,7 +51,11 @@ pub fn wrap(p: [f64; 3], q: [f64; 3], r: f64, quadrant: Quadrant) -> Option<Wrap
     // does the x-y segment cross the circle?
     let d = [q[0] - p[0], q[1] - p[1]];
     let dd = d[0] * d[0] + d[1] * d[1];
-    let t = if dd > 0.0 { (-(p[0] * d[0] + p[1] * d[1]) / dd).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if dd > 0.0 {
+        (-(p[0] * d[0] + p[1] * d[1]) / dd).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let closest = [p[0] + t * d[0], p[1] + t * d[1]];
     if closest[0].hypot(closest[1]) >= r {
         return None;
@@ -103,12 +110,24 @@ mod tests {
     #[test]
     fn half_wrap_around_a_unit_circle() {
         // P and Q far on either side of the circle, path blocked: the wrap goes over the top
-        let w = wrap([-2.0, 0.0, 0.0], [2.0, 0.0, 0.0], 1.0, Quadrant::Half { axis: 1, sign: 1.0 }).unwrap();
+        let w = wrap(
+            [-2.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            1.0,
+            Quadrant::Half { axis: 1, sign: 1.0 },
+        )
+        .unwrap();
         let l = 3f64.sqrt();
         let arc = std::f64::consts::PI - 2.0 * (0.5f64).acos();
         assert!((w.length - (2.0 * l + arc)).abs() < 1e-12);
         assert!(w.t1[1] > 0.0 && w.t2[1] > 0.0);
-        let under = wrap([-2.0, 0.0, 0.0], [2.0, 0.0, 0.0], 1.0, Quadrant::Half { axis: 1, sign: -1.0 }).unwrap();
+        let under = wrap(
+            [-2.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            1.0,
+            Quadrant::Half { axis: 1, sign: -1.0 },
+        )
+        .unwrap();
         assert!(under.t1[1] < 0.0);
     }
 

@@ -62,20 +62,36 @@ struct OracleRow {
 /// All of them cross the knee: OpenSim's Walker knee translates the tibia up to 6.8 mm and rotates
 /// it up to 15° about its long axis as the knee flexes (instant centre ≈ 5 mm off a fixed pin),
 /// which the design's pin knee cannot do; the gastrocnemii also differ in their two wraps.
-const KNOWN_MISSES: &[&str] =
-    &["bflh_r", "bfsh_r", "gaslat_r", "gasmed_r", "recfem_r", "semimem_r", "semiten_r", "vasint_r", "vaslat_r", "vasmed_r"];
+const KNOWN_MISSES: &[&str] = &[
+    "bflh_r",
+    "bfsh_r",
+    "gaslat_r",
+    "gasmed_r",
+    "recfem_r",
+    "semimem_r",
+    "semiten_r",
+    "vasint_r",
+    "vaslat_r",
+    "vasmed_r",
+];
 /// How far a known miss may be off (so it cannot silently get worse).
 const MISS_BOUNDS: (f64, f64) = (7e-3, 11e-3);
 
 #[test]
 fn lengths_and_moment_arms_match_opensim() {
     let (d, p) = model();
-    let rows: Vec<OracleRow> =
-        csv::Reader::from_reader(OPENSIM_GEOMETRY.as_bytes()).deserialize().collect::<Result<_, _>>().unwrap();
+    let rows: Vec<OracleRow> = csv::Reader::from_reader(OPENSIM_GEOMETRY.as_bytes())
+        .deserialize()
+        .collect::<Result<_, _>>()
+        .unwrap();
     let mut report = Vec::new();
     let mut misses = std::collections::BTreeSet::new();
     for r in &rows {
-        let m = d.muscles.iter().position(|x| x.name == r.muscle).unwrap_or_else(|| panic!("{}", r.muscle));
+        let m = d
+            .muscles
+            .iter()
+            .position(|x| x.name == r.muscle)
+            .unwrap_or_else(|| panic!("{}", r.muscle));
         let mut q = [0.0; NQ];
         q[2] = 0.94;
         let deg = std::f64::consts::PI / 180.0;
@@ -112,7 +128,14 @@ fn lengths_and_moment_arms_match_opensim() {
         );
     }
     let unexpected: Vec<&String> = misses.iter().filter(|m| !KNOWN_MISSES.contains(&m.as_str())).collect();
-    assert!(unexpected.is_empty(), "outside 2 mm / 3 mm: {unexpected:?}\n{}", report.join("\n"));
+    assert!(
+        unexpected.is_empty(),
+        "outside 2 mm / 3 mm: {unexpected:?}\n{}",
+        report.join("\n")
+    );
     let fixed: Vec<&&str> = KNOWN_MISSES.iter().filter(|m| !misses.contains(**m)).collect();
-    assert!(fixed.is_empty(), "now within tolerance, remove from KNOWN_MISSES: {fixed:?}");
+    assert!(
+        fixed.is_empty(),
+        "now within tolerance, remove from KNOWN_MISSES: {fixed:?}"
+    );
 }
