@@ -56,6 +56,8 @@ pub fn bench() -> Result<()> {
     check_python_packages()?;
     let fmus = package::package(&[])?;
     run(cargo().args(["bench", "-p", "cpg-network", "--bench", "network_step"]))?;
+    run(cargo().args(["bench", "-p", "body-model", "--bench", "forces"]))?;
+    run(cargo().args(["run", "--release", "-p", "body-fmu", "--example", "bench_body"]))?;
     run(cargo()
         .args([
             "run",

@@ -108,6 +108,9 @@ public:
         if (spec.integrator != 2) {
             integ->setAccuracy(spec.accuracy);
             integ->setMaximumStepSize(spec.max_step);
+            maxStep = spec.max_step;
+        } else {
+            fixedStep = spec.fixed_step;
         }
         integ->setAllowInterpolation(false);
         integ->setProjectEveryStep(false);
@@ -127,6 +130,8 @@ public:
     State state;  // the current state while `fresh`, else the integrator holds it
     bool fresh = true;
     double stepHint = 1e-4;
+    double maxStep = 0;    // error-controlled methods
+    double fixedStep = 0;  // > 0 for the fixed-step method
     std::unique_ptr<Integrator> integ;
 
     const State& current() const { return fresh ? state : integ->getState(); }
@@ -139,7 +144,12 @@ BodySystem::~BodySystem() = default;
 void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<const double> u,
                            rust::Slice<const double> z, double step_hint) {
     if (!(step_hint > 0)) throw std::invalid_argument("set_state: the step hint must be > 0");
-    impl->integ->setInitialStepSize(step_hint);
+    // Simbody asserts (aborts the host) on an initial step outside [min, max]: the fixed-step
+    // method has no hint, the others are clamped to their maximum step
+    if (impl->fixedStep <= 0) {
+        step_hint = std::min(step_hint, impl->maxStep);
+        impl->integ->setInitialStepSize(step_hint);
+    }
     impl->stepHint = step_hint;
     if (!impl->fresh) impl->state = impl->integ->getState();
     impl->fresh = true;

@@ -49,11 +49,34 @@ pub mod ffi {
     }
 }
 
+/// The last evaluation's state and muscle results: the integrator's last evaluation is usually
+/// at the state it ends on, whose outputs then need no second path evaluation.
+#[derive(Default)]
+pub struct LastEvaluation {
+    pub q: Vec<f64>,
+    pub u: Vec<f64>,
+    pub z: Vec<f64>,
+    pub muscles: Vec<(body_model::muscle::MuscleState, f64)>,
+}
+
 /// The Rust force model, called by Simbody for every force evaluation.
-pub struct ForceModel(pub Arc<BodyModel>);
+pub struct ForceModel {
+    pub model: Arc<BodyModel>,
+    pub last: Arc<std::sync::Mutex<LastEvaluation>>,
+    /// wall time spent in [`ForceModel::compute`] (ns), for the benchmark's breakdown
+    pub nanos: Arc<std::sync::atomic::AtomicU64>,
+}
 
 impl ForceModel {
     fn compute(&self, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool {
+        let start = std::time::Instant::now();
+        let ok = self.evaluate(q, u, z, excitation, gen, zdot);
+        self.nanos
+            .fetch_add(start.elapsed().as_nanos() as u64, std::sync::atomic::Ordering::Relaxed);
+        ok
+    }
+
+    fn evaluate(&self, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool {
         let (Ok(q), Ok(u), Ok(g)) = (
             <&[f64; NQ]>::try_from(q),
             <&[f64; NQ]>::try_from(u),
@@ -62,7 +85,19 @@ impl ForceModel {
             return false;
         };
         g.fill(0.0);
-        self.0.dynamics(q, u, z, excitation, g, zdot);
+        let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+        let LastEvaluation {
+            q: lq,
+            u: lu,
+            z: lz,
+            muscles,
+        } = &mut *last;
+        self.model
+            .dynamics_recorded(q, u, z, excitation, g, zdot, Some(muscles));
+        for (dst, src) in [(lq, &q[..]), (lu, &u[..]), (lz, z)] {
+            dst.clear();
+            dst.extend_from_slice(src);
+        }
         g.iter().chain(zdot.iter()).all(|x| x.is_finite())
     }
 }

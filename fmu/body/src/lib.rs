@@ -90,6 +90,9 @@ struct Simulation {
     built_from: Vec<f64>,
     /// integrator steps since initialization
     steps: i64,
+    /// time in the force model (ns)
+    force_nanos: Arc<std::sync::atomic::AtomicU64>,
+    last: Arc<std::sync::Mutex<bridge::LastEvaluation>>,
 }
 
 /// The FMU state of the simulation.
@@ -141,13 +144,22 @@ impl Simulation {
             max_step: values.get(vr::INTEGRATOR_MAX_STEP),
             fixed_step: values.get(vr::INTEGRATOR_FIXED_STEP),
         };
-        let system = ffi::new_body_system(&spec, Box::new(bridge::ForceModel(model.clone())))
-            .map_err(|e| format!("building the Simbody system: {e}"))?;
+        let force_nanos = Arc::new(std::sync::atomic::AtomicU64::new(0));
+        let last = Arc::new(std::sync::Mutex::new(bridge::LastEvaluation::default()));
+        let forces = bridge::ForceModel {
+            model: model.clone(),
+            last: last.clone(),
+            nanos: force_nanos.clone(),
+        };
+        let system =
+            ffi::new_body_system(&spec, Box::new(forces)).map_err(|e| format!("building the Simbody system: {e}"))?;
         Ok(Simulation {
             model,
             system,
             built_from: parameter_values(values),
             steps: 0,
+            force_nanos,
+            last,
         })
     }
 
@@ -169,7 +181,12 @@ impl Simulation {
         let s = self.state();
         let q: [f64; NQ] = s.q.clone().try_into().expect("9 coordinates");
         let u: [f64; NQ] = s.u.clone().try_into().expect("9 speeds");
-        let rep = self.model.report(&q, &u, &s.z);
+        let rep = {
+            let last = self.last.lock().unwrap_or_else(|e| e.into_inner());
+            // bit-equal state: the recorded muscle results are exactly what a report computes
+            let same = last.q == s.q && last.u == s.u && last.z == s.z;
+            self.model.report_with(&q, &u, &s.z, same.then_some(&last.muscles[..]))
+        };
         for j in 0..6 {
             let i = hip(j / 3) + j % 3;
             v.set(tables::JOINT_ANGLE[j], q[i]);
@@ -222,6 +239,13 @@ impl BodyFmu {
     /// Force evaluations so far, for benchmarks.
     pub fn force_evaluations(&self) -> i64 {
         self.sim.as_ref().map_or(0, |s| s.system.force_evaluations())
+    }
+
+    /// Wall time spent in the Rust force model so far (s), for benchmarks.
+    pub fn force_model_seconds(&self) -> f64 {
+        self.sim.as_ref().map_or(0.0, |s| {
+            s.force_nanos.load(std::sync::atomic::Ordering::Relaxed) as f64 * 1e-9
+        })
     }
 }
 
@@ -285,17 +309,22 @@ impl Model for BodyFmu {
             }
         }
         let after = sim.state();
-        if !after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite()) {
+        let mut next = values.clone();
+        sim.write_outputs(&mut next);
+        let finite = after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite())
+            && MODEL.variables.iter().all(|v| next.get(v.vr).is_finite());
+        if !finite {
             let _ = sim
                 .system
                 .pin_mut()
                 .set_state(before.time, &before.q, &before.u, &before.z, before.step);
+            sim.steps = before.steps;
             return StepOutcome::Discard(format!(
-                "the state became non-finite in the step from t = {}",
+                "the state or an output became non-finite in the step from t = {}",
                 before.time
             ));
         }
-        sim.write_outputs(values);
+        *values = next;
         StepOutcome::Ok
     }
 

@@ -1,7 +1,7 @@
 //! The body FMU through the FMI layer's Rust API.
 
 use super::*;
-use fmi2_export::{BaseType, Instance, Mode};
+use fmi2_export::{BaseType, Instance};
 
 pub(crate) fn instance(settings: &[(u32, f64)]) -> Instance<BodyFmu> {
     let mut i: Instance<BodyFmu> = Instance::new(
@@ -189,4 +189,37 @@ fn excitation_out_of_range_or_nan_is_refused() {
         assert!(e.message.contains("muscle.glmax2_r.excitation"), "{}", e.message);
     }
     run(&mut i, 0.01, 1e-3);
+}
+
+#[test]
+fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_back() {
+    // a fixed 10 ms step on a very stiff floor, dropped onto it: the explicit step blows up
+    let mut i = instance(&[
+        (vr::INTEGRATOR_METHOD, 2.0),
+        (vr::INTEGRATOR_FIXED_STEP, 0.01),
+        (vr::CONTACT_STIFFNESS, 1e10),
+        (vr::INIT_PELVIS_VY, -5.0),
+    ]);
+    let mut outcome = None;
+    for _ in 0..200 {
+        let t = i.time();
+        if let Err(e) = i.do_step(t, 1e-2) {
+            outcome = Some(e);
+            break;
+        }
+    }
+    let e = outcome.expect("the blow-up is detected");
+    assert_eq!(e.status, fmi2_export::Fmi2Status::Discard, "{}", e.message);
+    assert!(e.message.contains("discarded"), "{}", e.message);
+    assert_eq!(i.mode(), fmi2_export::Mode::StepFailed);
+    let outs: Vec<u32> = MODEL
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.vr)
+        .collect();
+    assert!(
+        outs.iter().all(|&r| i.values().get(r).is_finite()),
+        "outputs keep the last good values"
+    );
 }

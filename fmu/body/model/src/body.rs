@@ -182,15 +182,37 @@ impl BodyModel {
         gen: &mut [f64; NQ],
         zdot: &mut [f64],
     ) {
+        self.dynamics_recorded(q, u, z, excitation, gen, zdot, None)
+    }
+
+    /// [`BodyModel::dynamics`], also recording each muscle's state and MTU length (when the
+    /// muscles are on) so that a report at the same state need not evaluate the paths again.
+    #[allow(clippy::too_many_arguments)]
+    pub fn dynamics_recorded(
+        &self,
+        q: &[f64; NQ],
+        u: &[f64; NQ],
+        z: &[f64],
+        excitation: &[f64],
+        gen: &mut [f64; NQ],
+        zdot: &mut [f64],
+        mut record: Option<&mut Vec<(MuscleState, f64)>>,
+    ) {
         let pose = self.pose(q);
         for m in 0..NMUSCLES {
             zdot[m] = activation_derivative(excitation[m], z[m]);
+        }
+        if let Some(r) = record.as_deref_mut() {
+            r.clear();
         }
         if self.params.muscles {
             for m in 0..NMUSCLES {
                 let path = self.paths.evaluate(m, &pose, q);
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
                 let s = self.muscle_state(m, z[m], path.length, speed, z);
+                if let Some(r) = record.as_deref_mut() {
+                    r.push((s, path.length));
+                }
                 for (g, d) in gen.iter_mut().zip(&path.gradient) {
                     *g -= s.force * d;
                 }
@@ -263,9 +285,9 @@ impl BodyModel {
         }
         if self.params.limits.enabled {
             for side in 0..2 {
-                for j in 0..3 {
+                for (j, range) in JOINT_RANGES.iter().enumerate() {
                     let i = hip(side) + j;
-                    let tau = limit_torque(&self.params.limits, q[i], u[i], JOINT_RANGES[j]);
+                    let tau = limit_torque(&self.params.limits, q[i], u[i], *range);
                     gen[i] += tau;
                     if let Some(rep) = report.as_deref_mut() {
                         rep.limit_torque[3 * side + j] = tau;
@@ -277,12 +299,31 @@ impl BodyModel {
 
     /// Everything the FMU reports at (q, u, z).
     pub fn report(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64]) -> Report {
+        self.report_with(q, u, z, None)
+    }
+
+    /// [`BodyModel::report`], reusing muscle states recorded by
+    /// [`BodyModel::dynamics_recorded`] at exactly this state.
+    pub fn report_with(
+        &self,
+        q: &[f64; NQ],
+        u: &[f64; NQ],
+        z: &[f64],
+        recorded: Option<&[(MuscleState, f64)]>,
+    ) -> Report {
         let pose = self.pose(q);
         let mut rep = Report {
             activation: z[..NMUSCLES].to_vec(),
             ..Report::default()
         };
+        if let Some(r) = recorded.filter(|r| r.len() == NMUSCLES && self.params.muscles) {
+            rep.muscles = r.iter().map(|(s, _)| *s).collect();
+            rep.mtu_length = r.iter().map(|(_, l)| *l).collect();
+        }
         for m in 0..NMUSCLES {
+            if rep.muscles.len() == NMUSCLES {
+                break;
+            }
             let path = self.paths.evaluate(m, &pose, q);
             let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
             let s = if self.params.muscles {

@@ -64,6 +64,8 @@ pub fn rotate(a: f64, v: [f64; 2]) -> [f64; 2] {
 pub struct Pose {
     pub origin: [[f64; 2]; NSEG],
     pub angle: [f64; NSEG],
+    /// (sin, cos) of each angle: computed once, used for every point
+    pub sin_cos: [(f64, f64); NSEG],
     /// Hip, knee, ankle centres in ground, per side.
     pub joints: [[[f64; 2]; 3]; 2],
 }
@@ -112,7 +114,12 @@ impl Geometry {
             origin[foot(s)] = ankle_c;
             joints[s] = [hip_c, knee_c, ankle_c];
         }
-        Pose { origin, angle, joints }
+        Pose {
+            origin,
+            angle,
+            sin_cos: angle.map(f64::sin_cos),
+            joints,
+        }
     }
 }
 
@@ -120,8 +127,22 @@ impl Pose {
     /// Ground (x, y) of a point given in a segment's frame.
     #[inline]
     pub fn point(&self, seg: usize, local: [f64; 2]) -> [f64; 2] {
-        let r = rotate(self.angle[seg], local);
+        let r = self.rotate(seg, local);
         [self.origin[seg][0] + r[0], self.origin[seg][1] + r[1]]
+    }
+
+    /// A vector in a segment's frame, in ground axes.
+    #[inline]
+    pub fn rotate(&self, seg: usize, v: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.sin_cos[seg];
+        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+    }
+
+    /// A ground vector in a segment's axes.
+    #[inline]
+    pub fn unrotate(&self, seg: usize, v: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.sin_cos[seg];
+        [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
     }
 
     /// ∂p/∂q of a point fixed to `seg` at ground position `p`: column j is ∂(x, y)/∂q_j.

@@ -225,7 +225,7 @@ impl PathModel {
                 let (pf, dpf) = self.patella.in_femur(*side, *local, q[knee]);
                 let xy = pose.point(seg, pf);
                 let mut jac = pose.jacobian(seg, xy);
-                let d = rotate(pose.angle[seg], dpf);
+                let d = pose.rotate(seg, dpf);
                 jac[knee] = [jac[knee][0] + d[0], jac[knee][1] + d[1]];
                 let z = g.segment_z[seg] + self.patella.origin_in_femur[*side][2] + local[2];
                 Node {
@@ -242,7 +242,7 @@ impl PathModel {
     fn try_wrap(&self, pose: &Pose, c: &Cylinder, a: &Node, b: &Node) -> Option<(Node, Node, f64)> {
         let to_cyl = |p: [f64; 3]| {
             let o = pose.origin[c.seg];
-            let l = rotate(-pose.angle[c.seg], [p[0] - o[0], p[1] - o[1]]);
+            let l = pose.unrotate(c.seg, [p[0] - o[0], p[1] - o[1]]);
             let v = [
                 l[0] - c.origin[0],
                 l[1] - c.origin[1],
@@ -367,8 +367,9 @@ impl PathModel {
     }
 }
 
-/// Tangent points move less than this (m) in the last pass of [`PathModel::settle_wraps`].
-const SETTLE_TOLERANCE: f64 = 1e-12;
+/// Tangent points move less than this (m) in the last pass of [`PathModel::settle_wraps`]: the
+/// envelope-theorem gradient is then exact to ~1e-8 (the tests ask 1e-7).
+const SETTLE_TOLERANCE: f64 = 1e-9;
 const SETTLE_PASSES: usize = 100;
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {

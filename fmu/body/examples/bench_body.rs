@@ -1,0 +1,70 @@
+//! Benchmark: real-time factor of body.fmu alone (through the FMI layer, in process) with all 44
+//! excitations changed every 1 ms by a prescribed pattern, for each integrator, and where the
+//! time goes. Prints numbers only: `cargo run --release -p body-fmu --example bench_body`.
+
+use body::{tables, vr, BodyFmu, MODEL};
+use fmi2_export::{BaseType, Context, Instance, Logger};
+use std::time::Instant;
+
+fn instance(settings: &[(u32, f64)]) -> Instance<BodyFmu> {
+    let mut i: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "bench".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
+    for &(r, x) in settings {
+        i.set("set", MODEL.variables[r as usize].base_type, &[r], &[x]).unwrap();
+    }
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i
+}
+
+fn main() {
+    let seconds = 2.0;
+    let h = 1e-3;
+    let steps = (seconds / h) as usize;
+    let cases: [(&str, Vec<(u32, f64)>); 5] = [
+        ("SemiExplicitEuler2 (default), accuracy 1e-3", vec![]),
+        ("RungeKuttaMerson, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
+        ("SemiExplicitEuler, fixed 0.1 ms", vec![(vr::INTEGRATOR_METHOD, 2.0)]),
+        ("default integrator, muscles off", vec![(vr::MUSCLES_ENABLED, 0.0)]),
+        ("default integrator, contact off", vec![(vr::CONTACT_ENABLED, 0.0)]),
+    ];
+    for (label, settings) in cases {
+        let mut i = instance(&settings);
+        let start = Instant::now();
+        let mut outputs = 0.0;
+        for k in 0..steps {
+            let t = k as f64 * h;
+            let e: Vec<f64> = (0..44)
+                .map(|m| 0.1 + 0.3 * (6.0 * t + 0.7 * m as f64).sin().max(0.0))
+                .collect();
+            i.set("set", BaseType::Real, &tables::MUSCLE_EXCITATION, &e).unwrap();
+            i.do_step(t, h)
+                .unwrap_or_else(|e| panic!("{label} at t = {t}: {}", e.message));
+            let o = Instant::now();
+            let mut out = [0.0; 44];
+            i.get("get", BaseType::Real, &tables::MUSCLE_FIBER_VELOCITY, &mut out)
+                .unwrap();
+            outputs += o.elapsed().as_secs_f64();
+        }
+        let wall = start.elapsed().as_secs_f64();
+        let model = i.model();
+        let forces = model.force_model_seconds();
+        let evals = model.force_evaluations();
+        println!(
+            "body.fmu, {label}: real-time factor {:.2} ({:.0} µs per 1 ms step; {:.2} force evaluations per step, \
+             {:.1} µs each in the Rust force model = {:.0} % of the time; Simbody core, integrator and outputs {:.0} %)",
+            seconds / wall,
+            wall / steps as f64 * 1e6,
+            evals as f64 / steps as f64,
+            forces / evals.max(1) as f64 * 1e6,
+            100.0 * forces / wall,
+            100.0 * (wall - forces - outputs) / wall,
+        );
+    }
+}
