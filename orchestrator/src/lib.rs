@@ -1,7 +1,12 @@
-//! The master side of the gait co-simulation.
-//!
-//! So far: [`fmu`], a small FMI 2.0 CS importer, and [`ssv`], SSP parameter-set files. The master
-//! algorithm, the SSP system, scenarios, results and plots build on them (see the issues).
+//! The master side of the gait co-simulation: FMI 2.0 import ([`fmu`]), the SSP system
+//! ([`ssd`], [`system`]), parameter sets ([`ssv`]), scenarios ([`scenario`]), the master
+//! algorithm ([`master`]) and runs with their results ([`run`]).
 
 pub mod fmu;
+pub mod master;
+pub mod run;
+pub mod scenario;
+pub mod ssd;
+pub mod ssp;
 pub mod ssv;
+pub mod system;

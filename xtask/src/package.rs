@@ -32,6 +32,8 @@ pub const FMUS: &[FmuCrate] = &[
             "/usr/lib/x86_64-linux-gnu/libSimTKcommon.so.3.7",
         ],
     },
+    // a test FMU for the master algorithms (tests/fmus/integrator)
+    FmuCrate { name: "integrator", package: "integrator-fmu", lib: "integrator", bundle: &[] },
 ];
 
 pub fn root() -> PathBuf {

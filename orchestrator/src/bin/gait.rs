@@ -1,0 +1,139 @@
+//! `gait`: run the seed's experiments on the co-simulation and pack the system for other tools.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use orchestrator::master::InitialInputs;
+use orchestrator::run::{run, RunOptions};
+use orchestrator::scenario::{Scenario, Scheme};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "gait", about = "Neuromechanical gait co-simulation (cpg.fmu + body.fmu, FMI 2.0)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum SchemeArg {
+    GaussSeidel,
+    Jacobi,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario (a name from scenarios/ or a .toml file) into an output folder
+    Run {
+        scenario: String,
+        /// output folder (default out/<scenario>)
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// replace an existing output folder
+        #[arg(long)]
+        force: bool,
+        /// the system structure
+        #[arg(long, default_value = "system/SystemStructure.ssd")]
+        system: PathBuf,
+        /// where the FMUs are
+        #[arg(long, default_value = "target/fmu")]
+        fmu_dir: PathBuf,
+        /// override the scenario's coupling scheme
+        #[arg(long, value_enum)]
+        scheme: Option<SchemeArg>,
+        /// start connected inputs at 0 (as fmpy's simulate_ssp) instead of the initial outputs
+        #[arg(long)]
+        zero_initial_inputs: bool,
+        /// no progress bar
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp runs
+    Pack {
+        #[arg(long, default_value = "target/gait.ssp")]
+        out: PathBuf,
+        #[arg(long, default_value = "system/SystemStructure.ssd")]
+        system: PathBuf,
+        #[arg(long, default_value = "target/fmu")]
+        fmu_dir: PathBuf,
+    },
+}
+
+fn scenario_path(s: &str) -> PathBuf {
+    let p = Path::new(s);
+    if p.extension().is_some() || p.components().count() > 1 {
+        p.to_path_buf()
+    } else {
+        Path::new("scenarios").join(format!("{s}.toml"))
+    }
+}
+
+fn main() -> ExitCode {
+    match real_main() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("gait: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn real_main() -> Result<(), String> {
+    match Cli::parse().command {
+        Command::Run { scenario, out, force, system, fmu_dir, scheme, zero_initial_inputs, quiet } => {
+            let sc = Scenario::read(&scenario_path(&scenario))?;
+            let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
+            let opts = RunOptions {
+                system,
+                fmu_dir,
+                out: out.clone(),
+                force,
+                scheme: scheme.map(|s| match s {
+                    SchemeArg::GaussSeidel => Scheme::GaussSeidel,
+                    SchemeArg::Jacobi => Scheme::Jacobi,
+                }),
+                initial_inputs: if zero_initial_inputs { InitialInputs::Zero } else { InitialInputs::FromOutputs },
+            };
+            let bar = if quiet { ProgressBar::hidden() } else { ProgressBar::new(sc.steps() as u64) };
+            bar.set_style(
+                ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, ETA {eta}")
+                    .expect("valid template")
+                    .progress_chars("=> "),
+            );
+            bar.set_message(format!("{} ({} s)", sc.name, sc.duration));
+            let summary = run(&sc, &opts, |k, _| {
+                if k % 50 == 0 {
+                    bar.set_position(k)
+                }
+            })?;
+            bar.finish_and_clear();
+            let rtf = (summary.simulated_until - summary.start) / summary.wall_seconds;
+            match &summary.error {
+                None => println!(
+                    "{}: {} s simulated in {:.1} s ({rtf:.2}× real time) → {}",
+                    sc.name,
+                    summary.duration,
+                    summary.wall_seconds,
+                    out.display()
+                ),
+                Some(e) => {
+                    return Err(format!(
+                        "{} failed {e}; results up to t = {} are in {}",
+                        sc.name,
+                        summary.simulated_until,
+                        out.display()
+                    ))
+                }
+            }
+            if let Some(v) = summary.metrics.mean_forward_speed {
+                println!("  mean forward pelvis speed {v:.3} m/s");
+            }
+            Ok(())
+        }
+        Command::Pack { out, system, fmu_dir } => {
+            orchestrator::ssp::pack(&system, &fmu_dir, &out)?;
+            println!("{}", out.display());
+            Ok(())
+        }
+    }
+}

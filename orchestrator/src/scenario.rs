@@ -1,0 +1,165 @@
+//! Scenarios as files (TOML): duration, communication step, coupling scheme, parameter sets and
+//! schedules for any input.
+//!
+//! ```toml
+//! name = "freezing"
+//! duration = 12.0
+//! [parameters]            # SSP parameter sets per component (paths relative to the file)
+//! cpg = "../params/cpg/default.ssv"
+//! [[schedule]]
+//! variable = "cpg.mlr.theta"
+//! kind = "piecewise-constant"   # or "piecewise-linear"
+//! points = [[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]
+//! ```
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scheme {
+    /// components in the SSD's order, each seeing the outputs its predecessors just produced
+    #[default]
+    GaussSeidel,
+    /// all components from the outputs at the start of the step
+    Jacobi,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ScheduleKind {
+    PiecewiseConstant,
+    PiecewiseLinear,
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Schedule {
+    /// `component.variable`
+    pub variable: String,
+    pub kind: ScheduleKind,
+    /// (time, value), times increasing
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Schedule {
+    /// Value at `t`: constant before the first and after the last point.
+    pub fn value(&self, t: f64) -> f64 {
+        let p = &self.points;
+        let i = p.partition_point(|(ti, _)| *ti <= t);
+        if i == 0 {
+            return p[0].1;
+        }
+        if i == p.len() || self.kind == ScheduleKind::PiecewiseConstant {
+            return p[i - 1].1;
+        }
+        let ((t0, v0), (t1, v1)) = (p[i - 1], p[i]);
+        v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+    }
+
+    fn check(&self) -> Result<(), String> {
+        let name = &self.variable;
+        if self.points.is_empty() {
+            return Err(format!("schedule of {name}: no points"));
+        }
+        if let Some((t, v)) = self.points.iter().find(|(t, v)| !t.is_finite() || !v.is_finite()) {
+            return Err(format!("schedule of {name}: point ({t}, {v}) is not finite"));
+        }
+        if self.points.windows(2).any(|w| w[1].0 <= w[0].0) {
+            return Err(format!("schedule of {name}: times must increase"));
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    pub duration: f64,
+    #[serde(default = "default_step")]
+    pub step: f64,
+    #[serde(default)]
+    pub start: f64,
+    #[serde(default)]
+    pub scheme: Scheme,
+    /// component → .ssv file
+    #[serde(default)]
+    pub parameters: BTreeMap<String, PathBuf>,
+    /// `component.parameter` → value, applied after the parameter sets
+    #[serde(default)]
+    pub set: BTreeMap<String, f64>,
+    #[serde(default, rename = "schedule")]
+    pub schedules: Vec<Schedule>,
+}
+
+fn default_step() -> f64 {
+    1e-3
+}
+
+impl Scenario {
+    pub fn parse(text: &str, base: &Path) -> Result<Scenario, String> {
+        let mut s: Scenario = toml::from_str(text).map_err(|e| format!("not a scenario: {e}"))?;
+        if !(s.duration.is_finite() && s.duration > 0.0) {
+            return Err(format!("duration {} must be a finite number > 0", s.duration));
+        }
+        if !(s.step.is_finite() && s.step > 0.0 && s.step <= s.duration) {
+            return Err(format!("step {} must be > 0 and at most the duration", s.step));
+        }
+        if !s.start.is_finite() {
+            return Err(format!("start {} is not finite", s.start));
+        }
+        for sch in &s.schedules {
+            sch.check()?;
+        }
+        for (k, v) in &s.set {
+            if !v.is_finite() {
+                return Err(format!("set {k} = {v}: not a finite number"));
+            }
+        }
+        for p in s.parameters.values_mut() {
+            if p.is_relative() {
+                *p = base.join(&*p);
+            }
+        }
+        Ok(s)
+    }
+
+    /// Read a scenario file; `name` may also be a bare name looked up as `<dir>/<name>.toml`.
+    pub fn read(path: &Path) -> Result<Scenario, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read scenario {}: {e}", path.display()))?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::parse(&text, base).map_err(|e| format!("scenario {}: {e}", path.display()))
+    }
+
+    /// Number of communication steps: the grid is start + n·step, n = 0..steps.
+    pub fn steps(&self) -> usize {
+        (self.duration / self.step - 1e-9).ceil() as usize
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn schedules_hold_or_interpolate() {
+        let s = Schedule { variable: "a.b".into(), kind: ScheduleKind::PiecewiseConstant, points: vec![(0.0, 0.0), (3.0, 5.0), (7.0, 0.0)] };
+        assert_eq!([s.value(-1.0), s.value(2.9), s.value(3.0), s.value(6.99), s.value(7.0), s.value(9.0)], [0.0, 0.0, 5.0, 5.0, 0.0, 0.0]);
+        let l = Schedule { kind: ScheduleKind::PiecewiseLinear, ..s };
+        assert_eq!([l.value(1.5), l.value(5.0), l.value(8.0)], [2.5, 2.5, 0.0]);
+    }
+
+    #[test]
+    fn bad_scenarios_are_named() {
+        let base = Path::new(".");
+        assert!(Scenario::parse("name = 'x'\nduration = -1.0", base).unwrap_err().contains("duration -1"));
+        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nstep = 0.0", base).unwrap_err().contains("step 0"));
+        let e = Scenario::parse("name = 'x'\nduration = 1.0\n[[schedule]]\nvariable = 'a.b'\nkind = 'piecewise-linear'\npoints = [[1.0, 0.0], [0.5, 1.0]]", base);
+        assert!(e.unwrap_err().contains("times must increase"));
+        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nspeed = 3", base).unwrap_err().contains("speed"));
+    }
+}
