@@ -228,7 +228,7 @@ impl Fmu {
         let inst = Instance {
             api: self.api.clone(),
             comp,
-            fmu: self.name.clone(),
+            fmu: format!("{instance_name} ({}.fmu)", self.name),
             sink,
             _callbacks: callbacks,
         };

@@ -45,9 +45,11 @@ pub fn test_all() -> Result<()> {
     package::package(&[])?;
     let fmu_dir = package::target_dir().join("fmu");
     run(cargo().args(["test", "--workspace"]).env("GAIT_FMU_DIR", &fmu_dir))?;
+    run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
     run(Command::new(python())
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("GAIT_FMU_DIR", &fmu_dir)
+        .env("GAIT_BIN", package::target_dir().join("release/gait"))
         .current_dir(root()))?;
     Ok(())
 }

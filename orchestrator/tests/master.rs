@@ -1,0 +1,163 @@
+//! The master algorithm on the project's FMUs (`cargo xtask test` packages them first).
+
+use orchestrator::master::{InitialInputs, Master, MasterConfig};
+use orchestrator::run::{run, RunOptions};
+use orchestrator::scenario::{Scenario, Scheme};
+use orchestrator::ssd::SystemStructure;
+use orchestrator::system::System;
+use std::path::{Path, PathBuf};
+
+fn fmu_dir() -> PathBuf {
+    let dir = std::env::var_os("GAIT_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"));
+    for f in ["cpg", "body", "integrator"] {
+        assert!(dir.join(format!("{f}.fmu")).exists(), "{f}.fmu missing in {}: run `cargo xtask package`", dir.display());
+    }
+    dir
+}
+
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+}
+
+/// x' = v (component x), v' = −k·x (component v): two integrator FMUs.
+fn oscillator_ssd() -> String {
+    let comp = |name: &str| {
+        format!(
+            r#"<ssd:Component name="{name}" source="resources/integrator.fmu"><ssd:Connectors>
+            <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>
+            <ssd:Connector name="y" kind="output"><ssc:Real/></ssd:Connector></ssd:Connectors></ssd:Component>"#
+        )
+    };
+    format!(
+        r#"<?xml version="1.0"?><ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+        xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="oscillator">
+        <ssd:System name="oscillator"><ssd:Elements>{}{}</ssd:Elements><ssd:Connections>
+        <ssd:Connection startElement="x" startConnector="y" endElement="v" endConnector="u"/>
+        <ssd:Connection startElement="v" startConnector="y" endElement="x" endConnector="u"/>
+        </ssd:Connections></ssd:System></ssd:SystemStructureDescription>"#,
+        comp("x"),
+        comp("v")
+    )
+}
+
+fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
+    let k = 4.0; // ω = 2 rad/s
+    let ssd = SystemStructure::parse(&oscillator_ssd()).unwrap();
+    let system = System::load(&ssd, &fmu_dir()).unwrap();
+    let settings = vec![(0, "y0".to_string(), 1.0), (1, "gain".to_string(), -k)];
+    let config = MasterConfig { start: 0.0, step: h, stop: None, scheme, initial_inputs: InitialInputs::FromOutputs };
+    let mut m = Master::new(system, &settings, &[], config).unwrap();
+    let steps = (1.0 / h).round() as usize;
+    let mut worst = 0.0f64;
+    for _ in 0..steps {
+        m.step().unwrap();
+        let exact = (2.0 * m.time()).cos();
+        worst = worst.max((m.outputs(0)[0] - exact).abs());
+    }
+    worst
+}
+
+#[test]
+fn gauss_seidel_and_jacobi_converge_at_first_order() {
+    for scheme in [Scheme::GaussSeidel, Scheme::Jacobi] {
+        let (e1, e2, e3) = (oscillator_error(scheme, 0.01), oscillator_error(scheme, 0.005), oscillator_error(scheme, 0.0025));
+        let (r1, r2) = (e1 / e2, e2 / e3);
+        assert!((1.8..2.2).contains(&r1) && (1.8..2.2).contains(&r2), "{scheme:?}: errors {e1:.3e} {e2:.3e} {e3:.3e}");
+    }
+}
+
+fn gait_master(scheme: Scheme) -> Master {
+    let ssd = SystemStructure::read(&root().join("system/SystemStructure.ssd")).unwrap();
+    let system = System::load(&ssd, &fmu_dir()).unwrap();
+    let config = MasterConfig { start: 0.0, step: 1e-3, stop: None, scheme, initial_inputs: InitialInputs::FromOutputs };
+    Master::new(system, &[], &[], config).unwrap()
+}
+
+#[test]
+fn saving_both_fmus_and_going_back_reproduces_the_continuation_bit_exactly() {
+    let mut m = gait_master(Scheme::GaussSeidel);
+    for _ in 0..300 {
+        m.step().unwrap();
+    }
+    let saved = m.save().unwrap();
+    let run = |m: &mut Master| {
+        let mut rows = Vec::new();
+        for _ in 0..300 {
+            m.step().unwrap();
+            rows.extend_from_slice(m.outputs(0));
+            rows.extend_from_slice(m.outputs(1));
+        }
+        rows
+    };
+    let first = run(&mut m);
+    m.restore(&saved).unwrap();
+    assert_eq!(m.time(), 0.3);
+    let again = run(&mut m);
+    assert!(first.iter().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits()));
+}
+
+fn load_err(ssd: &str) -> String {
+    match System::load(&SystemStructure::parse(ssd).unwrap(), &fmu_dir()) {
+        Ok(_) => panic!("loaded"),
+        Err(e) => e,
+    }
+}
+
+#[test]
+fn bad_systems_are_refused_with_the_culprit_named() {
+    let good = oscillator_ssd();
+    let e = load_err(&good.replace("resources/integrator.fmu\"", "resources/missing.fmu\""));
+    assert!(e.contains("missing.fmu") && e.contains("\"x\""), "{e}");
+    let e = load_err(&good.replace(r#"endElement="v" endConnector="u""#, r#"endElement="v" endConnector="w""#));
+    assert!(e.contains("x.y → v.w") && e.contains("no variable \"w\""), "{e}");
+    let e = load_err(&good.replace(r#"startElement="x" startConnector="y" endElement="v" endConnector="u""#, r#"startElement="x" startConnector="u" endElement="v" endConnector="u""#));
+    assert!(e.contains("x.u has causality Input"), "{e}");
+}
+
+fn options(out: &Path, system: &Path) -> RunOptions {
+    RunOptions {
+        system: system.to_path_buf(),
+        fmu_dir: fmu_dir(),
+        out: out.to_path_buf(),
+        force: false,
+        scheme: None,
+        initial_inputs: InitialInputs::FromOutputs,
+    }
+}
+
+#[test]
+fn a_failure_midway_keeps_the_results_and_says_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssd = dir.path().join("osc.ssd");
+    std::fs::write(&ssd, oscillator_ssd()).unwrap();
+    let sc = Scenario::parse("name = 'osc'\nduration = 1.0\nstep = 0.01\n[set]\n'x.y0' = 1.0\n'v.gain' = -4.0\n'v.fail_at' = 0.5", dir.path()).unwrap();
+    let out = dir.path().join("run");
+    let s = run(&sc, &options(&out, &ssd), |_, _| ()).unwrap();
+    assert!(!s.completed);
+    let err = s.error.unwrap();
+    assert!(err.contains("t = 0.50") && err.contains("v (integrator.fmu): fmi2DoStep returned Error") && err.contains("asked to fail"), "{err}");
+    let rows = std::fs::read_to_string(out.join("signals.csv")).unwrap().lines().count();
+    assert_eq!(rows, 1 + 51, "header, t = 0 and 50 steps");
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("\"completed\": false"));
+    // the folder exists now: never silently overwritten
+    let e = run(&sc, &options(&out, &ssd), |_, _| ()).unwrap_err();
+    assert!(e.contains("exists") && e.contains("--force"), "{e}");
+}
+
+#[test]
+fn unknown_inputs_and_parameters_in_a_scenario_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssd = dir.path().join("osc.ssd");
+    std::fs::write(&ssd, oscillator_ssd()).unwrap();
+    let sched = "name = 'osc'\nduration = 0.1\n[[schedule]]\nvariable = 'x.speed'\nkind = 'piecewise-constant'\npoints = [[0.0, 1.0]]";
+    let e = run(&Scenario::parse(sched, dir.path()).unwrap(), &options(&dir.path().join("a"), &ssd), |_, _| ()).unwrap_err();
+    assert!(e.contains("x.speed") && e.contains("no variable \"speed\""), "{e}");
+    let connected = sched.replace("x.speed", "x.u");
+    let e = run(&Scenario::parse(&connected, dir.path()).unwrap(), &options(&dir.path().join("b"), &ssd), |_, _| ()).unwrap_err();
+    assert!(e.contains("already connected"), "{e}");
+    let e = run(&Scenario::parse("name = 'osc'\nduration = 0.1\n[set]\n'w.gain' = 1.0", dir.path()).unwrap(), &options(&dir.path().join("c"), &ssd), |_, _| ()).unwrap_err();
+    assert!(e.contains("no component \"w\""), "{e}");
+}

@@ -1,0 +1,36 @@
+"""Two masters on one wiring: the orchestrator in Jacobi mode and fmpy.ssp.simulate_ssp on the
+same gait.ssp give the same trajectories (2 s of the real coupled system)."""
+
+import os
+import subprocess
+
+import numpy as np
+from fmpy.ssp.simulation import simulate_ssp
+
+from conftest import FMU_DIR, ROOT
+
+GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
+
+
+def test_orchestrator_jacobi_equals_fmpy_simulate_ssp(tmp_path):
+    ssp = tmp_path / "gait.ssp"
+    subprocess.run([GAIT, "pack", "--out", str(ssp), "--fmu-dir", str(FMU_DIR),
+                    "--system", str(ROOT / "system/SystemStructure.ssd")], check=True)
+    scenario = tmp_path / "crosscheck.toml"
+    scenario.write_text('name = "crosscheck"\nduration = 2.0\nstep = 0.001\nscheme = "jacobi"\n')
+    out = tmp_path / "run"
+    subprocess.run([GAIT, "run", str(scenario), "--out", str(out), "--fmu-dir", str(FMU_DIR), "--quiet",
+                    "--system", str(ROOT / "system/SystemStructure.ssd"), "--zero-initial-inputs"], check=True)
+    ours = np.genfromtxt(out / "signals.csv", delimiter=",", names=True, deletechars="")
+    theirs = simulate_ssp(str(ssp), stop_time=2.0, step_size=0.001)
+    # fmpy labels a row with the time the step started: its row k is our row k + 1
+    n = 2000
+    checked = 0
+    for name in theirs.dtype.names[1:]:
+        if name not in ours.dtype.names:
+            continue  # fmpy also records the input connectors
+        a, b = ours[name][1:n + 1], theirs[name][:n]
+        assert np.max(np.abs(a - b)) <= 1e-9, name
+        checked += 1
+    assert checked == 16 + 16 + 4 + 1  # every output with a connection: excitations; fiber velocities, foot forces, tilt
+    assert np.ptp(ours["body.pelvis.ty"][: n + 1]) > 1e-3  # the system moved
