@@ -37,7 +37,35 @@ pub struct Summary {
     pub steps: u64,
     pub wall_seconds: f64,
     pub signals: String,
+    /// windows where θMLR ≥ 1 (the freeze command), for the plots
+    pub freeze_windows: Vec<(f64, f64)>,
     pub metrics: Metrics,
+}
+
+/// Where a scenario holds `cpg.mlr.theta` at 1 or more (its freezing command).
+pub fn freeze_windows(scenario: &Scenario) -> Vec<(f64, f64)> {
+    let end = scenario.start + scenario.duration;
+    let mut out = Vec::new();
+    for s in scenario.schedules.iter().filter(|s| s.variable == "cpg.mlr.theta") {
+        let mut open: Option<f64> = None;
+        let n = 2000;
+        for k in 0..=n {
+            let t = scenario.start + scenario.duration * k as f64 / n as f64;
+            let on = s.value(t) >= 1.0;
+            match (on, open) {
+                (true, None) => open = Some(t),
+                (false, Some(a)) => {
+                    out.push((a, t));
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(a) = open {
+            out.push((a, end));
+        }
+    }
+    out
 }
 
 /// First gait numbers, when the system has a body (the full metrics come with the objective).
@@ -211,6 +239,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         steps: master.steps_taken(),
         wall_seconds: wall.elapsed().as_secs_f64(),
         signals: "signals.csv".into(),
+        freeze_windows: freeze_windows(scenario),
         metrics: rec.metrics(),
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serializes");

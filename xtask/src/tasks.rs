@@ -28,14 +28,13 @@ fn check_python_packages() -> Result<()> {
 }
 
 pub fn main_job() -> Result<()> {
-    check_python_packages()?;
-    let fmus = package::package(&[])?;
-    let out = root().join("out/open-loop");
-    std::fs::create_dir_all(&out)?;
-    run(Command::new(python())
-        .arg(root().join("tools/open_loop.py"))
-        .arg(&fmus[0])
-        .arg(&out))?;
+    package::package(&[])?;
+    run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
+    let gait = package::target_dir().join("release/gait");
+    for scenario in ["normal", "freezing"] {
+        // the main job may redo its own output folders
+        run(Command::new(&gait).args(["run", scenario, "--force"]).current_dir(root()))?;
+    }
     Ok(())
 }
 

@@ -47,6 +47,13 @@ enum Command {
         /// no progress bar
         #[arg(long)]
         quiet: bool,
+        /// no plots
+        #[arg(long)]
+        no_plots: bool,
+    },
+    /// Redraw the plots of a run folder
+    Plot {
+        folder: PathBuf,
     },
     /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp runs
     Pack {
@@ -80,7 +87,7 @@ fn main() -> ExitCode {
 
 fn real_main() -> Result<(), String> {
     match Cli::parse().command {
-        Command::Run { scenario, out, force, system, fmu_dir, scheme, zero_initial_inputs, quiet } => {
+        Command::Run { scenario, out, force, system, fmu_dir, scheme, zero_initial_inputs, quiet, no_plots } => {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
             let opts = RunOptions {
@@ -127,6 +134,21 @@ fn real_main() -> Result<(), String> {
             }
             if let Some(v) = summary.metrics.mean_forward_speed {
                 println!("  mean forward pelvis speed {v:.3} m/s");
+            }
+            if !no_plots {
+                for p in orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows)? {
+                    println!("  {}", p.display());
+                }
+            }
+            Ok(())
+        }
+        Command::Plot { folder } => {
+            let text = std::fs::read_to_string(folder.join("summary.json"))
+                .map_err(|e| format!("{}: no summary.json ({e}): not a run folder", folder.display()))?;
+            let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
+            let windows: Vec<(f64, f64)> = serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default();
+            for p in orchestrator::plots::plot_run(&folder, Path::new("."), &windows)? {
+                println!("{}", p.display());
             }
             Ok(())
         }

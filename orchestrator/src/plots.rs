@@ -1,0 +1,408 @@
+//! PNG plots of a run, in the spirit of the seed's figures: the CPG layers and sensory signals,
+//! muscle activations by group, joint angles against the human mean ± SD over a gait cycle,
+//! pelvis height and speed, and a stick-figure filmstrip coloured by activation. They read the
+//! run's `signals.csv`, so `gait plot <folder>` can redraw any run.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// A run's signals by column name.
+pub struct Signals {
+    pub time: Vec<f64>,
+    columns: HashMap<String, Vec<f64>>,
+}
+
+impl Signals {
+    pub fn read(path: &Path) -> Result<Signals, String> {
+        let mut r = csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let names: Vec<String> = r.headers().map_err(|e| e.to_string())?.iter().map(String::from).collect();
+        let mut cols = vec![Vec::new(); names.len()];
+        for rec in r.records() {
+            let rec = rec.map_err(|e| format!("{}: {e}", path.display()))?;
+            for (c, f) in cols.iter_mut().zip(rec.iter()) {
+                c.push(f.parse::<f64>().unwrap_or(f64::NAN));
+            }
+        }
+        let time = cols.first().cloned().unwrap_or_default();
+        Ok(Signals { time, columns: names.into_iter().zip(cols).collect() })
+    }
+
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        self.columns.get(name).map(|v| v.as_slice())
+    }
+}
+
+const FONT_CANDIDATES: &[&str] = &[
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+];
+
+/// plotters' pure-Rust text needs a TTF registered once per process.
+fn register_font() -> Result<(), String> {
+    static DONE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    DONE.get_or_init(|| {
+        let bytes = FONT_CANDIDATES
+            .iter()
+            .find_map(|p| std::fs::read(p).ok())
+            .ok_or("no DejaVu Sans font for the plots: install fonts-dejavu-core (tools/setup.sh does)")?;
+        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| "the DejaVu Sans font cannot be read".to_string())
+    })
+    .clone()
+}
+
+type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("plotting: {e:?}")
+}
+
+fn range(values: &[&[f64]]) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values {
+        for &x in v.iter().filter(|x| x.is_finite()) {
+            lo = lo.min(x);
+            hi = hi.max(x);
+        }
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-6);
+    (lo - pad, hi + pad)
+}
+
+/// One panel: lines over time, optional shaded windows.
+fn panel(area: &Area, title: &str, t: &[f64], lines: &[(String, &[f64], RGBColor)], shade: &[(f64, f64)]) -> Result<(), String> {
+    let (y0, y1) = range(&lines.iter().map(|l| l.1).collect::<Vec<_>>());
+    let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(1.0).max(1e-9));
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 15))
+        .margin(6)
+        .x_label_area_size(22)
+        .y_label_area_size(48)
+        .build_cartesian_2d(t0..t1, y0..y1)
+        .map_err(err)?;
+    chart.configure_mesh().x_labels(6).y_labels(5).label_style(("sans-serif", 11)).draw().map_err(err)?;
+    for &(a, b) in shade {
+        chart.draw_series(std::iter::once(Rectangle::new([(a, y0), (b, y1)], RGBColor(225, 225, 225).filled()))).map_err(err)?;
+    }
+    for (name, v, color) in lines {
+        let c = *color;
+        chart
+            .draw_series(LineSeries::new(t.iter().zip(v.iter()).map(|(a, b)| (*a, *b)), c.stroke_width(1)))
+            .map_err(err)?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], c));
+    }
+    if lines.len() > 1 {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .label_font(("sans-serif", 10))
+            .background_style(WHITE.mix(0.7))
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+const RED: RGBColor = RGBColor(214, 39, 40);
+const BLUE: RGBColor = RGBColor(31, 119, 180);
+const GREEN: RGBColor = RGBColor(44, 160, 44);
+const ORANGE: RGBColor = RGBColor(255, 127, 14);
+const PURPLE: RGBColor = RGBColor(148, 103, 189);
+const GREY: RGBColor = RGBColor(90, 90, 90);
+const PALETTE: [RGBColor; 6] = [RED, BLUE, GREEN, ORANGE, PURPLE, GREY];
+
+const CPGS: [&str; 4] = ["hip1", "hip2", "knee", "ankle"];
+
+/// Muscle groups of one leg, as the contract wires them.
+pub const GROUPS: [(&str, &[&str]); 8] = [
+    ("hip1 flex (hip flexors)", &["iliacus", "psoas"]),
+    ("hip1 ext (glutei)", &["glmax1", "glmax2", "glmax3", "glmed1", "glmed2", "glmed3"]),
+    ("hip2 flex (rectus femoris)", &["recfem"]),
+    ("hip2 ext (hamstrings)", &["bflh", "semimem", "semiten"]),
+    ("knee flex (gastrocnemii, bfsh)", &["gasmed", "gaslat", "bfsh"]),
+    ("knee ext (vasti)", &["vasint", "vaslat", "vasmed"]),
+    ("ankle flex (dorsiflexors)", &["tibant", "edl", "ehl"]),
+    ("ankle ext (soleus)", &["soleus"]),
+];
+
+fn save(path: &Path, w: u32, h: u32, draw: impl FnOnce(&Area) -> Result<(), String>) -> Result<PathBuf, String> {
+    let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    draw(&root)?;
+    root.present().map_err(|e| format!("writing {}: {e:?}", path.display()))?;
+    Ok(path.to_path_buf())
+}
+
+fn need<'a>(s: &'a Signals, name: &str) -> Result<&'a [f64], String> {
+    s.get(name).ok_or_else(|| format!("signals.csv has no column {name}"))
+}
+
+fn cpg_layers(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    save(&dir.join("cpg_layers.png"), 1500, 1000, |root| {
+        let cells = root.split_evenly((4, 3));
+        for (i, c) in CPGS.iter().enumerate() {
+            for (j, layer) in ["rg", "pf", "mn"].iter().enumerate() {
+                let f = need(s, &format!("cpg.r.{c}.flex.{layer}"))?;
+                let e = need(s, &format!("cpg.r.{c}.ext.{layer}"))?;
+                let title = format!("right {c}: {}", layer.to_uppercase());
+                panel(&cells[i * 3 + j], &title, &s.time, &[("flex".into(), f, RED), ("ext".into(), e, BLUE)], shade)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+fn sensors(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    save(&dir.join("sensors.png"), 1500, 700, |root| {
+        let cells = root.split_evenly((2, 3));
+        for (k, c) in CPGS.iter().enumerate() {
+            let f = need(s, &format!("cpg.r.{c}.flex.ia"))?;
+            let e = need(s, &format!("cpg.r.{c}.ext.ia"))?;
+            panel(&cells[k], &format!("right {c}: Ia"), &s.time, &[("flex".into(), f, RED), ("ext".into(), e, BLUE)], shade)?;
+        }
+        let ground: Vec<(String, &[f64], RGBColor)> = vec![
+            ("GB right".into(), need(s, "cpg.r.gb")?, RED),
+            ("GF right".into(), need(s, "cpg.r.gf")?, ORANGE),
+            ("GB left".into(), need(s, "cpg.l.gb")?, BLUE),
+            ("GF left".into(), need(s, "cpg.l.gf")?, PURPLE),
+        ];
+        panel(&cells[4], "ground contact (GB heel, GF toes)", &s.time, &ground, shade)?;
+        panel(&cells[5], "trunk (FB back, FF forward)", &s.time, &[("FB".into(), need(s, "cpg.fb")?, GREEN), ("FF".into(), need(s, "cpg.ff")?, GREY)], shade)
+    })
+}
+
+fn activations(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    save(&dir.join("activations.png"), 1500, 900, |root| {
+        let cells = root.split_evenly((4, 2));
+        for (k, (title, muscles)) in GROUPS.iter().enumerate() {
+            let mut lines = Vec::new();
+            for (i, m) in muscles.iter().enumerate() {
+                lines.push((m.to_string(), need(s, &format!("body.muscle.{m}_r.activation"))?, PALETTE[i % PALETTE.len()]));
+            }
+            panel(&cells[k], &format!("right {title}: activation"), &s.time, &lines, shade)?;
+        }
+        Ok(())
+    })
+}
+
+fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    let vx = need(s, "body.pelvis.vx")?;
+    let dt = (s.time.get(1).copied().unwrap_or(1.0) - s.time[0]).max(1e-9);
+    let w = ((0.5 / dt).round() as usize).max(1);
+    let mut avg = vec![f64::NAN; vx.len()];
+    let mut sum = 0.0;
+    for i in 0..vx.len() {
+        sum += vx[i];
+        if i >= w {
+            sum -= vx[i - w];
+        }
+        if i + 1 >= w {
+            avg[i] = sum / w as f64;
+        }
+    }
+    save(&dir.join("pelvis.png"), 1200, 700, |root| {
+        let cells = root.split_evenly((2, 1));
+        panel(&cells[0], "pelvis height (m)", &s.time, &[("pelvis.ty".into(), need(s, "body.pelvis.ty")?, GREY)], shade)?;
+        panel(
+            &cells[1],
+            "pelvis forward speed (m/s)",
+            &s.time,
+            &[("pelvis.vx".into(), vx, BLUE), ("0.5 s moving average".into(), &avg, RED)],
+            shade,
+        )
+    })
+}
+
+/// The human reference (Winter): for hip, knee, ankle, mean and SD (degrees) on 0..100 %.
+fn reference(root: &Path) -> Result<Vec<(f64, [f64; 3], [f64; 3])>, String> {
+    let path = root.join("data/gait/kinematics_winter_normal_cadence.csv");
+    let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let mut out = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| e.to_string())?;
+        let f = |i: usize| rec.get(i).and_then(|x| x.parse::<f64>().ok()).unwrap_or(f64::NAN);
+        out.push((f(0), [f(1), f(4), f(7)], [f(2), f(5), f(8)]));
+    }
+    Ok(out)
+}
+
+/// Right heel strikes: the heel force crossing 5 % of body weight upwards.
+pub fn heel_strikes(time: &[f64], heel: &[f64], body_weight: f64) -> Vec<f64> {
+    let level = 0.05 * body_weight;
+    heel.windows(2).zip(time.windows(2)).filter(|(f, _)| f[0] < level && f[1] >= level).map(|(_, t)| t[1]).collect()
+}
+
+fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    let deg = 180.0 / std::f64::consts::PI;
+    let joints = ["hip", "knee", "ankle"];
+    let angle = |j: &str, side: &str| -> Result<Vec<f64>, String> {
+        Ok(need(s, &format!("body.joint.{j}_{side}.angle"))?.iter().map(|x| x * deg).collect())
+    };
+    let refs = reference(repo)?;
+    let strikes: Vec<f64> = heel_strikes(&s.time, need(s, "body.foot_r.heel.force")?, 738.8)
+        .into_iter()
+        .filter(|t| *t >= 2.0)
+        .collect();
+    save(&dir.join("joint_angles.png"), 1500, 800, |root| {
+        let cells = root.split_evenly((2, 3));
+        for (k, j) in joints.iter().enumerate() {
+            let (r, l) = (angle(j, "r")?, angle(j, "l")?);
+            panel(&cells[k], &format!("{j} angle (deg) over time"), &s.time, &[("right".into(), &r, RED), ("left".into(), &l, BLUE)], shade)?;
+            // one gait cycle: right heel strike to right heel strike, human mean ± SD behind
+            let area = &cells[3 + k];
+            let band_lo: Vec<f64> = refs.iter().map(|x| x.1[k] - x.2[k]).collect();
+            let band_hi: Vec<f64> = refs.iter().map(|x| x.1[k] + x.2[k]).collect();
+            let mut cycles: Vec<Vec<f64>> = Vec::new();
+            for w in strikes.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let cycle: Vec<f64> = (0..=50)
+                    .map(|p| {
+                        let t = a + (b - a) * p as f64 / 50.0;
+                        let i = s.time.partition_point(|x| *x < t).min(r.len() - 1);
+                        r[i]
+                    })
+                    .collect();
+                cycles.push(cycle);
+            }
+            let mut all: Vec<&[f64]> = vec![&band_lo, &band_hi];
+            all.extend(cycles.iter().map(|c| c.as_slice()));
+            let (y0, y1) = range(&all);
+            let title = if cycles.is_empty() {
+                format!("{j}: no complete gait cycle after 2 s (human mean ± SD)")
+            } else {
+                format!("{j}: {} right cycles after 2 s vs human mean ± SD", cycles.len())
+            };
+            let mut chart = ChartBuilder::on(area)
+                .caption(title, ("sans-serif", 15))
+                .margin(6)
+                .x_label_area_size(22)
+                .y_label_area_size(48)
+                .build_cartesian_2d(0.0..100.0, y0..y1)
+                .map_err(err)?;
+            chart.configure_mesh().x_labels(6).y_labels(5).label_style(("sans-serif", 11)).draw().map_err(err)?;
+            let pct: Vec<f64> = refs.iter().map(|x| x.0).collect();
+            let poly: Vec<(f64, f64)> = pct
+                .iter()
+                .zip(&band_hi)
+                .map(|(a, b)| (*a, *b))
+                .chain(pct.iter().zip(&band_lo).rev().map(|(a, b)| (*a, *b)))
+                .collect();
+            chart.draw_series(std::iter::once(Polygon::new(poly, RGBColor(200, 200, 200).filled()))).map_err(err)?;
+            chart.draw_series(LineSeries::new(pct.iter().zip(refs.iter()).map(|(p, x)| (*p, x.1[k])), GREY.stroke_width(2))).map_err(err)?;
+            for c in &cycles {
+                chart
+                    .draw_series(LineSeries::new(c.iter().enumerate().map(|(i, v)| (i as f64 * 2.0, *v)), RED.stroke_width(1)))
+                    .map_err(err)?;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// A stick figure every 0.25 s, side by side, muscles coloured by activation (white → red).
+fn filmstrip(s: &Signals, dir: &Path) -> Result<PathBuf, String> {
+    let frames: Vec<usize> = {
+        let dt = 0.25;
+        let mut v = Vec::new();
+        let mut next = s.time[0];
+        for (i, t) in s.time.iter().enumerate() {
+            if *t >= next - 1e-9 {
+                v.push(i);
+                next += dt;
+            }
+        }
+        v
+    };
+    let m = |name: &str, i: usize| -> Result<(f64, f64), String> {
+        Ok((need(s, &format!("body.marker.{name}.x"))?[i], need(s, &format!("body.marker.{name}.y"))?[i]))
+    };
+    let spacing = 0.9;
+    let width = (frames.len() as f64 * spacing).max(1.0);
+    save(&dir.join("filmstrip.png"), (frames.len() as u32 * 90).clamp(400, 6000), 420, |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption("stick figure every 0.25 s (pelvis centred; muscles white → red with activation)", ("sans-serif", 15))
+            .margin(8)
+            .build_cartesian_2d(-0.5..width, -0.05..1.9)
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(vec![(-0.5, 0.0), (width, 0.0)], GREY.stroke_width(1))))
+            .map_err(err)?;
+        for (k, &i) in frames.iter().enumerate() {
+            let x0 = need(s, "body.pelvis.tx")?[i] - k as f64 * spacing;
+            let p = |name: &str| -> Result<(f64, f64), String> { m(name, i).map(|(x, y)| (x - x0, y)) };
+            let act = |muscles: &[&str], side: &str| -> Result<f64, String> {
+                let mut a: f64 = 0.0;
+                for mu in muscles {
+                    a = a.max(need(s, &format!("body.muscle.{mu}_{side}.activation"))?[i]);
+                }
+                Ok(a)
+            };
+            let heat = |a: f64| RGBColor(255, (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8, (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8);
+            let head = p("head")?;
+            for (side, bone) in [("l", RGBColor(120, 120, 200)), ("r", RGBColor(40, 40, 40))] {
+                let (hip, knee, ankle, heel, toe) =
+                    (p(&format!("hip_{side}"))?, p(&format!("knee_{side}"))?, p(&format!("ankle_{side}"))?, p(&format!("heel_{side}"))?, p(&format!("toe_{side}"))?);
+                let mid = |a: (f64, f64), b: (f64, f64), f: f64| (a.0 + (b.0 - a.0) * f, a.1 + (b.1 - a.1) * f);
+                // muscle lines: front and back of the thigh and shank
+                let front = |a: (f64, f64), d: f64| (a.0 + d, a.1);
+                let lines = [
+                    (front(mid(head, hip, 0.8), 0.05), front(mid(hip, knee, 0.4), 0.04), &GROUPS[0].1[..]),
+                    (front(mid(head, hip, 0.85), -0.08), front(mid(hip, knee, 0.3), -0.05), &GROUPS[1].1[..]),
+                    (front(mid(hip, knee, 0.2), 0.05), front(knee, 0.04), &GROUPS[5].1[..]),
+                    (front(mid(hip, knee, 0.1), -0.04), front(mid(knee, ankle, 0.1), -0.03), &GROUPS[3].1[..]),
+                    (front(knee, -0.03), front(heel, -0.01), &GROUPS[4].1[..]),
+                    (front(mid(knee, ankle, 0.3), -0.02), front(heel, 0.0), &GROUPS[7].1[..]),
+                    (front(mid(knee, ankle, 0.2), 0.03), front(mid(ankle, toe, 0.4), 0.0), &GROUPS[6].1[..]),
+                ];
+                for (a, b, group) in lines {
+                    let c = heat(act(group, side)?);
+                    chart.draw_series(std::iter::once(PathElement::new(vec![a, b], c.stroke_width(4)))).map_err(err)?;
+                }
+                chart
+                    .draw_series(std::iter::once(PathElement::new(vec![hip, knee, ankle, heel, toe, ankle], bone.stroke_width(2))))
+                    .map_err(err)?;
+            }
+            let hips = mid2(p("hip_r")?, p("hip_l")?);
+            chart.draw_series(std::iter::once(PathElement::new(vec![hips, head], BLACK.stroke_width(3)))).map_err(err)?;
+            chart.draw_series(std::iter::once(Circle::new(head, 6, BLACK.filled()))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(format!("{:.2} s", s.time[i]), (k as f64 * spacing - 0.15, 1.82), ("sans-serif", 11))))
+                .map_err(err)?;
+        }
+        Ok(())
+    })
+}
+
+fn mid2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+    ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0)
+}
+
+/// Draw every plot of a run folder; `shade` marks windows (e.g. θMLR = 5). `repo` is where
+/// `data/gait/` is.
+pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
+    register_font()?;
+    let s = Signals::read(&dir.join("signals.csv"))?;
+    if s.time.len() < 2 {
+        return Err(format!("{}: too few samples to plot", dir.display()));
+    }
+    let mut out = Vec::new();
+    if s.get("cpg.r.hip1.flex.rg").is_some() {
+        out.push(cpg_layers(&s, dir, shade)?);
+        out.push(sensors(&s, dir, shade)?);
+    }
+    if s.get("body.pelvis.ty").is_some() {
+        out.push(activations(&s, dir, shade)?);
+        out.push(pelvis(&s, dir, shade)?);
+        out.push(joint_angles(&s, dir, repo, shade)?);
+        out.push(filmstrip(&s, dir)?);
+    }
+    Ok(out)
+}
