@@ -4,6 +4,7 @@
 
 pub mod fmu;
 pub mod master;
+pub mod motion;
 pub mod plots;
 pub mod run;
 pub mod scenario;

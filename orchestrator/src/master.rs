@@ -71,14 +71,24 @@ pub struct Master {
     schedules: Vec<(usize, u32, Schedule)>,
     scratch_vrs: Vec<u32>,
     scratch_values: Vec<f64>,
+    /// wall time inside each component's FMI calls (set, step, get), for the benchmark
+    fmu_seconds: Vec<f64>,
 }
 
 fn fmu_error(t: f64, e: FmuError) -> RunError {
-    RunError { time: t, message: e.to_string() }
+    RunError {
+        time: t,
+        message: e.to_string(),
+    }
 }
 
 impl Master {
-    pub fn new(system: System, settings: &[Setting], schedules: &[Schedule], config: MasterConfig) -> Result<Master, RunError> {
+    pub fn new(
+        system: System,
+        settings: &[Setting],
+        schedules: &[Schedule],
+        config: MasterConfig,
+    ) -> Result<Master, RunError> {
         let t0 = config.start;
         let err = |m: String| RunError { time: t0, message: m };
         let mut resolved = Vec::new();
@@ -86,10 +96,16 @@ impl Master {
             let (c, vr) = system.resolve(&s.variable).map_err(err)?;
             let v = &system.components[c].fmu.description().variables()[vr as usize];
             if v.causality != Causality::Input {
-                return Err(err(format!("schedule of {}: not an input (causality {:?})", s.variable, v.causality)));
+                return Err(err(format!(
+                    "schedule of {}: not an input (causality {:?})",
+                    s.variable, v.causality
+                )));
             }
             if system.links.iter().any(|l| l.to == c && l.to_vr == vr) {
-                return Err(err(format!("schedule of {}: the input is already connected", s.variable)));
+                return Err(err(format!(
+                    "schedule of {}: the input is already connected",
+                    s.variable
+                )));
             }
             resolved.push((c, vr, s.clone()));
         }
@@ -105,7 +121,12 @@ impl Master {
                     Some(BaseType::Real) => inst.set_real(&vr, &[*value]),
                     Some(BaseType::Integer) => inst.set_integer(&vr, &[*value as i32]),
                     Some(BaseType::Boolean) => inst.set_boolean(&vr, &[*value != 0.0]),
-                    _ => return Err(err(format!("{}.{name}: only Real, Integer and Boolean can be set", comp.name))),
+                    _ => {
+                        return Err(err(format!(
+                            "{}.{name}: only Real, Integer and Boolean can be set",
+                            comp.name
+                        )))
+                    }
                 };
                 r.map_err(|e| fmu_error(t0, e))?;
             }
@@ -129,7 +150,12 @@ impl Master {
         let link_source = system
             .links
             .iter()
-            .map(|l| output_vrs[l.from].iter().position(|&v| v == l.from_vr).expect("a link starts at a Real output"))
+            .map(|l| {
+                output_vrs[l.from]
+                    .iter()
+                    .position(|&v| v == l.from_vr)
+                    .expect("a link starts at a Real output")
+            })
             .collect();
         let mut inputs = vec![Vec::new(); system.components.len()];
         for (i, l) in system.links.iter().enumerate() {
@@ -150,7 +176,9 @@ impl Master {
             schedules: resolved,
             scratch_vrs: Vec::new(),
             scratch_values: Vec::new(),
+            fmu_seconds: Vec::new(),
         };
+        m.fmu_seconds = vec![0.0; m.instances.len()];
         for c in 0..m.instances.len() {
             m.read_outputs(c)?;
         }
@@ -219,7 +247,9 @@ impl Master {
         if self.scratch_vrs.is_empty() {
             return Ok(());
         }
-        self.instances[c].set_real(&self.scratch_vrs, &self.scratch_values).map_err(|e| fmu_error(t, e))
+        self.instances[c]
+            .set_real(&self.scratch_vrs, &self.scratch_values)
+            .map_err(|e| fmu_error(t, e))
     }
 
     /// One communication step from t_n to t_{n+1}.
@@ -227,24 +257,33 @@ impl Master {
         let t = self.time();
         let h = self.config.step;
         let n = self.instances.len();
+        let clock = std::time::Instant::now;
         match self.config.scheme {
             Scheme::GaussSeidel => {
                 for c in 0..n {
+                    let start = clock();
                     self.set_inputs(c, t)?;
                     self.instances[c].do_step(t, h).map_err(|e| fmu_error(t, e))?;
                     self.read_outputs(c)?;
+                    self.fmu_seconds[c] += start.elapsed().as_secs_f64();
                     self.refresh_links_from(c);
                 }
             }
             Scheme::Jacobi => {
                 for c in 0..n {
+                    let start = clock();
                     self.set_inputs(c, t)?;
+                    self.fmu_seconds[c] += start.elapsed().as_secs_f64();
                 }
                 for c in 0..n {
+                    let start = clock();
                     self.instances[c].do_step(t, h).map_err(|e| fmu_error(t, e))?;
+                    self.fmu_seconds[c] += start.elapsed().as_secs_f64();
                 }
                 for c in 0..n {
+                    let start = clock();
                     self.read_outputs(c)?;
+                    self.fmu_seconds[c] += start.elapsed().as_secs_f64();
                     self.refresh_links_from(c);
                 }
             }
@@ -253,11 +292,24 @@ impl Master {
         Ok(())
     }
 
+    /// Wall time spent inside each component's FMI calls (inputs, step, outputs) so far.
+    pub fn fmu_seconds(&self) -> &[f64] {
+        &self.fmu_seconds
+    }
+
     /// Save every FMU's state and the master's, for rollback.
     pub fn save(&mut self) -> Result<MasterState, RunError> {
         let t = self.time();
-        let components = self.instances.iter_mut().map(|i| i.save_state().map_err(|e| fmu_error(t, e))).collect::<Result<_, _>>()?;
-        Ok(MasterState { n: self.n, links: self.links.clone(), components })
+        let components = self
+            .instances
+            .iter_mut()
+            .map(|i| i.save_state().map_err(|e| fmu_error(t, e)))
+            .collect::<Result<_, _>>()?;
+        Ok(MasterState {
+            n: self.n,
+            links: self.links.clone(),
+            components,
+        })
     }
 
     /// Go back to a saved point.

@@ -17,7 +17,12 @@ pub struct Signals {
 impl Signals {
     pub fn read(path: &Path) -> Result<Signals, String> {
         let mut r = csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        let names: Vec<String> = r.headers().map_err(|e| e.to_string())?.iter().map(String::from).collect();
+        let names: Vec<String> = r
+            .headers()
+            .map_err(|e| e.to_string())?
+            .iter()
+            .map(String::from)
+            .collect();
         let mut cols = vec![Vec::new(); names.len()];
         for rec in r.records() {
             let rec = rec.map_err(|e| format!("{}: {e}", path.display()))?;
@@ -26,7 +31,10 @@ impl Signals {
             }
         }
         let time = cols.first().cloned().unwrap_or_default();
-        Ok(Signals { time, columns: names.into_iter().zip(cols).collect() })
+        Ok(Signals {
+            time,
+            columns: names.into_iter().zip(cols).collect(),
+        })
     }
 
     pub fn get(&self, name: &str) -> Option<&[f64]> {
@@ -77,9 +85,18 @@ fn range(values: &[&[f64]]) -> (f64, f64) {
 }
 
 /// One panel: lines over time, optional shaded windows.
-fn panel(area: &Area, title: &str, t: &[f64], lines: &[(String, &[f64], RGBColor)], shade: &[(f64, f64)]) -> Result<(), String> {
+fn panel(
+    area: &Area,
+    title: &str,
+    t: &[f64],
+    lines: &[(String, &[f64], RGBColor)],
+    shade: &[(f64, f64)],
+) -> Result<(), String> {
     let (y0, y1) = range(&lines.iter().map(|l| l.1).collect::<Vec<_>>());
-    let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(1.0).max(1e-9));
+    let (t0, t1) = (
+        t.first().copied().unwrap_or(0.0),
+        t.last().copied().unwrap_or(1.0).max(1e-9),
+    );
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 15))
         .margin(6)
@@ -87,14 +104,28 @@ fn panel(area: &Area, title: &str, t: &[f64], lines: &[(String, &[f64], RGBColor
         .y_label_area_size(48)
         .build_cartesian_2d(t0..t1, y0..y1)
         .map_err(err)?;
-    chart.configure_mesh().x_labels(6).y_labels(5).label_style(("sans-serif", 11)).draw().map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_labels(6)
+        .y_labels(5)
+        .label_style(("sans-serif", 11))
+        .draw()
+        .map_err(err)?;
     for &(a, b) in shade {
-        chart.draw_series(std::iter::once(Rectangle::new([(a, y0), (b, y1)], RGBColor(225, 225, 225).filled()))).map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(a, y0), (b, y1)],
+                RGBColor(225, 225, 225).filled(),
+            )))
+            .map_err(err)?;
     }
     for (name, v, color) in lines {
         let c = *color;
         chart
-            .draw_series(LineSeries::new(t.iter().zip(v.iter()).map(|(a, b)| (*a, *b)), c.stroke_width(1)))
+            .draw_series(LineSeries::new(
+                t.iter().zip(v.iter()).map(|(a, b)| (*a, *b)),
+                c.stroke_width(1),
+            ))
             .map_err(err)?
             .label(name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], c));
@@ -124,7 +155,10 @@ const CPGS: [&str; 4] = ["hip1", "hip2", "knee", "ankle"];
 /// Muscle groups of one leg, as the contract wires them.
 pub const GROUPS: [(&str, &[&str]); 8] = [
     ("hip1 flex (hip flexors)", &["iliacus", "psoas"]),
-    ("hip1 ext (glutei)", &["glmax1", "glmax2", "glmax3", "glmed1", "glmed2", "glmed3"]),
+    (
+        "hip1 ext (glutei)",
+        &["glmax1", "glmax2", "glmax3", "glmed1", "glmed2", "glmed3"],
+    ),
     ("hip2 flex (rectus femoris)", &["recfem"]),
     ("hip2 ext (hamstrings)", &["bflh", "semimem", "semiten"]),
     ("knee flex (gastrocnemii, bfsh)", &["gasmed", "gaslat", "bfsh"]),
@@ -137,7 +171,8 @@ fn save(path: &Path, w: u32, h: u32, draw: impl FnOnce(&Area) -> Result<(), Stri
     let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     draw(&root)?;
-    root.present().map_err(|e| format!("writing {}: {e:?}", path.display()))?;
+    root.present()
+        .map_err(|e| format!("writing {}: {e:?}", path.display()))?;
     Ok(path.to_path_buf())
 }
 
@@ -153,7 +188,13 @@ fn cpg_layers(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, 
                 let f = need(s, &format!("cpg.r.{c}.flex.{layer}"))?;
                 let e = need(s, &format!("cpg.r.{c}.ext.{layer}"))?;
                 let title = format!("right {c}: {}", layer.to_uppercase());
-                panel(&cells[i * 3 + j], &title, &s.time, &[("flex".into(), f, RED), ("ext".into(), e, BLUE)], shade)?;
+                panel(
+                    &cells[i * 3 + j],
+                    &title,
+                    &s.time,
+                    &[("flex".into(), f, RED), ("ext".into(), e, BLUE)],
+                    shade,
+                )?;
             }
         }
         Ok(())
@@ -166,7 +207,13 @@ fn sensors(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, Str
         for (k, c) in CPGS.iter().enumerate() {
             let f = need(s, &format!("cpg.r.{c}.flex.ia"))?;
             let e = need(s, &format!("cpg.r.{c}.ext.ia"))?;
-            panel(&cells[k], &format!("right {c}: Ia"), &s.time, &[("flex".into(), f, RED), ("ext".into(), e, BLUE)], shade)?;
+            panel(
+                &cells[k],
+                &format!("right {c}: Ia"),
+                &s.time,
+                &[("flex".into(), f, RED), ("ext".into(), e, BLUE)],
+                shade,
+            )?;
         }
         let ground: Vec<(String, &[f64], RGBColor)> = vec![
             ("GB right".into(), need(s, "cpg.r.gb")?, RED),
@@ -175,7 +222,16 @@ fn sensors(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, Str
             ("GF left".into(), need(s, "cpg.l.gf")?, PURPLE),
         ];
         panel(&cells[4], "ground contact (GB heel, GF toes)", &s.time, &ground, shade)?;
-        panel(&cells[5], "trunk (FB back, FF forward)", &s.time, &[("FB".into(), need(s, "cpg.fb")?, GREEN), ("FF".into(), need(s, "cpg.ff")?, GREY)], shade)
+        panel(
+            &cells[5],
+            "trunk (FB back, FF forward)",
+            &s.time,
+            &[
+                ("FB".into(), need(s, "cpg.fb")?, GREEN),
+                ("FF".into(), need(s, "cpg.ff")?, GREY),
+            ],
+            shade,
+        )
     })
 }
 
@@ -185,7 +241,11 @@ fn activations(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf,
         for (k, (title, muscles)) in GROUPS.iter().enumerate() {
             let mut lines = Vec::new();
             for (i, m) in muscles.iter().enumerate() {
-                lines.push((m.to_string(), need(s, &format!("body.muscle.{m}_r.activation"))?, PALETTE[i % PALETTE.len()]));
+                lines.push((
+                    m.to_string(),
+                    need(s, &format!("body.muscle.{m}_r.activation"))?,
+                    PALETTE[i % PALETTE.len()],
+                ));
             }
             panel(&cells[k], &format!("right {title}: activation"), &s.time, &lines, shade)?;
         }
@@ -210,19 +270,31 @@ fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, Stri
     }
     save(&dir.join("pelvis.png"), 1200, 700, |root| {
         let cells = root.split_evenly((2, 1));
-        panel(&cells[0], "pelvis height (m)", &s.time, &[("pelvis.ty".into(), need(s, "body.pelvis.ty")?, GREY)], shade)?;
+        panel(
+            &cells[0],
+            "pelvis height (m)",
+            &s.time,
+            &[("pelvis.ty".into(), need(s, "body.pelvis.ty")?, GREY)],
+            shade,
+        )?;
         panel(
             &cells[1],
             "pelvis forward speed (m/s)",
             &s.time,
-            &[("pelvis.vx".into(), vx, BLUE), ("0.5 s moving average".into(), &avg, RED)],
+            &[
+                ("pelvis.vx".into(), vx, BLUE),
+                ("0.5 s moving average".into(), &avg, RED),
+            ],
             shade,
         )
     })
 }
 
-/// The human reference (Winter): for hip, knee, ankle, mean and SD (degrees) on 0..100 %.
-fn reference(root: &Path) -> Result<Vec<(f64, [f64; 3], [f64; 3])>, String> {
+/// One row of the human reference: % of the cycle, mean and SD (degrees) of hip, knee, ankle.
+type ReferenceRow = (f64, [f64; 3], [f64; 3]);
+
+/// The human reference (Winter) on 0..100 % of the cycle.
+fn reference(root: &Path) -> Result<Vec<ReferenceRow>, String> {
     let path = root.join("data/gait/kinematics_winter_normal_cadence.csv");
     let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut out = Vec::new();
@@ -237,14 +309,21 @@ fn reference(root: &Path) -> Result<Vec<(f64, [f64; 3], [f64; 3])>, String> {
 /// Right heel strikes: the heel force crossing 5 % of body weight upwards.
 pub fn heel_strikes(time: &[f64], heel: &[f64], body_weight: f64) -> Vec<f64> {
     let level = 0.05 * body_weight;
-    heel.windows(2).zip(time.windows(2)).filter(|(f, _)| f[0] < level && f[1] >= level).map(|(_, t)| t[1]).collect()
+    heel.windows(2)
+        .zip(time.windows(2))
+        .filter(|(f, _)| f[0] < level && f[1] >= level)
+        .map(|(_, t)| t[1])
+        .collect()
 }
 
 fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
     let deg = 180.0 / std::f64::consts::PI;
     let joints = ["hip", "knee", "ankle"];
     let angle = |j: &str, side: &str| -> Result<Vec<f64>, String> {
-        Ok(need(s, &format!("body.joint.{j}_{side}.angle"))?.iter().map(|x| x * deg).collect())
+        Ok(need(s, &format!("body.joint.{j}_{side}.angle"))?
+            .iter()
+            .map(|x| x * deg)
+            .collect())
     };
     let refs = reference(repo)?;
     let strikes: Vec<f64> = heel_strikes(&s.time, need(s, "body.foot_r.heel.force")?, 738.8)
@@ -255,7 +334,13 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
         let cells = root.split_evenly((2, 3));
         for (k, j) in joints.iter().enumerate() {
             let (r, l) = (angle(j, "r")?, angle(j, "l")?);
-            panel(&cells[k], &format!("{j} angle (deg) over time"), &s.time, &[("right".into(), &r, RED), ("left".into(), &l, BLUE)], shade)?;
+            panel(
+                &cells[k],
+                &format!("{j} angle (deg) over time"),
+                &s.time,
+                &[("right".into(), &r, RED), ("left".into(), &l, BLUE)],
+                shade,
+            )?;
             // one gait cycle: right heel strike to right heel strike, human mean ± SD behind
             let area = &cells[3 + k];
             let band_lo: Vec<f64> = refs.iter().map(|x| x.1[k] - x.2[k]).collect();
@@ -287,7 +372,13 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
                 .y_label_area_size(48)
                 .build_cartesian_2d(0.0..100.0, y0..y1)
                 .map_err(err)?;
-            chart.configure_mesh().x_labels(6).y_labels(5).label_style(("sans-serif", 11)).draw().map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_labels(6)
+                .y_labels(5)
+                .label_style(("sans-serif", 11))
+                .draw()
+                .map_err(err)?;
             let pct: Vec<f64> = refs.iter().map(|x| x.0).collect();
             let poly: Vec<(f64, f64)> = pct
                 .iter()
@@ -295,11 +386,21 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
                 .map(|(a, b)| (*a, *b))
                 .chain(pct.iter().zip(&band_lo).rev().map(|(a, b)| (*a, *b)))
                 .collect();
-            chart.draw_series(std::iter::once(Polygon::new(poly, RGBColor(200, 200, 200).filled()))).map_err(err)?;
-            chart.draw_series(LineSeries::new(pct.iter().zip(refs.iter()).map(|(p, x)| (*p, x.1[k])), GREY.stroke_width(2))).map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Polygon::new(poly, RGBColor(200, 200, 200).filled())))
+                .map_err(err)?;
+            chart
+                .draw_series(LineSeries::new(
+                    pct.iter().zip(refs.iter()).map(|(p, x)| (*p, x.1[k])),
+                    GREY.stroke_width(2),
+                ))
+                .map_err(err)?;
             for c in &cycles {
                 chart
-                    .draw_series(LineSeries::new(c.iter().enumerate().map(|(i, v)| (i as f64 * 2.0, *v)), RED.stroke_width(1)))
+                    .draw_series(LineSeries::new(
+                        c.iter().enumerate().map(|(i, v)| (i as f64 * 2.0, *v)),
+                        RED.stroke_width(1),
+                    ))
                     .map_err(err)?;
             }
         }
@@ -322,63 +423,120 @@ fn filmstrip(s: &Signals, dir: &Path) -> Result<PathBuf, String> {
         v
     };
     let m = |name: &str, i: usize| -> Result<(f64, f64), String> {
-        Ok((need(s, &format!("body.marker.{name}.x"))?[i], need(s, &format!("body.marker.{name}.y"))?[i]))
+        Ok((
+            need(s, &format!("body.marker.{name}.x"))?[i],
+            need(s, &format!("body.marker.{name}.y"))?[i],
+        ))
     };
     let spacing = 0.9;
     let width = (frames.len() as f64 * spacing).max(1.0);
-    save(&dir.join("filmstrip.png"), (frames.len() as u32 * 90).clamp(400, 6000), 420, |root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption("stick figure every 0.25 s (pelvis centred; muscles white → red with activation)", ("sans-serif", 15))
-            .margin(8)
-            .build_cartesian_2d(-0.5..width, -0.05..1.9)
-            .map_err(err)?;
-        chart
-            .draw_series(std::iter::once(PathElement::new(vec![(-0.5, 0.0), (width, 0.0)], GREY.stroke_width(1))))
-            .map_err(err)?;
-        for (k, &i) in frames.iter().enumerate() {
-            let x0 = need(s, "body.pelvis.tx")?[i] - k as f64 * spacing;
-            let p = |name: &str| -> Result<(f64, f64), String> { m(name, i).map(|(x, y)| (x - x0, y)) };
-            let act = |muscles: &[&str], side: &str| -> Result<f64, String> {
-                let mut a: f64 = 0.0;
-                for mu in muscles {
-                    a = a.max(need(s, &format!("body.muscle.{mu}_{side}.activation"))?[i]);
+    save(
+        &dir.join("filmstrip.png"),
+        (frames.len() as u32 * 90).clamp(400, 6000),
+        420,
+        |root| {
+            let mut chart = ChartBuilder::on(root)
+                .caption(
+                    "stick figure every 0.25 s (pelvis centred; muscles white → red with activation)",
+                    ("sans-serif", 15),
+                )
+                .margin(8)
+                .build_cartesian_2d(-0.5..width, -0.05..1.9)
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(-0.5, 0.0), (width, 0.0)],
+                    GREY.stroke_width(1),
+                )))
+                .map_err(err)?;
+            for (k, &i) in frames.iter().enumerate() {
+                let x0 = need(s, "body.pelvis.tx")?[i] - k as f64 * spacing;
+                let p = |name: &str| -> Result<(f64, f64), String> { m(name, i).map(|(x, y)| (x - x0, y)) };
+                let act = |muscles: &[&str], side: &str| -> Result<f64, String> {
+                    let mut a: f64 = 0.0;
+                    for mu in muscles {
+                        a = a.max(need(s, &format!("body.muscle.{mu}_{side}.activation"))?[i]);
+                    }
+                    Ok(a)
+                };
+                let heat = |a: f64| {
+                    RGBColor(
+                        255,
+                        (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8,
+                        (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8,
+                    )
+                };
+                let head = p("head")?;
+                for (side, bone) in [("l", RGBColor(120, 120, 200)), ("r", RGBColor(40, 40, 40))] {
+                    let (hip, knee, ankle, heel, toe) = (
+                        p(&format!("hip_{side}"))?,
+                        p(&format!("knee_{side}"))?,
+                        p(&format!("ankle_{side}"))?,
+                        p(&format!("heel_{side}"))?,
+                        p(&format!("toe_{side}"))?,
+                    );
+                    let mid = |a: (f64, f64), b: (f64, f64), f: f64| (a.0 + (b.0 - a.0) * f, a.1 + (b.1 - a.1) * f);
+                    // muscle lines: front and back of the thigh and shank
+                    let front = |a: (f64, f64), d: f64| (a.0 + d, a.1);
+                    let lines = [
+                        (
+                            front(mid(head, hip, 0.8), 0.05),
+                            front(mid(hip, knee, 0.4), 0.04),
+                            GROUPS[0].1,
+                        ),
+                        (
+                            front(mid(head, hip, 0.85), -0.08),
+                            front(mid(hip, knee, 0.3), -0.05),
+                            GROUPS[1].1,
+                        ),
+                        (front(mid(hip, knee, 0.2), 0.05), front(knee, 0.04), GROUPS[5].1),
+                        (
+                            front(mid(hip, knee, 0.1), -0.04),
+                            front(mid(knee, ankle, 0.1), -0.03),
+                            GROUPS[3].1,
+                        ),
+                        (front(knee, -0.03), front(heel, -0.01), GROUPS[4].1),
+                        (front(mid(knee, ankle, 0.3), -0.02), front(heel, 0.0), GROUPS[7].1),
+                        (
+                            front(mid(knee, ankle, 0.2), 0.03),
+                            front(mid(ankle, toe, 0.4), 0.0),
+                            GROUPS[6].1,
+                        ),
+                    ];
+                    for (a, b, group) in lines {
+                        let c = heat(act(group, side)?);
+                        chart
+                            .draw_series(std::iter::once(PathElement::new(vec![a, b], c.stroke_width(4))))
+                            .map_err(err)?;
+                    }
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(
+                            vec![hip, knee, ankle, heel, toe, ankle],
+                            bone.stroke_width(2),
+                        )))
+                        .map_err(err)?;
                 }
-                Ok(a)
-            };
-            let heat = |a: f64| RGBColor(255, (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8, (255.0 * (1.0 - a)).clamp(0.0, 255.0) as u8);
-            let head = p("head")?;
-            for (side, bone) in [("l", RGBColor(120, 120, 200)), ("r", RGBColor(40, 40, 40))] {
-                let (hip, knee, ankle, heel, toe) =
-                    (p(&format!("hip_{side}"))?, p(&format!("knee_{side}"))?, p(&format!("ankle_{side}"))?, p(&format!("heel_{side}"))?, p(&format!("toe_{side}"))?);
-                let mid = |a: (f64, f64), b: (f64, f64), f: f64| (a.0 + (b.0 - a.0) * f, a.1 + (b.1 - a.1) * f);
-                // muscle lines: front and back of the thigh and shank
-                let front = |a: (f64, f64), d: f64| (a.0 + d, a.1);
-                let lines = [
-                    (front(mid(head, hip, 0.8), 0.05), front(mid(hip, knee, 0.4), 0.04), &GROUPS[0].1[..]),
-                    (front(mid(head, hip, 0.85), -0.08), front(mid(hip, knee, 0.3), -0.05), &GROUPS[1].1[..]),
-                    (front(mid(hip, knee, 0.2), 0.05), front(knee, 0.04), &GROUPS[5].1[..]),
-                    (front(mid(hip, knee, 0.1), -0.04), front(mid(knee, ankle, 0.1), -0.03), &GROUPS[3].1[..]),
-                    (front(knee, -0.03), front(heel, -0.01), &GROUPS[4].1[..]),
-                    (front(mid(knee, ankle, 0.3), -0.02), front(heel, 0.0), &GROUPS[7].1[..]),
-                    (front(mid(knee, ankle, 0.2), 0.03), front(mid(ankle, toe, 0.4), 0.0), &GROUPS[6].1[..]),
-                ];
-                for (a, b, group) in lines {
-                    let c = heat(act(group, side)?);
-                    chart.draw_series(std::iter::once(PathElement::new(vec![a, b], c.stroke_width(4)))).map_err(err)?;
-                }
+                let hips = mid2(p("hip_r")?, p("hip_l")?);
                 chart
-                    .draw_series(std::iter::once(PathElement::new(vec![hip, knee, ankle, heel, toe, ankle], bone.stroke_width(2))))
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![hips, head],
+                        BLACK.stroke_width(3),
+                    )))
+                    .map_err(err)?;
+                chart
+                    .draw_series(std::iter::once(Circle::new(head, 6, BLACK.filled())))
+                    .map_err(err)?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("{:.2} s", s.time[i]),
+                        (k as f64 * spacing - 0.15, 1.82),
+                        ("sans-serif", 11),
+                    )))
                     .map_err(err)?;
             }
-            let hips = mid2(p("hip_r")?, p("hip_l")?);
-            chart.draw_series(std::iter::once(PathElement::new(vec![hips, head], BLACK.stroke_width(3)))).map_err(err)?;
-            chart.draw_series(std::iter::once(Circle::new(head, 6, BLACK.filled()))).map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(format!("{:.2} s", s.time[i]), (k as f64 * spacing - 0.15, 1.82), ("sans-serif", 11))))
-                .map_err(err)?;
-        }
-        Ok(())
-    })
+            Ok(())
+        },
+    )
 }
 
 fn mid2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {

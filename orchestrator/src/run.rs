@@ -81,7 +81,10 @@ pub struct Metrics {
 pub fn prepare_output(out: &Path, force: bool) -> Result<(), String> {
     if out.exists() {
         if !force {
-            return Err(format!("output folder {} exists: choose another (--out) or replace it (--force)", out.display()));
+            return Err(format!(
+                "output folder {} exists: choose another (--out) or replace it (--force)",
+                out.display()
+            ));
         }
         std::fs::remove_dir_all(out).map_err(|e| format!("cannot replace {}: {e}", out.display()))?;
     }
@@ -92,7 +95,9 @@ pub fn prepare_output(out: &Path, force: bool) -> Result<(), String> {
 pub fn settings(system: &System, scenario: &Scenario) -> Result<Vec<Setting>, String> {
     let mut out = Vec::new();
     for (comp, file) in &scenario.parameters {
-        let c = system.component(comp).ok_or_else(|| format!("parameters for {comp:?}: the system has no such component"))?;
+        let c = system
+            .component(comp)
+            .ok_or_else(|| format!("parameters for {comp:?}: the system has no such component"))?;
         let set = ParameterSet::read(file)?;
         for (name, value) in set.values {
             system.components[c]
@@ -104,7 +109,9 @@ pub fn settings(system: &System, scenario: &Scenario) -> Result<Vec<Setting>, St
     }
     for (path, value) in &scenario.set {
         let (c, vr) = system.resolve(path)?;
-        let name = system.components[c].fmu.description().variables()[vr as usize].name.clone();
+        let name = system.components[c].fmu.description().variables()[vr as usize]
+            .name
+            .clone();
         out.push((c, name, *value));
     }
     Ok(out)
@@ -244,5 +251,6 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serializes");
     std::fs::write(opts.out.join("summary.json"), json).map_err(|e| format!("writing the summary: {e}"))?;
+    crate::motion::write_mot(&opts.out, &scenario.name)?;
     Ok(summary)
 }

@@ -130,7 +130,8 @@ impl Scenario {
 
     /// Read a scenario file; `name` may also be a bare name looked up as `<dir>/<name>.toml`.
     pub fn read(path: &Path) -> Result<Scenario, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read scenario {}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("cannot read scenario {}: {e}", path.display()))?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::parse(&text, base).map_err(|e| format!("scenario {}: {e}", path.display()))
     }
@@ -147,19 +148,42 @@ mod tests {
 
     #[test]
     fn schedules_hold_or_interpolate() {
-        let s = Schedule { variable: "a.b".into(), kind: ScheduleKind::PiecewiseConstant, points: vec![(0.0, 0.0), (3.0, 5.0), (7.0, 0.0)] };
-        assert_eq!([s.value(-1.0), s.value(2.9), s.value(3.0), s.value(6.99), s.value(7.0), s.value(9.0)], [0.0, 0.0, 5.0, 5.0, 0.0, 0.0]);
-        let l = Schedule { kind: ScheduleKind::PiecewiseLinear, ..s };
+        let s = Schedule {
+            variable: "a.b".into(),
+            kind: ScheduleKind::PiecewiseConstant,
+            points: vec![(0.0, 0.0), (3.0, 5.0), (7.0, 0.0)],
+        };
+        assert_eq!(
+            [
+                s.value(-1.0),
+                s.value(2.9),
+                s.value(3.0),
+                s.value(6.99),
+                s.value(7.0),
+                s.value(9.0)
+            ],
+            [0.0, 0.0, 5.0, 5.0, 0.0, 0.0]
+        );
+        let l = Schedule {
+            kind: ScheduleKind::PiecewiseLinear,
+            ..s
+        };
         assert_eq!([l.value(1.5), l.value(5.0), l.value(8.0)], [2.5, 2.5, 0.0]);
     }
 
     #[test]
     fn bad_scenarios_are_named() {
         let base = Path::new(".");
-        assert!(Scenario::parse("name = 'x'\nduration = -1.0", base).unwrap_err().contains("duration -1"));
-        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nstep = 0.0", base).unwrap_err().contains("step 0"));
+        assert!(Scenario::parse("name = 'x'\nduration = -1.0", base)
+            .unwrap_err()
+            .contains("duration -1"));
+        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nstep = 0.0", base)
+            .unwrap_err()
+            .contains("step 0"));
         let e = Scenario::parse("name = 'x'\nduration = 1.0\n[[schedule]]\nvariable = 'a.b'\nkind = 'piecewise-linear'\npoints = [[1.0, 0.0], [0.5, 1.0]]", base);
         assert!(e.unwrap_err().contains("times must increase"));
-        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nspeed = 3", base).unwrap_err().contains("speed"));
+        assert!(Scenario::parse("name = 'x'\nduration = 1.0\nspeed = 3", base)
+            .unwrap_err()
+            .contains("speed"));
     }
 }

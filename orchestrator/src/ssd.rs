@@ -107,7 +107,10 @@ impl SystemStructure {
     pub fn parse(xml: &str) -> Result<SystemStructure, String> {
         let x: XmlSsd = quick_xml::de::from_str(xml).map_err(|e| format!("not an SSP system structure: {e}"))?;
         if x.version != "1.0" {
-            return Err(format!("SSD version {:?}: only SSP 1.0 is supported (fmpy reads no other)", x.version));
+            return Err(format!(
+                "SSD version {:?}: only SSP 1.0 is supported (fmpy reads no other)",
+                x.version
+            ));
         }
         let components = x
             .system
@@ -145,7 +148,11 @@ impl SystemStructure {
                 end_connector: c.end_connector,
             })
             .collect();
-        Ok(SystemStructure { name: x.name, components, connections })
+        Ok(SystemStructure {
+            name: x.name,
+            components,
+            connections,
+        })
     }
 
     pub fn read(path: &Path) -> Result<SystemStructure, String> {

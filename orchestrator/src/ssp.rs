@@ -23,9 +23,18 @@ pub fn pack(ssd_path: &Path, fmu_dir: &Path, out: &Path) -> Result<(), String> {
     zip.write_all(&xml).map_err(|e| e.to_string())?;
     for c in &ssd.components {
         let path = fmu_file(&c.source, fmu_dir);
-        let bytes = std::fs::read(&path)
-            .map_err(|e| format!("component {:?}: cannot read {} ({e}); build it with `cargo xtask package`", c.name, path.display()))?;
-        zip.start_file(c.source.as_str(), opts.compression_method(zip::CompressionMethod::Stored)).map_err(z)?;
+        let bytes = std::fs::read(&path).map_err(|e| {
+            format!(
+                "component {:?}: cannot read {} ({e}); build it with `cargo xtask package`",
+                c.name,
+                path.display()
+            )
+        })?;
+        zip.start_file(
+            c.source.as_str(),
+            opts.compression_method(zip::CompressionMethod::Stored),
+        )
+        .map_err(z)?;
         zip.write_all(&bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(z)?;

@@ -28,7 +28,10 @@ pub struct System {
 
 /// Where a component's FMU is: `resources/x.fmu` in the SSD → `<fmu_dir>/x.fmu`.
 pub fn fmu_file(source: &str, fmu_dir: &Path) -> PathBuf {
-    let file = Path::new(source).file_name().map(PathBuf::from).unwrap_or_else(|| PathBuf::from(source));
+    let file = Path::new(source)
+        .file_name()
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(source));
     fmu_dir.join(file)
 }
 
@@ -46,7 +49,10 @@ impl System {
                 ));
             }
             let fmu = Fmu::load(&path).map_err(|e| format!("component {:?}: {e}", c.name))?;
-            components.push(LoadedComponent { name: c.name.clone(), fmu });
+            components.push(LoadedComponent {
+                name: c.name.clone(),
+                fmu,
+            });
         }
         let index = |name: &str| components.iter().position(|c| c.name == name);
         let mut links = Vec::new();
@@ -58,13 +64,19 @@ impl System {
             let from = index(&k.start_element).ok_or_else(|| format!("{what}: no component {:?}", k.start_element))?;
             let to = index(&k.end_element).ok_or_else(|| format!("{what}: no component {:?}", k.end_element))?;
             let declared = |comp: usize, conn: &str| {
-                ssd.components[comp].connectors.iter().find(|(n, _)| n == conn).map(|(_, k)| k.clone())
+                ssd.components[comp]
+                    .connectors
+                    .iter()
+                    .find(|(n, _)| n == conn)
+                    .map(|(_, k)| k.clone())
             };
             let check = |comp: usize, conn: &str, want: Causality, kind: Kind| -> Result<u32, String> {
                 let c = &components[comp];
-                let v = c.fmu.description().variable(conn).ok_or_else(|| {
-                    format!("{what}: FMU of {:?} has no variable {conn:?}", c.name)
-                })?;
+                let v = c
+                    .fmu
+                    .description()
+                    .variable(conn)
+                    .ok_or_else(|| format!("{what}: FMU of {:?} has no variable {conn:?}", c.name))?;
                 if v.causality != want {
                     return Err(format!(
                         "{what}: {}.{conn} has causality {:?}, a connection needs {want:?}",
@@ -76,7 +88,10 @@ impl System {
                 }
                 match declared(comp, conn) {
                     Some(k) if k == kind => Ok(v.value_reference),
-                    Some(k) => Err(format!("{what}: connector {}.{conn} is declared {k:?}, expected {kind:?}", c.name)),
+                    Some(k) => Err(format!(
+                        "{what}: connector {}.{conn} is declared {k:?}, expected {kind:?}",
+                        c.name
+                    )),
                     None => Err(format!("{what}: component {:?} declares no connector {conn:?}", c.name)),
                 }
             };
@@ -85,9 +100,18 @@ impl System {
             if links.iter().any(|l: &Link| l.to == to && l.to_vr == to_vr) {
                 return Err(format!("{what}: the input is already connected"));
             }
-            links.push(Link { from, from_vr, to, to_vr });
+            links.push(Link {
+                from,
+                from_vr,
+                to,
+                to_vr,
+            });
         }
-        Ok(System { name: ssd.name.clone(), components, links })
+        Ok(System {
+            name: ssd.name.clone(),
+            components,
+            links,
+        })
     }
 
     pub fn component(&self, name: &str) -> Option<usize> {

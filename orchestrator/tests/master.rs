@@ -12,7 +12,11 @@ fn fmu_dir() -> PathBuf {
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"));
     for f in ["cpg", "body", "integrator"] {
-        assert!(dir.join(format!("{f}.fmu")).exists(), "{f}.fmu missing in {}: run `cargo xtask package`", dir.display());
+        assert!(
+            dir.join(format!("{f}.fmu")).exists(),
+            "{f}.fmu missing in {}: run `cargo xtask package`",
+            dir.display()
+        );
     }
     dir
 }
@@ -47,7 +51,13 @@ fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
     let ssd = SystemStructure::parse(&oscillator_ssd()).unwrap();
     let system = System::load(&ssd, &fmu_dir()).unwrap();
     let settings = vec![(0, "y0".to_string(), 1.0), (1, "gain".to_string(), -k)];
-    let config = MasterConfig { start: 0.0, step: h, stop: None, scheme, initial_inputs: InitialInputs::FromOutputs };
+    let config = MasterConfig {
+        start: 0.0,
+        step: h,
+        stop: None,
+        scheme,
+        initial_inputs: InitialInputs::FromOutputs,
+    };
     let mut m = Master::new(system, &settings, &[], config).unwrap();
     let steps = (1.0 / h).round() as usize;
     let mut worst = 0.0f64;
@@ -62,16 +72,29 @@ fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
 #[test]
 fn gauss_seidel_and_jacobi_converge_at_first_order() {
     for scheme in [Scheme::GaussSeidel, Scheme::Jacobi] {
-        let (e1, e2, e3) = (oscillator_error(scheme, 0.01), oscillator_error(scheme, 0.005), oscillator_error(scheme, 0.0025));
+        let (e1, e2, e3) = (
+            oscillator_error(scheme, 0.01),
+            oscillator_error(scheme, 0.005),
+            oscillator_error(scheme, 0.0025),
+        );
         let (r1, r2) = (e1 / e2, e2 / e3);
-        assert!((1.8..2.2).contains(&r1) && (1.8..2.2).contains(&r2), "{scheme:?}: errors {e1:.3e} {e2:.3e} {e3:.3e}");
+        assert!(
+            (1.8..2.2).contains(&r1) && (1.8..2.2).contains(&r2),
+            "{scheme:?}: errors {e1:.3e} {e2:.3e} {e3:.3e}"
+        );
     }
 }
 
 fn gait_master(scheme: Scheme) -> Master {
     let ssd = SystemStructure::read(&root().join("system/SystemStructure.ssd")).unwrap();
     let system = System::load(&ssd, &fmu_dir()).unwrap();
-    let config = MasterConfig { start: 0.0, step: 1e-3, stop: None, scheme, initial_inputs: InitialInputs::FromOutputs };
+    let config = MasterConfig {
+        start: 0.0,
+        step: 1e-3,
+        stop: None,
+        scheme,
+        initial_inputs: InitialInputs::FromOutputs,
+    };
     Master::new(system, &[], &[], config).unwrap()
 }
 
@@ -110,9 +133,15 @@ fn bad_systems_are_refused_with_the_culprit_named() {
     let good = oscillator_ssd();
     let e = load_err(&good.replace("resources/integrator.fmu\"", "resources/missing.fmu\""));
     assert!(e.contains("missing.fmu") && e.contains("\"x\""), "{e}");
-    let e = load_err(&good.replace(r#"endElement="v" endConnector="u""#, r#"endElement="v" endConnector="w""#));
+    let e = load_err(&good.replace(
+        r#"endElement="v" endConnector="u""#,
+        r#"endElement="v" endConnector="w""#,
+    ));
     assert!(e.contains("x.y → v.w") && e.contains("no variable \"w\""), "{e}");
-    let e = load_err(&good.replace(r#"startElement="x" startConnector="y" endElement="v" endConnector="u""#, r#"startElement="x" startConnector="u" endElement="v" endConnector="u""#));
+    let e = load_err(&good.replace(
+        r#"startElement="x" startConnector="y" endElement="v" endConnector="u""#,
+        r#"startElement="x" startConnector="u" endElement="v" endConnector="u""#,
+    ));
     assert!(e.contains("x.u has causality Input"), "{e}");
 }
 
@@ -132,13 +161,25 @@ fn a_failure_midway_keeps_the_results_and_says_where() {
     let dir = tempfile::tempdir().unwrap();
     let ssd = dir.path().join("osc.ssd");
     std::fs::write(&ssd, oscillator_ssd()).unwrap();
-    let sc = Scenario::parse("name = 'osc'\nduration = 1.0\nstep = 0.01\n[set]\n'x.y0' = 1.0\n'v.gain' = -4.0\n'v.fail_at' = 0.5", dir.path()).unwrap();
+    let sc = Scenario::parse(
+        "name = 'osc'\nduration = 1.0\nstep = 0.01\n[set]\n'x.y0' = 1.0\n'v.gain' = -4.0\n'v.fail_at' = 0.5",
+        dir.path(),
+    )
+    .unwrap();
     let out = dir.path().join("run");
     let s = run(&sc, &options(&out, &ssd), |_, _| ()).unwrap();
     assert!(!s.completed);
     let err = s.error.unwrap();
-    assert!(err.contains("t = 0.50") && err.contains("v (integrator.fmu): fmi2DoStep returned Error") && err.contains("asked to fail"), "{err}");
-    let rows = std::fs::read_to_string(out.join("signals.csv")).unwrap().lines().count();
+    assert!(
+        err.contains("t = 0.50")
+            && err.contains("v (integrator.fmu): fmi2DoStep returned Error")
+            && err.contains("asked to fail"),
+        "{err}"
+    );
+    let rows = std::fs::read_to_string(out.join("signals.csv"))
+        .unwrap()
+        .lines()
+        .count();
     assert_eq!(rows, 1 + 51, "header, t = 0 and 50 steps");
     let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
     assert!(summary.contains("\"completed\": false"));
@@ -153,11 +194,73 @@ fn unknown_inputs_and_parameters_in_a_scenario_are_named() {
     let ssd = dir.path().join("osc.ssd");
     std::fs::write(&ssd, oscillator_ssd()).unwrap();
     let sched = "name = 'osc'\nduration = 0.1\n[[schedule]]\nvariable = 'x.speed'\nkind = 'piecewise-constant'\npoints = [[0.0, 1.0]]";
-    let e = run(&Scenario::parse(sched, dir.path()).unwrap(), &options(&dir.path().join("a"), &ssd), |_, _| ()).unwrap_err();
+    let e = run(
+        &Scenario::parse(sched, dir.path()).unwrap(),
+        &options(&dir.path().join("a"), &ssd),
+        |_, _| (),
+    )
+    .unwrap_err();
     assert!(e.contains("x.speed") && e.contains("no variable \"speed\""), "{e}");
     let connected = sched.replace("x.speed", "x.u");
-    let e = run(&Scenario::parse(&connected, dir.path()).unwrap(), &options(&dir.path().join("b"), &ssd), |_, _| ()).unwrap_err();
+    let e = run(
+        &Scenario::parse(&connected, dir.path()).unwrap(),
+        &options(&dir.path().join("b"), &ssd),
+        |_, _| (),
+    )
+    .unwrap_err();
     assert!(e.contains("already connected"), "{e}");
-    let e = run(&Scenario::parse("name = 'osc'\nduration = 0.1\n[set]\n'w.gain' = 1.0", dir.path()).unwrap(), &options(&dir.path().join("c"), &ssd), |_, _| ()).unwrap_err();
+    let e = run(
+        &Scenario::parse("name = 'osc'\nduration = 0.1\n[set]\n'w.gain' = 1.0", dir.path()).unwrap(),
+        &options(&dir.path().join("c"), &ssd),
+        |_, _| (),
+    )
+    .unwrap_err();
     assert!(e.contains("no component \"w\""), "{e}");
+}
+
+#[test]
+fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let sc = Scenario::parse("name = 'short'\nduration = 0.05", dir.path()).unwrap();
+    let out = dir.path().join("run");
+    let s = run(
+        &sc,
+        &options(&out, &root().join("system/SystemStructure.ssd")),
+        |_, _| (),
+    )
+    .unwrap();
+    assert!(s.completed && s.steps == 50);
+    let mot = std::fs::read_to_string(out.join("coordinates.mot")).unwrap();
+    let mut lines = mot.lines();
+    assert_eq!(lines.next(), Some("short"));
+    assert!(mot.contains("nRows=51\n") && mot.contains("inDegrees=yes\nendheader\n"));
+    let header = mot.lines().find(|l| l.starts_with("time\t")).unwrap();
+    assert_eq!(header, "time\tpelvis_tilt\tpelvis_tx\tpelvis_ty\thip_flexion_r\tknee_angle_r\tankle_angle_r\thip_flexion_l\tknee_angle_l\tankle_angle_l");
+    let last: Vec<f64> = mot
+        .lines()
+        .last()
+        .unwrap()
+        .split('\t')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let signals = orchestrator::plots::Signals::read(&out.join("signals.csv")).unwrap();
+    let tilt = *signals.get("body.pelvis.tilt").unwrap().last().unwrap();
+    assert!((last[1] - tilt.to_degrees()).abs() < 1e-9, "tilt in degrees");
+    assert_eq!(
+        last[3],
+        *signals.get("body.pelvis.ty").unwrap().last().unwrap(),
+        "translations in metres"
+    );
+}
+
+#[test]
+fn heel_strikes_are_upward_crossings_of_five_percent_body_weight() {
+    let t: Vec<f64> = (0..400).map(|k| k as f64 * 0.01).collect();
+    let heel: Vec<f64> = t
+        .iter()
+        .map(|x| (400.0 * (std::f64::consts::TAU * x).sin()).max(0.0))
+        .collect();
+    let strikes = orchestrator::plots::heel_strikes(&t, &heel, 738.8);
+    assert_eq!(strikes.len(), 4);
+    assert!(strikes.windows(2).all(|w| (w[1] - w[0] - 1.0).abs() < 0.011));
 }

@@ -33,7 +33,12 @@ pub const FMUS: &[FmuCrate] = &[
         ],
     },
     // a test FMU for the master algorithms (tests/fmus/integrator)
-    FmuCrate { name: "integrator", package: "integrator-fmu", lib: "integrator", bundle: &[] },
+    FmuCrate {
+        name: "integrator",
+        package: "integrator-fmu",
+        lib: "integrator",
+        bundle: &[],
+    },
 ];
 
 pub fn root() -> PathBuf {

@@ -33,7 +33,9 @@ pub fn main_job() -> Result<()> {
     let gait = package::target_dir().join("release/gait");
     for scenario in ["normal", "freezing"] {
         // the main job may redo its own output folders
-        run(Command::new(&gait).args(["run", scenario, "--force"]).current_dir(root()))?;
+        run(Command::new(&gait)
+            .args(["run", scenario, "--force"])
+            .current_dir(root()))?;
     }
     Ok(())
 }

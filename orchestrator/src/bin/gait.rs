@@ -9,7 +9,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "gait", about = "Neuromechanical gait co-simulation (cpg.fmu + body.fmu, FMI 2.0)")]
+#[command(
+    name = "gait",
+    about = "Neuromechanical gait co-simulation (cpg.fmu + body.fmu, FMI 2.0)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -52,9 +55,7 @@ enum Command {
         no_plots: bool,
     },
     /// Redraw the plots of a run folder
-    Plot {
-        folder: PathBuf,
-    },
+    Plot { folder: PathBuf },
     /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp runs
     Pack {
         #[arg(long, default_value = "target/gait.ssp")]
@@ -87,7 +88,17 @@ fn main() -> ExitCode {
 
 fn real_main() -> Result<(), String> {
     match Cli::parse().command {
-        Command::Run { scenario, out, force, system, fmu_dir, scheme, zero_initial_inputs, quiet, no_plots } => {
+        Command::Run {
+            scenario,
+            out,
+            force,
+            system,
+            fmu_dir,
+            scheme,
+            zero_initial_inputs,
+            quiet,
+            no_plots,
+        } => {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
             let opts = RunOptions {
@@ -99,9 +110,17 @@ fn real_main() -> Result<(), String> {
                     SchemeArg::GaussSeidel => Scheme::GaussSeidel,
                     SchemeArg::Jacobi => Scheme::Jacobi,
                 }),
-                initial_inputs: if zero_initial_inputs { InitialInputs::Zero } else { InitialInputs::FromOutputs },
+                initial_inputs: if zero_initial_inputs {
+                    InitialInputs::Zero
+                } else {
+                    InitialInputs::FromOutputs
+                },
             };
-            let bar = if quiet { ProgressBar::hidden() } else { ProgressBar::new(sc.steps() as u64) };
+            let bar = if quiet {
+                ProgressBar::hidden()
+            } else {
+                ProgressBar::new(sc.steps() as u64)
+            };
             bar.set_style(
                 ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, ETA {eta}")
                     .expect("valid template")
@@ -146,7 +165,8 @@ fn real_main() -> Result<(), String> {
             let text = std::fs::read_to_string(folder.join("summary.json"))
                 .map_err(|e| format!("{}: no summary.json ({e}): not a run folder", folder.display()))?;
             let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
-            let windows: Vec<(f64, f64)> = serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default();
+            let windows: Vec<(f64, f64)> =
+                serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default();
             for p in orchestrator::plots::plot_run(&folder, Path::new("."), &windows)? {
                 println!("{}", p.display());
             }
