@@ -4,6 +4,7 @@
 
 pub mod fmu;
 pub mod master;
+pub mod metrics;
 pub mod motion;
 pub mod plots;
 pub mod run;

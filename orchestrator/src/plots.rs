@@ -92,11 +92,31 @@ fn panel(
     lines: &[(String, &[f64], RGBColor)],
     shade: &[(f64, f64)],
 ) -> Result<(), String> {
-    let (y0, y1) = range(&lines.iter().map(|l| l.1).collect::<Vec<_>>());
-    let (t0, t1) = (
-        t.first().copied().unwrap_or(0.0),
-        t.last().copied().unwrap_or(1.0).max(1e-9),
-    );
+    let xy: Vec<(String, &[f64], &[f64], RGBColor)> = lines.iter().map(|(n, v, c)| (n.clone(), t, *v, *c)).collect();
+    panel_xy(area, title, &xy, shade)
+}
+
+/// One panel of lines, each with its own time axis.
+fn panel_xy(
+    area: &Area,
+    title: &str,
+    lines: &[(String, &[f64], &[f64], RGBColor)],
+    shade: &[(f64, f64)],
+) -> Result<(), String> {
+    let (y0, y1) = range(&lines.iter().map(|l| l.2).collect::<Vec<_>>());
+    let t0 = lines
+        .iter()
+        .filter_map(|l| l.1.first().copied())
+        .fold(f64::INFINITY, f64::min);
+    let t1 = lines
+        .iter()
+        .filter_map(|l| l.1.last().copied())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let (t0, t1) = if t0.is_finite() && t1 > t0 {
+        (t0, t1)
+    } else {
+        (0.0, 1.0)
+    };
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 15))
         .margin(6)
@@ -119,7 +139,7 @@ fn panel(
             )))
             .map_err(err)?;
     }
-    for (name, v, color) in lines {
+    for (name, t, v, color) in lines {
         let c = *color;
         chart
             .draw_series(LineSeries::new(
@@ -255,19 +275,7 @@ fn activations(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf,
 
 fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
     let vx = need(s, "body.pelvis.vx")?;
-    let dt = (s.time.get(1).copied().unwrap_or(1.0) - s.time[0]).max(1e-9);
-    let w = ((0.5 / dt).round() as usize).max(1);
-    let mut avg = vec![f64::NAN; vx.len()];
-    let mut sum = 0.0;
-    for i in 0..vx.len() {
-        sum += vx[i];
-        if i >= w {
-            sum -= vx[i - w];
-        }
-        if i + 1 >= w {
-            avg[i] = sum / w as f64;
-        }
-    }
+    let avg = crate::metrics::moving_average(&s.time, vx, 0.5);
     save(&dir.join("pelvis.png"), 1200, 700, |root| {
         let cells = root.split_evenly((2, 1));
         panel(
@@ -541,6 +549,56 @@ fn filmstrip(s: &Signals, dir: &Path) -> Result<PathBuf, String> {
 
 fn mid2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
     ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0)
+}
+
+/// Normal against freezing (or any two runs): mean CPG excitation, forward speed (0.5 s moving
+/// average) and pelvis height, with `b`'s freezing window shaded.
+pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    register_font()?;
+    let runs = [
+        Signals::read(&a.join("signals.csv"))?,
+        Signals::read(&b.join("signals.csv"))?,
+    ];
+    let label = |p: &Path| {
+        p.file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let labels = [label(a), label(b)];
+    let mean_excitation = |s: &Signals| -> Vec<f64> {
+        let cols: Vec<&[f64]> = ["r", "l"]
+            .iter()
+            .flat_map(|side| CPGS.map(move |c| (side, c)))
+            .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
+            .filter_map(|n| s.get(&n))
+            .collect();
+        (0..s.time.len())
+            .map(|i| cols.iter().map(|c| c[i]).sum::<f64>() / cols.len().max(1) as f64)
+            .collect()
+    };
+    let speed: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|s| Ok(crate::metrics::moving_average(&s.time, need(s, "body.pelvis.vx")?, 0.5)))
+        .collect::<Result<_, String>>()?;
+    let exc: Vec<Vec<f64>> = runs.iter().map(mean_excitation).collect();
+    save(out, 1200, 900, |root| {
+        let cells = root.split_evenly((3, 1));
+        let (t0, t1) = (&runs[0].time[..], &runs[1].time[..]);
+        let (h0, h1) = (need(&runs[0], "body.pelvis.ty")?, need(&runs[1], "body.pelvis.ty")?);
+        let rows: [(&str, [&[f64]; 2]); 3] = [
+            ("mean CPG excitation (16 outputs)", [&exc[0], &exc[1]]),
+            (
+                "forward pelvis speed, 0.5 s moving average (m/s)",
+                [&speed[0], &speed[1]],
+            ),
+            ("pelvis height (m)", [h0, h1]),
+        ];
+        for (cell, (title, [v0, v1])) in cells.iter().zip(rows) {
+            let lines = [(labels[0].clone(), t0, v0, BLUE), (labels[1].clone(), t1, v1, RED)];
+            panel_xy(cell, title, &lines, shade)?;
+        }
+        Ok(())
+    })
 }
 
 /// Draw every plot of a run folder; `shade` marks windows (e.g. θMLR = 5). `repo` is where

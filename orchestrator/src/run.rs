@@ -2,7 +2,9 @@
 //! (written as the run goes, so a failed run keeps what it computed) and a JSON summary.
 
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};
-use crate::scenario::{Scenario, Scheme};
+use crate::metrics::{GaitMetrics, Reference};
+use crate::plots::Signals;
+use crate::scenario::{Scenario, ScheduleKind, Scheme};
 use crate::ssd::SystemStructure;
 use crate::ssv::ParameterSet;
 use crate::system::System;
@@ -20,6 +22,8 @@ pub struct RunOptions {
     pub force: bool,
     pub scheme: Option<Scheme>,
     pub initial_inputs: InitialInputs,
+    /// the human reference kinematics for the similarity score
+    pub reference: PathBuf,
 }
 
 /// What a run reports in `summary.json`.
@@ -39,42 +43,40 @@ pub struct Summary {
     pub signals: String,
     /// windows where θMLR ≥ 1 (the freeze command), for the plots
     pub freeze_windows: Vec<(f64, f64)>,
-    pub metrics: Metrics,
+    /// `None` for systems without a body
+    pub metrics: Option<GaitMetrics>,
+    /// for each freezing window
+    pub freezing: Vec<crate::metrics::FreezeMetrics>,
 }
 
-/// Where a scenario holds `cpg.mlr.theta` at 1 or more (its freezing command).
+/// Where a scenario holds `cpg.mlr.theta` at 1 or more (its freezing command), exactly: the
+/// value can only cross 1 at a schedule point or, when linear, inside a segment.
 pub fn freeze_windows(scenario: &Scenario) -> Vec<(f64, f64)> {
-    let end = scenario.start + scenario.duration;
+    let (start, end) = (scenario.start, scenario.start + scenario.duration);
     let mut out = Vec::new();
     for s in scenario.schedules.iter().filter(|s| s.variable == "cpg.mlr.theta") {
-        let mut open: Option<f64> = None;
-        let n = 2000;
-        for k in 0..=n {
-            let t = scenario.start + scenario.duration * k as f64 / n as f64;
-            let on = s.value(t) >= 1.0;
-            match (on, open) {
-                (true, None) => open = Some(t),
-                (false, Some(a)) => {
-                    out.push((a, t));
-                    open = None;
+        let mut cuts = vec![start, end];
+        for (i, &(t, v)) in s.points.iter().enumerate() {
+            cuts.push(t);
+            if let (ScheduleKind::PiecewiseLinear, Some(&(t1, v1))) = (s.kind, s.points.get(i + 1)) {
+                if (v - 1.0) * (v1 - 1.0) < 0.0 {
+                    cuts.push(t + (1.0 - v) * (t1 - t) / (v1 - v));
                 }
+            }
+        }
+        cuts.retain(|t| (start..=end).contains(t));
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        for w in cuts.windows(2) {
+            let on = s.value(0.5 * (w[0] + w[1])) >= 1.0;
+            match out.last_mut() {
+                Some((_, b)) if on && *b == w[0] => *b = w[1],
+                _ if on => out.push((w[0], w[1])),
                 _ => {}
             }
         }
-        if let Some(a) = open {
-            out.push((a, end));
-        }
     }
     out
-}
-
-/// First gait numbers, when the system has a body (the full metrics come with the objective).
-#[derive(Debug, Clone, Default, Serialize)]
-pub struct Metrics {
-    pub mean_forward_speed: Option<f64>,
-    pub pelvis_height_min: Option<f64>,
-    pub pelvis_height_max: Option<f64>,
-    pub mean_harness_force: Option<f64>,
 }
 
 /// Make the output folder; an existing one is an error unless `force`.
@@ -117,21 +119,14 @@ pub fn settings(system: &System, scenario: &Scenario) -> Result<Vec<Setting>, St
     Ok(out)
 }
 
+/// Streams every output of every component to CSV, one row per communication point.
 struct Recorder {
     file: std::io::BufWriter<std::fs::File>,
-    /// per component, the columns of its outputs
-    columns: usize,
-    pelvis: Option<(usize, usize, usize)>,
-    harness: Option<(usize, usize)>,
-    first_x: Option<(f64, f64)>,
-    last_x: Option<(f64, f64)>,
-    window_start: f64,
-    heights: (f64, f64),
-    harness_sum: (f64, u64),
+    line: String,
 }
 
 impl Recorder {
-    fn new(path: &Path, m: &Master, window_start: f64) -> Result<Recorder, String> {
+    fn new(path: &Path, m: &Master) -> Result<Recorder, String> {
         let file = std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         let mut file = std::io::BufWriter::new(file);
         let mut names = vec!["time".to_string()];
@@ -139,65 +134,22 @@ impl Recorder {
             names.extend(m.output_names(c));
         }
         writeln!(file, "{}", names.join(",")).map_err(|e| e.to_string())?;
-        let find = |name: &str| -> Option<(usize, usize)> {
-            let c = m.system.component("body")?;
-            let i = m.output_names(c).iter().position(|n| n == name)?;
-            Some((c, i))
-        };
-        let pelvis = match (find("body.pelvis.tx"), find("body.pelvis.ty")) {
-            (Some((c, x)), Some((_, y))) => Some((c, x, y)),
-            _ => None,
-        };
         Ok(Recorder {
             file,
-            columns: names.len(),
-            pelvis,
-            harness: find("body.harness.force"),
-            first_x: None,
-            last_x: None,
-            window_start,
-            heights: (f64::INFINITY, f64::NEG_INFINITY),
-            harness_sum: (0.0, 0),
+            line: String::new(),
         })
     }
 
     fn record(&mut self, m: &Master) -> Result<(), String> {
-        let t = m.time();
-        let mut line = String::with_capacity(self.columns * 12);
-        line.push_str(&format!("{t}"));
+        use std::fmt::Write as _;
+        self.line.clear();
+        write!(self.line, "{}", m.time()).expect("to a String");
         for c in 0..m.system.components.len() {
             for v in m.outputs(c) {
-                line.push(',');
-                line.push_str(&format!("{v}"));
+                write!(self.line, ",{v}").expect("to a String");
             }
         }
-        writeln!(self.file, "{line}").map_err(|e| format!("writing the signals: {e}"))?;
-        if let Some((c, x, y)) = self.pelvis {
-            let (px, py) = (m.outputs(c)[x], m.outputs(c)[y]);
-            if t >= self.window_start - 1e-12 {
-                self.first_x.get_or_insert((t, px));
-                self.last_x = Some((t, px));
-            }
-            self.heights = (self.heights.0.min(py), self.heights.1.max(py));
-        }
-        if let Some((c, i)) = self.harness {
-            self.harness_sum.0 += m.outputs(c)[i];
-            self.harness_sum.1 += 1;
-        }
-        Ok(())
-    }
-
-    fn metrics(&self) -> Metrics {
-        let speed = match (self.first_x, self.last_x) {
-            (Some((t0, x0)), Some((t1, x1))) if t1 > t0 => Some((x1 - x0) / (t1 - t0)),
-            _ => None,
-        };
-        Metrics {
-            mean_forward_speed: speed,
-            pelvis_height_min: self.pelvis.map(|_| self.heights.0),
-            pelvis_height_max: self.pelvis.map(|_| self.heights.1),
-            mean_harness_force: (self.harness_sum.1 > 0).then(|| self.harness_sum.0 / self.harness_sum.1 as f64),
-        }
+        writeln!(self.file, "{}", self.line).map_err(|e| format!("writing the signals: {e}"))
     }
 }
 
@@ -218,9 +170,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     prepare_output(&opts.out, opts.force)?;
     let wall = Instant::now();
     let mut master = Master::new(system, &settings, &scenario.schedules, config).map_err(|e| e.to_string())?;
+    let reference = Reference::read(&opts.reference)?;
     let signals = opts.out.join("signals.csv");
-    let window = scenario.start + (2.0f64).min(scenario.duration / 3.0);
-    let mut rec = Recorder::new(&signals, &master, window)?;
+    let mut rec = Recorder::new(&signals, &master)?;
     rec.record(&master)?;
     let steps = scenario.steps() as u64;
     let mut error = None;
@@ -233,6 +185,15 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         progress(k + 1, steps);
     }
     rec.file.flush().map_err(|e| format!("writing the signals: {e}"))?;
+    drop(rec);
+    let window = scenario.start + (2.0f64).min(scenario.duration / 3.0);
+    let recorded = Signals::read(&signals)?;
+    let metrics = crate::metrics::metrics(&recorded, &reference, window);
+    let windows = freeze_windows(scenario);
+    let freezing = windows
+        .iter()
+        .filter_map(|w| crate::metrics::freeze_metrics(&recorded, *w))
+        .collect();
     let summary = Summary {
         scenario: scenario.name.clone(),
         system: opts.system.display().to_string(),
@@ -246,11 +207,39 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         steps: master.steps_taken(),
         wall_seconds: wall.elapsed().as_secs_f64(),
         signals: "signals.csv".into(),
-        freeze_windows: freeze_windows(scenario),
-        metrics: rec.metrics(),
+        freeze_windows: windows,
+        metrics,
+        freezing,
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serializes");
     std::fs::write(opts.out.join("summary.json"), json).map_err(|e| format!("writing the summary: {e}"))?;
     crate::motion::write_mot(&opts.out, &scenario.name)?;
     Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn freeze_windows_are_exact() {
+        let sc = |kind: &str, pts: &str| {
+            Scenario::parse(
+                &format!("name = 'f'\nduration = 12.0\n[[schedule]]\nvariable = 'cpg.mlr.theta'\nkind = '{kind}'\npoints = {pts}"),
+                Path::new("."),
+            )
+            .unwrap()
+        };
+        assert_eq!(
+            freeze_windows(&sc("piecewise-constant", "[[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]")),
+            vec![(3.0, 7.0)]
+        );
+        assert_eq!(
+            freeze_windows(&sc(
+                "piecewise-linear",
+                "[[2.0, 0.0], [4.0, 2.0], [8.0, 2.0], [10.0, 0.0]]"
+            )),
+            vec![(3.0, 9.0)]
+        );
+    }
 }

@@ -153,6 +153,7 @@ fn options(out: &Path, system: &Path) -> RunOptions {
         force: false,
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
+        reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
     }
 }
 

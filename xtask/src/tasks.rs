@@ -37,6 +37,9 @@ pub fn main_job() -> Result<()> {
             .args(["run", scenario, "--force"])
             .current_dir(root()))?;
     }
+    run(Command::new(&gait)
+        .args(["compare", "out/normal", "out/freezing"])
+        .current_dir(root()))?;
     Ok(())
 }
 

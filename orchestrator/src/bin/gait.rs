@@ -53,6 +53,16 @@ enum Command {
         /// no plots
         #[arg(long)]
         no_plots: bool,
+        /// human reference kinematics for the similarity score
+        #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
+        reference: PathBuf,
+    },
+    /// Plot two runs against each other (e.g. normal against freezing)
+    Compare {
+        a: PathBuf,
+        b: PathBuf,
+        #[arg(long, default_value = "out/normal_vs_freezing.png")]
+        out: PathBuf,
     },
     /// Redraw the plots of a run folder
     Plot { folder: PathBuf },
@@ -74,6 +84,14 @@ fn scenario_path(s: &str) -> PathBuf {
     } else {
         Path::new("scenarios").join(format!("{s}.toml"))
     }
+}
+
+/// The freezing windows a run folder's summary records.
+fn read_windows(folder: &Path) -> Result<Vec<(f64, f64)>, String> {
+    let text = std::fs::read_to_string(folder.join("summary.json"))
+        .map_err(|e| format!("{}: no summary.json ({e}): not a run folder", folder.display()))?;
+    let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
+    Ok(serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default())
 }
 
 fn main() -> ExitCode {
@@ -98,6 +116,7 @@ fn real_main() -> Result<(), String> {
             zero_initial_inputs,
             quiet,
             no_plots,
+            reference,
         } => {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
@@ -115,6 +134,7 @@ fn real_main() -> Result<(), String> {
                 } else {
                     InitialInputs::FromOutputs
                 },
+                reference,
             };
             let bar = if quiet {
                 ProgressBar::hidden()
@@ -151,14 +171,27 @@ fn real_main() -> Result<(), String> {
                     ))
                 }
             }
-            if let Some(v) = summary.metrics.mean_forward_speed {
-                println!("  mean forward pelvis speed {v:.3} m/s");
+            if let Some(m) = &summary.metrics {
+                println!(
+                    "  speed {:.3} m/s, heel strikes {} right / {} left, S_kin {:.3}, harness {:.0} % of body weight, {}",
+                    m.mean_forward_speed,
+                    m.heel_strikes_right,
+                    m.heel_strikes_left,
+                    m.similarity,
+                    100.0 * m.mean_harness_share_of_body_weight,
+                    if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
+                );
             }
             if !no_plots {
                 for p in orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows)? {
                     println!("  {}", p.display());
                 }
             }
+            Ok(())
+        }
+        Command::Compare { a, b, out } => {
+            let windows = read_windows(&b)?;
+            println!("{}", orchestrator::plots::compare(&a, &b, &out, &windows)?.display());
             Ok(())
         }
         Command::Plot { folder } => {

@@ -1,0 +1,402 @@
+//! Gait metrics and the kinematic similarity score of `shared/design/objective.md`, computed from
+//! a run's signals. One implementation, used by `gait run` summaries (and by the search).
+//!
+//! **S_kin** (documented definition):
+//! 1. Reference r_j(φ), j ∈ {hip, knee, ankle}: one Winter stride, linear drift removed so that
+//!    r(0) = r(1), resampled to N = 100 points; the left leg uses r_j(φ + 0.5).
+//! 2. Simulation: only t ≥ the window start (2 s). Complete cycles are cut at right heel strikes
+//!    (heel force crossing 5 % of body weight upwards), each resampled to N points, averaged.
+//! 3. One circular shift k*, shared by the six joints, maximizes Σ_j Pearson(x̄_j, roll(r_j, k)).
+//! 4. S_kin = (1/6)·Σ_j max(0, ρ_j(k*))·exp(−½·(RMSE_j(k*)/R_j)²), R_j = peak-to-peak of r_j.
+//!
+//! Without a complete right cycle S_kin is 0.
+
+use crate::plots::{heel_strikes, Signals};
+use serde::Serialize;
+use std::path::Path;
+
+pub const N: usize = 100;
+/// Body weight of the model (75.337 kg).
+pub const BODY_WEIGHT: f64 = 738.8;
+const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
+
+/// The human reference: per joint (hip, knee, ankle) the mean over one cycle, N points, degrees.
+#[derive(Debug, Clone)]
+pub struct Reference {
+    pub mean: [Vec<f64>; 3],
+}
+
+impl Reference {
+    /// Read a reference table (columns: percent of the cycle, then mean, SD, flag for hip, knee
+    /// and ankle, as `data/gait/kinematics_winter_normal_cadence.csv`), remove its linear drift
+    /// and resample it to N points.
+    pub fn read(path: &Path) -> Result<Reference, String> {
+        let mut r = csv::Reader::from_path(path).map_err(|e| format!("reference {}: {e}", path.display()))?;
+        let mut pct = Vec::new();
+        let mut cols: [Vec<f64>; 3] = Default::default();
+        for rec in r.records() {
+            let rec = rec.map_err(|e| format!("reference {}: {e}", path.display()))?;
+            let f = |i: usize| rec.get(i).and_then(|x| x.parse::<f64>().ok()).ok_or("bad number");
+            pct.push(f(0).map_err(|e| format!("{}: {e}", path.display()))? / 100.0);
+            for (k, col) in cols.iter_mut().enumerate() {
+                col.push(f(1 + 3 * k).map_err(|e| format!("{}: {e}", path.display()))?);
+            }
+        }
+        let mean = cols.map(|c| resample_periodic(&pct, &detrend(&pct, &c)));
+        Ok(Reference { mean })
+    }
+}
+
+/// Remove the linear drift so the first and last samples agree.
+fn detrend(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let (x0, x1) = (x[0], x[x.len() - 1]);
+    let (y0, y1) = (y[0], y[y.len() - 1]);
+    x.iter()
+        .zip(y)
+        .map(|(xi, yi)| yi - (y1 - y0) * (xi - x0) / (x1 - x0))
+        .collect()
+}
+
+/// Linear resampling of y(x), x ∈ [0, 1], onto N points φ = k/N.
+fn resample_periodic(x: &[f64], y: &[f64]) -> Vec<f64> {
+    (0..N).map(|k| interp(x, y, k as f64 / N as f64)).collect()
+}
+
+fn interp(x: &[f64], y: &[f64], t: f64) -> f64 {
+    let i = x.partition_point(|v| *v <= t).clamp(1, x.len() - 1);
+    let (x0, x1) = (x[i - 1], x[i]);
+    let w = if x1 > x0 {
+        ((t - x0) / (x1 - x0)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    y[i - 1] + w * (y[i] - y[i - 1])
+}
+
+fn pearson(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut cov, mut va, mut vb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        cov += (x - ma) * (y - mb);
+        va += (x - ma).powi(2);
+        vb += (y - mb).powi(2);
+    }
+    if va <= 0.0 || vb <= 0.0 {
+        0.0
+    } else {
+        cov / (va * vb).sqrt()
+    }
+}
+
+fn rmse(a: &[f64], b: &[f64]) -> f64 {
+    (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
+}
+
+fn roll(v: &[f64], k: usize) -> Vec<f64> {
+    (0..v.len()).map(|i| v[(i + k) % v.len()]).collect()
+}
+
+/// Per joint of one leg: correlation, RMSE (deg) and offset-free RMSE at the chosen shift.
+#[derive(Debug, Clone, Serialize)]
+pub struct JointMatch {
+    pub joint: String,
+    pub range_of_motion_deg: f64,
+    pub pearson_r: f64,
+    pub rmse_deg: f64,
+    pub rmse_offset_removed_deg: f64,
+}
+
+/// The similarity of mean cycles (6 joints: right hip, knee, ankle, then left) to the reference.
+pub fn similarity(cycles: &[Vec<f64>; 6], reference: &Reference) -> (f64, usize, Vec<JointMatch>) {
+    let refs: Vec<Vec<f64>> = (0..6)
+        .map(|j| {
+            let r = &reference.mean[j % 3];
+            if j < 3 {
+                r.clone()
+            } else {
+                roll(r, N / 2)
+            }
+        })
+        .collect();
+    let best = (0..N)
+        .max_by(|&a, &b| {
+            let score = |k: usize| (0..6).map(|j| pearson(&cycles[j], &roll(&refs[j], k))).sum::<f64>();
+            score(a).total_cmp(&score(b))
+        })
+        .unwrap_or(0);
+    let mut s = 0.0;
+    let mut matches = Vec::new();
+    for j in 0..6 {
+        let r = roll(&refs[j], best);
+        let rho = pearson(&cycles[j], &r);
+        let e = rmse(&cycles[j], &r);
+        let ptp = r.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - r.iter().cloned().fold(f64::INFINITY, f64::min);
+        s += rho.max(0.0) * (-0.5 * (e / ptp).powi(2)).exp() / 6.0;
+        let mean_diff = cycles[j].iter().zip(&r).map(|(a, b)| a - b).sum::<f64>() / N as f64;
+        let shifted: Vec<f64> = cycles[j].iter().map(|a| a - mean_diff).collect();
+        let c = &cycles[j];
+        matches.push(JointMatch {
+            joint: format!("{}_{}", JOINTS[j % 3], if j < 3 { "r" } else { "l" }),
+            range_of_motion_deg: c.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+                - c.iter().cloned().fold(f64::INFINITY, f64::min),
+            pearson_r: rho,
+            rmse_deg: e,
+            rmse_offset_removed_deg: rmse(&shifted, &r),
+        });
+    }
+    (s, best, matches)
+}
+
+/// The metrics of `objective.md` for one run.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct GaitMetrics {
+    pub window_start: f64,
+    pub window_end: f64,
+    pub mean_forward_speed: f64,
+    pub heel_strikes_right: usize,
+    pub heel_strikes_left: usize,
+    /// right and left strikes alternate (R L R L … in time order)
+    pub alternating: bool,
+    pub stride_time: Option<f64>,
+    pub stride_frequency: Option<f64>,
+    pub stride_length: Option<f64>,
+    pub cadence_steps_per_min: Option<f64>,
+    pub stance_percent: Option<f64>,
+    pub double_support_percent: Option<f64>,
+    pub pelvis_vertical_excursion: f64,
+    pub fell: bool,
+    pub time_survived: f64,
+    pub peak_harness_force: f64,
+    pub mean_harness_share_of_body_weight: f64,
+    /// mean horizontal speed of the loaded foot points (heel while the heel is loaded, toes while
+    /// the toes are), m/s
+    pub stance_foot_slip: f64,
+    pub mean_limit_torque: f64,
+    pub similarity: f64,
+    pub similarity_shift: usize,
+    pub joints: Vec<JointMatch>,
+}
+
+fn mean(v: impl Iterator<Item = f64>) -> f64 {
+    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 {
+        0.0
+    } else {
+        s / n as f64
+    }
+}
+
+/// Metrics of a run's signals; `None` when they have no body.
+pub fn metrics(s: &Signals, reference: &Reference, window_start: f64) -> Option<GaitMetrics> {
+    let t = &s.time;
+    let g = |n: &str| s.get(&format!("body.{n}"));
+    let (tx, ty) = (g("pelvis.tx")?, g("pelvis.ty")?);
+    let end = *t.last()?;
+    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= window_start - 1e-12).collect();
+    let mut m = GaitMetrics {
+        window_start,
+        window_end: end,
+        ..Default::default()
+    };
+    // falls: pelvis below 70 % of its start height, or the harness carrying most of the weight
+    let harness = g("harness.force")?;
+    let fall_at = (0..t.len()).find(|&i| ty[i] < 0.7 * ty[0] || harness[i] > 0.5 * BODY_WEIGHT);
+    m.fell = fall_at.is_some();
+    m.time_survived = fall_at.map_or(end - t[0], |i| t[i] - t[0]);
+    m.peak_harness_force = harness.iter().cloned().fold(0.0, f64::max);
+    m.mean_harness_share_of_body_weight = mean(idx.iter().map(|&i| harness[i])) / BODY_WEIGHT;
+    if let (Some(&a), Some(&b)) = (idx.first(), idx.last()) {
+        if t[b] > t[a] {
+            m.mean_forward_speed = (tx[b] - tx[a]) / (t[b] - t[a]);
+        }
+        let (lo, hi) = idx.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
+            (l.min(ty[i]), h.max(ty[i]))
+        });
+        m.pelvis_vertical_excursion = hi - lo;
+    }
+    let heel = |side: &str| g(&format!("foot_{side}.heel.force"));
+    let (hr, hl) = (heel("r")?, heel("l")?);
+    let in_window = |v: Vec<f64>| v.into_iter().filter(|x| *x >= window_start).collect::<Vec<f64>>();
+    let sr = in_window(heel_strikes(t, hr, BODY_WEIGHT));
+    let sl = in_window(heel_strikes(t, hl, BODY_WEIGHT));
+    m.heel_strikes_right = sr.len();
+    m.heel_strikes_left = sl.len();
+    let mut all: Vec<(f64, bool)> = sr
+        .iter()
+        .map(|&x| (x, true))
+        .chain(sl.iter().map(|&x| (x, false)))
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    m.alternating = all.len() >= 2 && all.windows(2).all(|w| w[0].1 != w[1].1);
+    if sr.len() >= 2 {
+        let stride = (sr[sr.len() - 1] - sr[0]) / (sr.len() - 1) as f64;
+        m.stride_time = Some(stride);
+        m.stride_frequency = Some(1.0 / stride);
+        m.stride_length = Some(m.mean_forward_speed * stride);
+        m.cadence_steps_per_min = Some(120.0 / stride);
+    }
+    // stance and double support from the foot loads
+    let load = |side: &str| g(&format!("foot_{side}.grf.y"));
+    let (lr, ll) = (load("r")?, load("l")?);
+    let on = 0.05 * BODY_WEIGHT;
+    if !idx.is_empty() && m.stride_time.is_some() {
+        m.stance_percent = Some(100.0 * mean(idx.iter().map(|&i| (lr[i] > on) as u8 as f64)));
+        m.double_support_percent = Some(100.0 * mean(idx.iter().map(|&i| (lr[i] > on && ll[i] > on) as u8 as f64)));
+    }
+    // slip of the loaded contact points
+    let mut slips = Vec::new();
+    for side in ["r", "l"] {
+        let (heel_f, toe_f) = (
+            g(&format!("foot_{side}.heel.force"))?,
+            g(&format!("foot_{side}.toe.force"))?,
+        );
+        let (heel_v, toe_v) = (
+            g(&format!("marker.heel_{side}.vx"))?,
+            g(&format!("marker.toe_{side}.vx"))?,
+        );
+        for &i in &idx {
+            if heel_f[i] > on {
+                slips.push(heel_v[i].abs());
+            }
+            if toe_f[i] > on {
+                slips.push(toe_v[i].abs());
+            }
+        }
+    }
+    m.stance_foot_slip = mean(slips.into_iter());
+    let limits: Vec<&[f64]> = ["hip_r", "knee_r", "ankle_r", "hip_l", "knee_l", "ankle_l"]
+        .iter()
+        .filter_map(|j| g(&format!("joint.{j}.limit_torque")))
+        .collect();
+    m.mean_limit_torque = mean(idx.iter().map(|&i| limits.iter().map(|c| c[i].abs()).sum::<f64>()));
+    // kinematic similarity over the mean right cycle
+    if sr.len() >= 2 {
+        let deg = 180.0 / std::f64::consts::PI;
+        let mut cycles: [Vec<f64>; 6] = Default::default();
+        for (j, cycle) in cycles.iter_mut().enumerate() {
+            let name = format!("joint.{}_{}.angle", JOINTS[j % 3], if j < 3 { "r" } else { "l" });
+            let q = g(&name)?;
+            let mut acc = vec![0.0; N];
+            for w in sr.windows(2) {
+                for (k, a) in acc.iter_mut().enumerate() {
+                    let tk = w[0] + (w[1] - w[0]) * k as f64 / N as f64;
+                    *a += interp(t, q, tk) * deg / (sr.len() - 1) as f64;
+                }
+            }
+            *cycle = acc;
+        }
+        let (score, shift, joints) = similarity(&cycles, reference);
+        m.similarity = score;
+        m.similarity_shift = shift;
+        m.joints = joints;
+    }
+    Some(m)
+}
+
+/// For a run with a freezing window [on, off): how the gait stops and restarts.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct FreezeMetrics {
+    pub window: (f64, f64),
+    /// mean excitation of all 16 CPG outputs over the window (after 0.1 s)
+    pub mean_excitation_in_window: f64,
+    /// from `on` until the mean excitation is ≤ 0.05
+    pub excitation_fall_time: Option<f64>,
+    /// from `on` until the 0.5 s moving-average forward speed is < 0.1 m/s
+    pub time_to_stop: Option<f64>,
+    /// from `off` until the moving-average speed is ≥ 0.7 m/s again
+    pub time_to_regain_speed: Option<f64>,
+    /// mean forward speed over the last 3 s of the run
+    pub final_speed: f64,
+}
+
+/// Centred moving average over `window` seconds.
+pub fn moving_average(t: &[f64], v: &[f64], window: f64) -> Vec<f64> {
+    let dt = if t.len() > 1 { (t[1] - t[0]).max(1e-12) } else { 1.0 };
+    let half = ((window / dt) / 2.0).round() as usize;
+    let mut prefix = vec![0.0; v.len() + 1];
+    for (i, x) in v.iter().enumerate() {
+        prefix[i + 1] = prefix[i] + x;
+    }
+    (0..v.len())
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(v.len()));
+            (prefix[b] - prefix[a]) / (b - a) as f64
+        })
+        .collect()
+}
+
+/// Freezing metrics of a run's signals for the window [on, off).
+pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetrics> {
+    let t = &s.time;
+    let cols: Vec<&[f64]> = ["r", "l"]
+        .iter()
+        .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
+        .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
+        .map(|n| s.get(&n))
+        .collect::<Option<_>>()?;
+    let excitation: Vec<f64> = (0..t.len())
+        .map(|i| cols.iter().map(|c| c[i]).sum::<f64>() / cols.len() as f64)
+        .collect();
+    let speed = moving_average(t, s.get("body.pelvis.vx")?, 0.5);
+    let first =
+        |from: f64, ok: &dyn Fn(usize) -> bool| (0..t.len()).find(|&i| t[i] >= from && ok(i)).map(|i| t[i] - from);
+    let end = *t.last()?;
+    Some(FreezeMetrics {
+        window: (on, off),
+        mean_excitation_in_window: mean(
+            (0..t.len())
+                .filter(|&i| t[i] >= on + 0.1 && t[i] < off)
+                .map(|i| excitation[i]),
+        ),
+        excitation_fall_time: first(on, &|i| excitation[i] <= 0.05).filter(|d| on + d < off),
+        time_to_stop: first(on, &|i| speed[i] < 0.1).filter(|d| on + d < off),
+        time_to_regain_speed: first(off, &|i| speed[i] >= 0.7),
+        final_speed: {
+            let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= end - 3.0).collect();
+            match (idx.first(), idx.last()) {
+                (Some(&a), Some(&b)) if t[b] > t[a] => {
+                    (s.get("body.pelvis.tx")?[b] - s.get("body.pelvis.tx")?[a]) / (t[b] - t[a])
+                }
+                _ => 0.0,
+            }
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference() -> Reference {
+        Reference::read(Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../data/gait/kinematics_winter_normal_cadence.csv"
+        )))
+        .unwrap()
+    }
+
+    fn human_cycles(r: &Reference, shift: usize, scale: f64) -> [Vec<f64>; 6] {
+        std::array::from_fn(|j| {
+            let base = if j < 3 {
+                r.mean[j].clone()
+            } else {
+                roll(&r.mean[j % 3], N / 2)
+            };
+            roll(&base, shift).iter().map(|x| scale * x).collect()
+        })
+    }
+
+    #[test]
+    fn similarity_is_calibrated_like_the_design_says() {
+        let r = reference();
+        let same = similarity(&human_cycles(&r, 0, 1.0), &r).0;
+        assert!((same - 1.0).abs() < 1e-12, "identical {same}");
+        let shifted = similarity(&human_cycles(&r, 30, 1.0), &r).0;
+        assert!((shifted - 1.0).abs() < 1e-12, "30 % shift {shifted}");
+        let double = similarity(&human_cycles(&r, 0, 2.0), &r).0;
+        assert!((0.85..0.93).contains(&double), "2× amplitude {double} (design: 0.89)");
+        let inverted = similarity(&human_cycles(&r, 0, -1.0), &r).0;
+        assert!(inverted < 0.6, "inverted {inverted}");
+    }
+}
