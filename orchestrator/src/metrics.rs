@@ -97,6 +97,106 @@ fn roll(v: &[f64], k: usize) -> Vec<f64> {
     (0..v.len()).map(|i| v[(i + k) % v.len()]).collect()
 }
 
+/// The mean over the cycles between consecutive `strikes` of a signal, on N points.
+pub fn mean_cycle(t: &[f64], v: &[f64], strikes: &[f64]) -> Vec<f64> {
+    let mut acc = vec![0.0; N];
+    let cycles = strikes.len().saturating_sub(1).max(1) as f64;
+    for w in strikes.windows(2) {
+        for (k, a) in acc.iter_mut().enumerate() {
+            *a += interp(t, v, w[0] + (w[1] - w[0]) * k as f64 / N as f64) / cycles;
+        }
+    }
+    acc
+}
+
+/// Normative EMG on/off timing (Perry 1992) of the seed's right-leg muscles.
+#[derive(Debug, Clone, Serialize)]
+pub struct EmgMatch {
+    pub muscle: String,
+    /// on intervals in % of the cycle, as in the table
+    pub normative_on: String,
+    /// share of the cycle where "activation ≥ 25 % of its in-cycle peak" agrees with the table
+    pub agreement: f64,
+}
+
+/// (our muscle, Perry's name in `emg_onoff_timing_normative.csv`)
+const EMG_MAP: [(&str, &str); 18] = [
+    ("bfsh", "BFSH"),
+    ("gasmed", "GAS"),
+    ("gaslat", "GAS"),
+    ("glmax1", "GMAX upper"),
+    ("glmax2", "GMAX upper"),
+    ("glmax3", "GMAX lower"),
+    ("glmed1", "GMED"),
+    ("glmed2", "GMED"),
+    ("glmed3", "GMED"),
+    ("bflh", "BFLH"),
+    ("semimem", "SM"),
+    ("semiten", "ST"),
+    ("iliacus", "IL"),
+    ("recfem", "RF"),
+    ("soleus", "SOL"),
+    ("tibant", "TA"),
+    ("vasint", "VASint"),
+    ("vaslat", "VASlat"),
+];
+
+/// Perry's on intervals by muscle name, from the normative table.
+pub fn read_emg_norms(path: &Path) -> Result<Vec<(String, String)>, String> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| format!("EMG norms {}: {e}", path.display()))?;
+    let mut out = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| format!("EMG norms {}: {e}", path.display()))?;
+        if rec.get(2).is_some_and(|s| s.starts_with("Perry1992")) {
+            out.push((
+                rec.get(1).unwrap_or("").to_string(),
+                rec.get(3).unwrap_or("").to_string(),
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// The on mask (N points) of intervals like "0-24;94-100" (a "90-13" interval wraps around).
+fn on_mask(intervals: &str) -> Option<Vec<bool>> {
+    let mut mask = vec![false; N];
+    for part in intervals.split(';').filter(|p| !p.trim().is_empty()) {
+        let (a, b) = part.trim().split_once('-')?;
+        let (a, b): (usize, usize) = (a.trim().parse().ok()?, b.trim().parse().ok()?);
+        for (k, m) in mask.iter_mut().enumerate() {
+            let inside = if a <= b { k >= a && k <= b } else { k >= a || k <= b };
+            *m |= inside;
+        }
+    }
+    Some(mask)
+}
+
+fn emg_timing(s: &Signals, strikes: &[f64], norms: &[(String, String)]) -> Vec<EmgMatch> {
+    let mut out = Vec::new();
+    for (ours, perry) in EMG_MAP {
+        let (Some(a), Some((_, on))) = (
+            s.get(&format!("body.muscle.{ours}_r.activation")),
+            norms.iter().find(|(n, _)| n == perry),
+        ) else {
+            continue;
+        };
+        let Some(norm) = on_mask(on) else { continue };
+        let cycle = mean_cycle(&s.time, a, strikes);
+        let peak = cycle.iter().cloned().fold(0.0, f64::max);
+        let agree = cycle
+            .iter()
+            .zip(&norm)
+            .filter(|(x, n)| (**x >= 0.25 * peak) == **n)
+            .count();
+        out.push(EmgMatch {
+            muscle: format!("{ours}_r"),
+            normative_on: on.clone(),
+            agreement: agree as f64 / N as f64,
+        });
+    }
+    out
+}
+
 /// Per joint of one leg: correlation, RMSE (deg) and offset-free RMSE at the chosen shift.
 #[derive(Debug, Clone, Serialize)]
 pub struct JointMatch {
@@ -176,6 +276,9 @@ pub struct GaitMetrics {
     pub similarity: f64,
     pub similarity_shift: usize,
     pub joints: Vec<JointMatch>,
+    /// activation timing of the right leg against Perry 1992 (empty without complete cycles)
+    pub emg_timing: Vec<EmgMatch>,
+    pub emg_timing_agreement: f64,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
@@ -188,7 +291,12 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// Metrics of a run's signals; `None` when they have no body.
-pub fn metrics(s: &Signals, reference: &Reference, window_start: f64) -> Option<GaitMetrics> {
+pub fn metrics(
+    s: &Signals,
+    reference: &Reference,
+    emg_norms: &[(String, String)],
+    window_start: f64,
+) -> Option<GaitMetrics> {
     let t = &s.time;
     let g = |n: &str| s.get(&format!("body.{n}"));
     let (tx, ty) = (g("pelvis.tx")?, g("pelvis.ty")?);
@@ -276,20 +384,14 @@ pub fn metrics(s: &Signals, reference: &Reference, window_start: f64) -> Option<
         let mut cycles: [Vec<f64>; 6] = Default::default();
         for (j, cycle) in cycles.iter_mut().enumerate() {
             let name = format!("joint.{}_{}.angle", JOINTS[j % 3], if j < 3 { "r" } else { "l" });
-            let q = g(&name)?;
-            let mut acc = vec![0.0; N];
-            for w in sr.windows(2) {
-                for (k, a) in acc.iter_mut().enumerate() {
-                    let tk = w[0] + (w[1] - w[0]) * k as f64 / N as f64;
-                    *a += interp(t, q, tk) * deg / (sr.len() - 1) as f64;
-                }
-            }
-            *cycle = acc;
+            *cycle = mean_cycle(t, g(&name)?, &sr).iter().map(|x| x * deg).collect();
         }
         let (score, shift, joints) = similarity(&cycles, reference);
         m.similarity = score;
         m.similarity_shift = shift;
         m.joints = joints;
+        m.emg_timing = emg_timing(s, &sr, emg_norms);
+        m.emg_timing_agreement = mean(m.emg_timing.iter().map(|e| e.agreement));
     }
     Some(m)
 }
@@ -385,6 +487,22 @@ mod tests {
             };
             roll(&base, shift).iter().map(|x| scale * x).collect()
         })
+    }
+
+    #[test]
+    fn emg_masks_and_norms() {
+        let m = on_mask("0-24;94-100").unwrap();
+        assert!(m[0] && m[24] && !m[25] && !m[93] && m[94] && m[99]);
+        let wrap = on_mask("90-13").unwrap();
+        assert!(wrap[95] && wrap[5] && !wrap[50]);
+        let norms = read_emg_norms(Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../data/gait/emg_onoff_timing_normative.csv"
+        )))
+        .unwrap();
+        for (_, perry) in EMG_MAP {
+            assert!(norms.iter().any(|(n, _)| n == perry), "{perry} not in the table");
+        }
     }
 
     #[test]

@@ -37,6 +37,14 @@ impl Signals {
         })
     }
 
+    /// Signals made in memory (tests, synthetic trajectories).
+    pub fn from_columns(time: Vec<f64>, columns: Vec<(String, Vec<f64>)>) -> Signals {
+        Signals {
+            time,
+            columns: columns.into_iter().collect(),
+        }
+    }
+
     pub fn get(&self, name: &str) -> Option<&[f64]> {
         self.columns.get(name).map(|v| v.as_slice())
     }

@@ -22,7 +22,8 @@ pub struct RunOptions {
     pub force: bool,
     pub scheme: Option<Scheme>,
     pub initial_inputs: InitialInputs,
-    /// the human reference kinematics for the similarity score
+    /// the human reference kinematics for the similarity score; the EMG timing norms
+    /// (`emg_onoff_timing_normative.csv`) are read from the same folder
     pub reference: PathBuf,
 }
 
@@ -171,6 +172,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     let wall = Instant::now();
     let mut master = Master::new(system, &settings, &scenario.schedules, config).map_err(|e| e.to_string())?;
     let reference = Reference::read(&opts.reference)?;
+    let emg_norms = crate::metrics::read_emg_norms(&opts.reference.with_file_name("emg_onoff_timing_normative.csv"))?;
     let signals = opts.out.join("signals.csv");
     let mut rec = Recorder::new(&signals, &master)?;
     rec.record(&master)?;
@@ -188,7 +190,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     drop(rec);
     let window = scenario.start + (2.0f64).min(scenario.duration / 3.0);
     let recorded = Signals::read(&signals)?;
-    let metrics = crate::metrics::metrics(&recorded, &reference, window);
+    let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window);
     let windows = freeze_windows(scenario);
     let freezing = windows
         .iter()

@@ -265,3 +265,19 @@ fn heel_strikes_are_upward_crossings_of_five_percent_body_weight() {
     assert_eq!(strikes.len(), 4);
     assert!(strikes.windows(2).all(|w| (w[1] - w[0] - 1.0).abs() < 0.011));
 }
+
+#[test]
+fn a_type_mismatch_is_named() {
+    let ssd = r#"<?xml version="1.0"?><ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+        xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="t">
+        <ssd:System name="t"><ssd:Elements>
+        <ssd:Component name="body" source="resources/body.fmu"><ssd:Connectors>
+          <ssd:Connector name="integrator.steps" kind="output"><ssc:Integer/></ssd:Connector></ssd:Connectors></ssd:Component>
+        <ssd:Component name="x" source="resources/integrator.fmu"><ssd:Connectors>
+          <ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors></ssd:Component>
+        </ssd:Elements><ssd:Connections>
+        <ssd:Connection startElement="body" startConnector="integrator.steps" endElement="x" endConnector="u"/>
+        </ssd:Connections></ssd:System></ssd:SystemStructureDescription>"#;
+    let e = load_err(ssd);
+    assert!(e.contains("body.integrator.steps is not Real"), "{e}");
+}

@@ -1,0 +1,111 @@
+//! The gait metrics on a synthetic human-like walk made from the reference curves.
+
+use orchestrator::metrics::{metrics, read_emg_norms, Reference, BODY_WEIGHT};
+use orchestrator::plots::Signals;
+use std::path::Path;
+
+fn data(file: &str) -> std::path::PathBuf {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../data/gait")).join(file)
+}
+
+/// A walk at `speed` m/s and `f` strides/s: joint angles from the reference, alternating heel
+/// strikes, feet still while loaded.
+fn synthetic_walk(speed: f64, f: f64, duration: f64) -> Signals {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let dt = 1e-3;
+    let t: Vec<f64> = (0..=(duration / dt) as usize).map(|k| k as f64 * dt).collect();
+    let phase = |x: f64, shift: f64| (x * f + shift).rem_euclid(1.0);
+    let sample = |curve: &[f64], p: f64| {
+        let x = p * curve.len() as f64;
+        let i = x.floor() as usize % curve.len();
+        let w = x - x.floor();
+        curve[i] * (1.0 - w) + curve[(i + 1) % curve.len()] * w
+    };
+    let mut cols: Vec<(String, Vec<f64>)> = Vec::new();
+    let mut col = |n: &str, v: Vec<f64>| cols.push((format!("body.{n}"), v));
+    col("pelvis.tx", t.iter().map(|x| speed * x).collect());
+    col(
+        "pelvis.ty",
+        t.iter()
+            .map(|x| 0.94 + 0.02 * (std::f64::consts::TAU * 2.0 * f * x).cos())
+            .collect(),
+    );
+    col("pelvis.vx", vec![speed; t.len()]);
+    col("harness.force", vec![0.0; t.len()]);
+    for (side, shift) in [("r", 0.0), ("l", 0.5)] {
+        for (k, j) in ["hip", "knee", "ankle"].iter().enumerate() {
+            col(
+                &format!("joint.{j}_{side}.angle"),
+                t.iter()
+                    .map(|x| sample(&r.mean[k], phase(*x, shift)).to_radians())
+                    .collect(),
+            );
+            col(&format!("joint.{j}_{side}.limit_torque"), vec![0.0; t.len()]);
+        }
+        // stance 0–60 % of the cycle: heel loaded 0–30 %, toes 20–60 %
+        let p: Vec<f64> = t.iter().map(|x| phase(*x, -shift)).collect();
+        col(
+            &format!("foot_{side}.heel.force"),
+            p.iter()
+                .map(|p| if *p < 0.3 { 0.8 * BODY_WEIGHT } else { 0.0 })
+                .collect(),
+        );
+        col(
+            &format!("foot_{side}.toe.force"),
+            p.iter()
+                .map(|p| if (0.2..0.6).contains(p) { 0.8 * BODY_WEIGHT } else { 0.0 })
+                .collect(),
+        );
+        col(
+            &format!("foot_{side}.grf.y"),
+            p.iter()
+                .map(|p| if *p < 0.6 { 0.8 * BODY_WEIGHT } else { 0.0 })
+                .collect(),
+        );
+        col(
+            &format!("marker.heel_{side}.vx"),
+            p.iter().map(|p| if *p < 0.3 { 0.0 } else { 2.0 * speed }).collect(),
+        );
+        col(
+            &format!("marker.toe_{side}.vx"),
+            p.iter()
+                .map(|p| if (0.2..0.6).contains(p) { 0.0 } else { 2.0 * speed })
+                .collect(),
+        );
+    }
+    Signals::from_columns(t, cols)
+}
+
+#[test]
+fn a_human_like_walk_measures_like_one() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let norms = read_emg_norms(&data("emg_onoff_timing_normative.csv")).unwrap();
+    let s = synthetic_walk(1.2, 0.9, 8.0);
+    let m = metrics(&s, &r, &norms, 2.0).unwrap();
+    assert!((m.mean_forward_speed - 1.2).abs() < 1e-9);
+    assert!(
+        m.heel_strikes_right >= 5 && m.heel_strikes_left >= 5 && m.alternating,
+        "{m:?}"
+    );
+    assert!((m.stride_frequency.unwrap() - 0.9).abs() < 0.01);
+    assert!((m.stride_length.unwrap() - 1.2 / 0.9).abs() < 0.02);
+    assert!((m.stance_percent.unwrap() - 60.0).abs() < 1.0, "{:?}", m.stance_percent);
+    assert!(
+        (m.double_support_percent.unwrap() - 20.0).abs() < 1.0,
+        "{:?}",
+        m.double_support_percent
+    );
+    assert!(m.stance_foot_slip < 1e-12);
+    assert!(!m.fell && m.time_survived > 7.9);
+    assert!(m.similarity > 0.95, "S_kin {}", m.similarity);
+    assert!((m.pelvis_vertical_excursion - 0.04).abs() < 1e-3);
+}
+
+#[test]
+fn standing_still_has_no_strides_and_no_similarity() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let s = synthetic_walk(0.0, 0.0, 6.0);
+    let m = metrics(&s, &r, &[], 2.0).unwrap();
+    assert_eq!((m.heel_strikes_right, m.similarity), (0, 0.0));
+    assert_eq!(m.mean_forward_speed, 0.0);
+}
