@@ -2,6 +2,7 @@
 //! ([`ssd`], [`system`]), parameter sets ([`ssv`]), scenarios ([`scenario`]), the master
 //! algorithm ([`master`]) and runs with their results ([`run`]).
 
+pub mod cmaes;
 pub mod fmu;
 pub mod master;
 pub mod metrics;
