@@ -279,6 +279,8 @@ pub struct GaitMetrics {
     /// activation timing of the right leg against Perry 1992 (empty without complete cycles)
     pub emg_timing: Vec<EmgMatch>,
     pub emg_timing_agreement: f64,
+    /// the gated score (see [`Score`])
+    pub score: Score,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
@@ -393,7 +395,37 @@ pub fn metrics(
         m.emg_timing = emg_timing(s, &sr, emg_norms);
         m.emg_timing_agreement = mean(m.emg_timing.iter().map(|e| e.agreement));
     }
+    m.score = Score::of(&m, end - t[0]);
     Some(m)
+}
+
+/// The gated score S = S_kin · g_survive · g_speed · g_steps · g_slip (documented definition):
+/// - g_survive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
+///   window), else 0.1·(t_survived/T)³: any fall costs at least 90 %, a late fall as much as an
+///   early one would otherwise be worth it (a linear gate rewarded diving in a prototype);
+/// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
+/// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
+///   step with both legs;
+/// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Score {
+    pub total: f64,
+    pub similarity: f64,
+    pub survive: f64,
+    pub speed: f64,
+    pub steps: f64,
+    pub slip: f64,
+}
+
+impl Score {
+    pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
+        let survive = if m.fell { 0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3) } else { 1.0 };
+        let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
+        let n = m.heel_strikes_right.min(m.heel_strikes_left) as f64;
+        let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
+        let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
+        Score { total: m.similarity * survive * speed * steps * slip, similarity: m.similarity, survive, speed, steps, slip }
+    }
 }
 
 /// For a run with a freezing window [on, off): how the gait stops and restarts.

@@ -173,11 +173,12 @@ fn real_main() -> Result<(), String> {
             }
             if let Some(m) = &summary.metrics {
                 println!(
-                    "  speed {:.3} m/s, heel strikes {} right / {} left, S_kin {:.3}, harness {:.0} % of body weight, {}",
+                    "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, {}",
+                    m.score.total,
+                    m.similarity,
                     m.mean_forward_speed,
                     m.heel_strikes_right,
                     m.heel_strikes_left,
-                    m.similarity,
                     100.0 * m.mean_harness_share_of_body_weight,
                     if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
                 );
