@@ -7,6 +7,7 @@ pub mod fmu;
 pub mod master;
 pub mod metrics;
 pub mod motion;
+pub mod optimize;
 pub mod plots;
 pub mod run;
 pub mod scenario;

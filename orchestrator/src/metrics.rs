@@ -292,6 +292,37 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
     }
 }
 
+/// A fall: the pelvis below 70 % of its start height, or the harness carrying more than half the
+/// body weight on average over the last 0.5 s. Returns the sample index.
+pub fn first_fall(t: &[f64], pelvis_height: &[f64], harness: &[f64]) -> Option<usize> {
+    let mut watch = FallWatch::new(pelvis_height.first().copied()?);
+    (0..t.len()).find(|&i| watch.push(t[i], pelvis_height[i], harness[i]))
+}
+
+/// The fall rule of [`first_fall`], fed one sample at a time (the search stops episodes with it).
+pub struct FallWatch {
+    start_height: f64,
+    window: std::collections::VecDeque<(f64, f64)>,
+    sum: f64,
+}
+
+impl FallWatch {
+    pub fn new(start_height: f64) -> FallWatch {
+        FallWatch { start_height, window: std::collections::VecDeque::new(), sum: 0.0 }
+    }
+
+    /// Add a sample; true once the body has fallen.
+    pub fn push(&mut self, t: f64, pelvis_height: f64, harness: f64) -> bool {
+        self.window.push_back((t, harness));
+        self.sum += harness;
+        while self.window.front().is_some_and(|(t0, _)| *t0 < t - 0.5) {
+            self.sum -= self.window.pop_front().expect("non-empty").1;
+        }
+        let carried = self.sum / self.window.len() as f64;
+        pelvis_height < 0.7 * self.start_height || carried > 0.5 * BODY_WEIGHT
+    }
+}
+
 /// Metrics of a run's signals; `None` when they have no body.
 pub fn metrics(
     s: &Signals,
@@ -311,7 +342,7 @@ pub fn metrics(
     };
     // falls: pelvis below 70 % of its start height, or the harness carrying most of the weight
     let harness = g("harness.force")?;
-    let fall_at = (0..t.len()).find(|&i| ty[i] < 0.7 * ty[0] || harness[i] > 0.5 * BODY_WEIGHT);
+    let fall_at = first_fall(t, ty, harness);
     m.fell = fall_at.is_some();
     m.time_survived = fall_at.map_or(end - t[0], |i| t[i] - t[0]);
     m.peak_harness_force = harness.iter().cloned().fold(0.0, f64::max);

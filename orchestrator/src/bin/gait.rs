@@ -56,6 +56,45 @@ enum Command {
         /// human reference kinematics for the similarity score
         #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
         reference: PathBuf,
+        /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
+        #[arg(long = "params")]
+        parameter_sets: Vec<String>,
+    },
+    /// Search CPG (or any) parameters with CMA-ES for the best gated gait score
+    Optimize {
+        /// the scenario episodes run (one second past its duration)
+        scenario: String,
+        /// parameters to search, `component.variable` (default: the 46 CPG parameters)
+        #[arg(long, value_delimiter = ',')]
+        params: Option<Vec<String>>,
+        /// bounds overriding the model description's, `name=lo:hi` (repeatable)
+        #[arg(long = "bound")]
+        bounds: Vec<String>,
+        #[arg(long, default_value_t = 20)]
+        generations: u64,
+        /// population λ (default 4 + ⌊3 ln n⌋)
+        #[arg(long)]
+        population: Option<usize>,
+        /// initial step size in the unit cube of the bounds
+        #[arg(long, default_value_t = 0.2)]
+        sigma: f64,
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// parallel workers (default: the cores)
+        #[arg(long)]
+        workers: Option<usize>,
+        /// output folder: checkpoint.json, best.ssv, history.csv (default out/optimize/<scenario>)
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// continue the search saved in <out>/checkpoint.json
+        #[arg(long)]
+        resume: bool,
+        #[arg(long, default_value = "system/SystemStructure.ssd")]
+        system: PathBuf,
+        #[arg(long, default_value = "target/fmu")]
+        fmu_dir: PathBuf,
+        #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
+        reference: PathBuf,
     },
     /// Plot two runs against each other (e.g. normal against freezing)
     Compare {
@@ -84,6 +123,70 @@ fn scenario_path(s: &str) -> PathBuf {
     } else {
         Path::new("scenarios").join(format!("{s}.toml"))
     }
+}
+
+fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
+    let bad = || format!("bound {b:?}: expected name=lo:hi");
+    let (name, range) = b.split_once('=').ok_or_else(bad)?;
+    let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
+    let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
+    let hi: f64 = hi.trim().parse().map_err(|_| bad())?;
+    if !(lo < hi) {
+        return Err(format!("bound {name}: min {lo} is not below max {hi}"));
+    }
+    Ok((name.trim().to_string(), lo, hi))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn optimize(
+    sc: Scenario,
+    system: &Path,
+    fmu_dir: &Path,
+    reference: &Path,
+    params: Option<Vec<String>>,
+    bounds: &[(String, f64, f64)],
+    opts: orchestrator::optimize::SearchOptions,
+) -> Result<(), String> {
+    use orchestrator::optimize::{problem, search};
+    let problem = problem(sc, system, fmu_dir, reference, params, bounds)?;
+    let lambda = opts.population.unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
+    let bar = ProgressBar::new(opts.generations * lambda as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{msg}\n[{bar:40}] {pos}/{len} evaluations, {elapsed}, ETA {eta}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    let start = std::time::Instant::now();
+    let mut evaluations = 0u64;
+    let ck = search(&problem, &opts, |ck, results| {
+        if let Some((_, ev)) = &ck.best {
+            bar.set_message(format!(
+                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3}; {:.2} m/s)",
+                ck.es.generation, ev.score, ev.similarity, ev.survive, ev.speed, ev.steps, ev.slip, ev.mean_forward_speed
+            ));
+        }
+        let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
+        if let Some(e) = failures.first() {
+            bar.println(format!("{} evaluation(s) failed, e.g.: {e}", failures.len()));
+        }
+        evaluations += results.len() as u64;
+        bar.set_position(ck.es.generation * lambda as u64);
+    })?;
+    bar.finish();
+    let hours = start.elapsed().as_secs_f64() / 3600.0;
+    if evaluations > 0 {
+        println!(
+            "{evaluations} evaluations in {:.1} min ({:.0} per hour on {} workers)",
+            hours * 60.0,
+            evaluations as f64 / hours,
+            opts.workers
+        );
+    }
+    match &ck.best {
+        Some((_, ev)) => println!("best score {:.4}; parameters in {}", ev.score, opts.out.join("best.ssv").display()),
+        None => println!("no successful evaluation"),
+    }
+    Ok(())
 }
 
 /// The freezing windows a run folder's summary records.
@@ -117,8 +220,13 @@ fn real_main() -> Result<(), String> {
             quiet,
             no_plots,
             reference,
+            parameter_sets,
         } => {
-            let sc = Scenario::read(&scenario_path(&scenario))?;
+            let mut sc = Scenario::read(&scenario_path(&scenario))?;
+            for p in &parameter_sets {
+                let (component, file) = p.split_once('=').ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
+                sc.parameters.insert(component.to_string(), PathBuf::from(file));
+            }
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
             let opts = RunOptions {
                 system,
@@ -189,6 +297,28 @@ fn real_main() -> Result<(), String> {
                 }
             }
             Ok(())
+        }
+        Command::Optimize {
+            scenario,
+            params,
+            bounds,
+            generations,
+            population,
+            sigma,
+            seed,
+            workers,
+            out,
+            resume,
+            system,
+            fmu_dir,
+            reference,
+        } => {
+            let sc = Scenario::read(&scenario_path(&scenario))?;
+            let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&sc.name));
+            let bounds = bounds.iter().map(|b| parse_bound(b)).collect::<Result<Vec<_>, _>>()?;
+            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).max(1);
+            let opts = orchestrator::optimize::SearchOptions { generations, population, sigma, seed, workers, out, resume };
+            optimize(sc, &system, &fmu_dir, &reference, params, &bounds, opts)
         }
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;

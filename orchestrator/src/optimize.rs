@@ -1,0 +1,371 @@
+//! `gait optimize`: CMA-ES over chosen parameters within their bounds, scored by the gated
+//! [`crate::metrics::Score`], evaluations in parallel (one set of FMU instances per worker),
+//! early stop on a fall, a checkpoint after every generation, resumable, reproducible from a seed.
+//!
+//! Episodes run the scenario one second past its duration (a fall there counts too); the search
+//! works in the unit cube, x ∈ [0, 1]ⁿ ↦ lo + x·(hi − lo), candidates outside it are clipped for
+//! the run and pay a penalty proportional to their squared distance from it.
+
+use crate::cmaes::Cmaes;
+use crate::master::{InitialInputs, Master, MasterConfig, Setting};
+use crate::metrics::{metrics, FallWatch, GaitMetrics, Reference, Score};
+use crate::plots::Signals;
+use crate::run::settings;
+use crate::scenario::Scenario;
+use crate::ssd::SystemStructure;
+use crate::ssv::ParameterSet;
+use crate::system::System;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// One searched parameter: `component.variable` and its bounds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Dimension {
+    pub name: String,
+    pub lo: f64,
+    pub hi: f64,
+    pub start: f64,
+}
+
+/// The 46 optimizable parameters of the CPG (6 per CPG type, 14 weights, 4 phases, 4 Ia
+/// thresholds), as the model description declares them.
+pub fn cpg_parameters(system: &System) -> Result<Vec<String>, String> {
+    let c = system.component("cpg").ok_or("the system has no component \"cpg\"")?;
+    let names: Vec<String> = system.components[c]
+        .fmu
+        .description()
+        .variables()
+        .iter()
+        .filter(|v| v.causality == fmi2_model_description::Causality::Parameter)
+        .filter(|v| ["hip1.", "hip2.", "knee.", "ankle."].iter().any(|p| v.name.starts_with(p)))
+        .map(|v| format!("cpg.{}", v.name))
+        .collect();
+    Ok(names)
+}
+
+/// Resolve names and bounds: bounds from the model description unless given (`name=lo:hi`).
+pub fn dimensions(system: &System, names: &[String], bounds: &[(String, f64, f64)], start: &[Setting]) -> Result<Vec<Dimension>, String> {
+    let mut out = Vec::new();
+    for name in names {
+        let (c, vr) = system.resolve(name)?;
+        let v = &system.components[c].fmu.description().variables()[vr as usize];
+        if v.causality != fmi2_model_description::Causality::Parameter {
+            return Err(format!("{name}: not a parameter (causality {:?})", v.causality));
+        }
+        let (lo, hi) = match bounds.iter().find(|b| &b.0 == name) {
+            Some((_, lo, hi)) => (*lo, *hi),
+            None => (
+                v.min().ok_or_else(|| format!("{name}: no min in the model description; give bounds as {name}=lo:hi"))?,
+                v.max().ok_or_else(|| format!("{name}: no max in the model description; give bounds as {name}=lo:hi"))?,
+            ),
+        };
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return Err(format!("{name}: bounds [{lo}, {hi}] need finite min < max"));
+        }
+        let var = name.split_once('.').map(|x| x.1).unwrap_or(name);
+        let s = start.iter().rev().find(|s| s.0 == c && s.1 == var).map(|s| s.2).or(v.start()).unwrap_or(0.5 * (lo + hi));
+        out.push(Dimension { name: name.clone(), lo, hi, start: s.clamp(lo, hi) });
+    }
+    for (b, _, _) in bounds {
+        if !names.contains(b) {
+            return Err(format!("bounds given for {b}, which is not searched"));
+        }
+    }
+    Ok(out)
+}
+
+/// Everything an evaluation needs besides the parameter values.
+pub struct Problem {
+    pub scenario: Scenario,
+    pub system_file: PathBuf,
+    pub fmu_dir: PathBuf,
+    pub reference: Reference,
+    pub base: Vec<(String, f64)>,
+    pub dims: Vec<Dimension>,
+}
+
+/// What one evaluation found.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub score: f64,
+    pub similarity: f64,
+    pub survive: f64,
+    pub speed: f64,
+    pub steps: f64,
+    pub slip: f64,
+    pub mean_forward_speed: f64,
+    pub simulated: f64,
+}
+
+impl Problem {
+    fn values(&self, x: &[f64]) -> Vec<f64> {
+        self.dims.iter().zip(x).map(|(d, u)| d.lo + u.clamp(0.0, 1.0) * (d.hi - d.lo)).collect()
+    }
+
+    /// Run one episode with the searched values; stops early when the body falls.
+    pub fn evaluate(&self, system: System, x: &[f64]) -> Result<(Evaluation, System), String> {
+        let values = self.values(x);
+        let mut all: Vec<Setting> = Vec::new();
+        for (name, v) in self.base.iter().cloned().chain(self.dims.iter().map(|d| d.name.clone()).zip(values)) {
+            let (c, vr) = system.resolve(&name)?;
+            all.push((c, system.components[c].fmu.description().variables()[vr as usize].name.clone(), v));
+        }
+        let sc = &self.scenario;
+        let duration = sc.duration + 1.0;
+        let config = MasterConfig {
+            start: sc.start,
+            step: sc.step,
+            stop: Some(sc.start + duration),
+            scheme: sc.scheme,
+            initial_inputs: InitialInputs::FromOutputs,
+        };
+        let mut m = Master::new(system, &all, &sc.schedules, config).map_err(|e| e.to_string())?;
+        let names: Vec<String> = (0..m.system.components.len()).flat_map(|c| m.output_names(c)).collect();
+        let body = m.system.component("body").ok_or("the system has no component \"body\"")?;
+        let body_names = m.output_names(body);
+        let idx = |n: &str| body_names.iter().position(|x| x == n).ok_or_else(|| format!("body has no output {n}"));
+        let (ty, harness) = (idx("body.pelvis.ty")?, idx("body.harness.force")?);
+        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+        let mut time = Vec::new();
+        let record = |m: &Master, cols: &mut Vec<Vec<f64>>, time: &mut Vec<f64>| {
+            time.push(m.time());
+            let mut k = 0;
+            for c in 0..m.system.components.len() {
+                for v in m.outputs(c) {
+                    cols[k].push(*v);
+                    k += 1;
+                }
+            }
+        };
+        record(&m, &mut cols, &mut time);
+        let mut watch = FallWatch::new(m.outputs(body)[ty]);
+        let steps = (duration / sc.step - 1e-9).ceil() as usize;
+        for _ in 0..steps {
+            if m.step().is_err() {
+                break; // a failed step ends the episode like a fall
+            }
+            record(&m, &mut cols, &mut time);
+            let o = m.outputs(body);
+            if watch.push(m.time(), o[ty], o[harness]) {
+                break;
+            }
+        }
+        let simulated = m.time() - sc.start;
+        let signals = Signals::from_columns(time, names.into_iter().zip(cols).collect());
+        let gm: GaitMetrics = metrics(&signals, &self.reference, &[], sc.start + 2.0).ok_or("no body signals")?;
+        // a stopped episode is judged against the full duration
+        let mut gm = gm;
+        if simulated < duration - 1e-9 {
+            gm.fell = true;
+        }
+        let s = Score::of(&gm, duration);
+        let ev = Evaluation {
+            score: s.total,
+            similarity: s.similarity,
+            survive: s.survive,
+            speed: s.speed,
+            steps: s.steps,
+            slip: s.slip,
+            mean_forward_speed: gm.mean_forward_speed,
+            simulated,
+        };
+        Ok((ev, m.system))
+    }
+}
+
+/// The search's checkpoint: enough to resume it exactly.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Checkpoint {
+    pub scenario: String,
+    pub dims: Vec<Dimension>,
+    pub es: Cmaes,
+    pub best: Option<(Vec<f64>, Evaluation)>,
+    /// (generation, best score of the generation)
+    pub history: Vec<(u64, f64)>,
+}
+
+impl Checkpoint {
+    pub fn write(&self, path: &Path) -> Result<(), String> {
+        let tmp = path.with_extension("partial");
+        let json = serde_json::to_string(self).map_err(|e| e.to_string())?;
+        std::fs::write(&tmp, json).map_err(|e| format!("cannot write the checkpoint {}: {e}", tmp.display()))?;
+        std::fs::rename(&tmp, path).map_err(|e| format!("cannot write the checkpoint {}: {e}", path.display()))
+    }
+
+    pub fn read(path: &Path) -> Result<Checkpoint, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read the checkpoint {}: {e}", path.display()))?;
+        serde_json::from_str(&text).map_err(|e| format!("checkpoint {}: {e}", path.display()))
+    }
+}
+
+/// Evaluate a generation on `workers` threads, each with its own system (FMU instances); the
+/// results come back in the candidates' order, so the search does not depend on timing.
+pub fn evaluate_all(problem: &Problem, systems: &mut Vec<System>, xs: &[Vec<f64>]) -> Vec<Result<Evaluation, String>> {
+    let workers = systems.len().max(1);
+    let mut results: Vec<Option<Result<Evaluation, String>>> = (0..xs.len()).map(|_| None).collect();
+    let mut pool: Vec<Option<System>> = systems.drain(..).map(Some).collect();
+    std::thread::scope(|scope| {
+        let chunks: Vec<Vec<usize>> = (0..workers).map(|w| (w..xs.len()).step_by(workers).collect()).collect();
+        let handles: Vec<_> = chunks
+            .into_iter()
+            .zip(pool.iter_mut())
+            .map(|(idx, slot)| {
+                let mut system = slot.take().expect("one system per worker");
+                scope.spawn(move || {
+                    let mut out = Vec::new();
+                    for i in idx {
+                        match problem.evaluate(system, &xs[i]) {
+                            Ok((ev, back)) => {
+                                system = back;
+                                out.push((i, Ok(ev)));
+                            }
+                            Err(e) => {
+                                out.push((i, Err(e)));
+                                // the system was consumed by the failure: load a fresh one
+                                match load_system(problem) {
+                                    Ok(s) => system = s,
+                                    Err(e) => return (out, Err(e)),
+                                }
+                            }
+                        }
+                    }
+                    (out, Ok(system))
+                })
+            })
+            .collect();
+        for (h, slot) in handles.into_iter().zip(pool.iter_mut()) {
+            let (out, system) = h.join().unwrap_or_else(|_| (Vec::new(), Err("a worker panicked".into())));
+            for (i, r) in out {
+                results[i] = Some(r);
+            }
+            if let Ok(s) = system {
+                *slot = Some(s);
+            }
+        }
+    });
+    systems.extend(pool.into_iter().flatten());
+    results.into_iter().map(|r| r.unwrap_or_else(|| Err("not evaluated (a worker failed)".into()))).collect()
+}
+
+pub fn load_system(problem: &Problem) -> Result<System, String> {
+    System::load(&SystemStructure::read(&problem.system_file)?, &problem.fmu_dir)
+}
+
+/// Build the problem of a scenario: its parameter sets and values as the base, the searched
+/// dimensions on top.
+pub fn problem(
+    scenario: Scenario,
+    system_file: &Path,
+    fmu_dir: &Path,
+    reference: &Path,
+    names: Option<Vec<String>>,
+    bounds: &[(String, f64, f64)],
+) -> Result<Problem, String> {
+    let system = System::load(&SystemStructure::read(system_file)?, fmu_dir)?;
+    let base_settings = settings(&system, &scenario)?;
+    let names = match names {
+        Some(n) => n,
+        None => cpg_parameters(&system)?,
+    };
+    let dims = dimensions(&system, &names, bounds, &base_settings)?;
+    let base = base_settings.iter().map(|(c, n, v)| (format!("{}.{n}", system.components[*c].name), *v)).collect();
+    Ok(Problem { scenario, system_file: system_file.into(), fmu_dir: fmu_dir.into(), reference: Reference::read(reference)?, base, dims })
+}
+
+/// The best values as a parameter set for one component (names without the component prefix),
+/// on top of that component's base values.
+pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &str) -> ParameterSet {
+    let prefix = format!("{component}.");
+    let mut values: Vec<(String, f64)> = problem
+        .base
+        .iter()
+        .filter_map(|(n, v)| n.strip_prefix(&prefix).map(|s| (s.to_string(), *v)))
+        .collect();
+    for (d, v) in problem.dims.iter().zip(problem.values(x)) {
+        if let Some(short) = d.name.strip_prefix(&prefix) {
+            match values.iter_mut().find(|(n, _)| n == short) {
+                Some(slot) => slot.1 = v,
+                None => values.push((short.to_string(), v)),
+            }
+        }
+    }
+    ParameterSet { name: name.into(), values }
+}
+
+/// The search's objective for CMA-ES (minimized): −score, plus the out-of-bounds penalty.
+pub fn objective(x: &[f64], r: &Result<Evaluation, String>) -> f64 {
+    let outside: f64 = x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
+    let score = r.as_ref().map(|e| e.score).unwrap_or(0.0);
+    -score + outside
+}
+
+/// Start values in the unit cube.
+pub fn unit_start(dims: &[Dimension]) -> Vec<f64> {
+    dims.iter().map(|d| (d.start - d.lo) / (d.hi - d.lo)).collect()
+}
+
+/// Settings of a search.
+#[derive(Debug, Clone)]
+pub struct SearchOptions {
+    pub generations: u64,
+    pub population: Option<usize>,
+    pub sigma: f64,
+    pub seed: u64,
+    pub workers: usize,
+    /// folder for checkpoint.json, best.ssv, history.csv
+    pub out: PathBuf,
+    pub resume: bool,
+}
+
+/// Run (or resume) a search; `progress` sees the checkpoint after every generation and that
+/// generation's evaluations. Returns the final checkpoint.
+pub fn search(
+    problem: &Problem,
+    opts: &SearchOptions,
+    mut progress: impl FnMut(&Checkpoint, &[Result<Evaluation, String>]),
+) -> Result<Checkpoint, String> {
+    std::fs::create_dir_all(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+    let ckpt_path = opts.out.join("checkpoint.json");
+    let name = problem.scenario.name.clone();
+    let mut ck = if opts.resume {
+        let ck = Checkpoint::read(&ckpt_path)?;
+        if ck.dims != problem.dims || ck.scenario != name {
+            return Err(format!("{}: the checkpoint searches other parameters or another scenario", ckpt_path.display()));
+        }
+        ck
+    } else {
+        if ckpt_path.exists() {
+            return Err(format!("{} exists: continue it with --resume, or choose another --out", ckpt_path.display()));
+        }
+        let es = Cmaes::new(unit_start(&problem.dims), opts.sigma, opts.seed, opts.population);
+        Checkpoint { scenario: name.clone(), dims: problem.dims.clone(), es, best: None, history: Vec::new() }
+    };
+    // fail now, not after the first generation, if the checkpoint cannot be written
+    ck.write(&ckpt_path)?;
+    let mut systems = (0..opts.workers.max(1)).map(|_| load_system(problem)).collect::<Result<Vec<_>, _>>()?;
+    while ck.es.generation < opts.generations {
+        let xs = ck.es.ask();
+        let results = evaluate_all(problem, &mut systems, &xs);
+        let fitness: Vec<f64> = xs.iter().zip(&results).map(|(x, r)| objective(x, r)).collect();
+        for (x, r) in xs.iter().zip(&results) {
+            if let Ok(ev) = r {
+                if ck.best.as_ref().is_none_or(|(_, b)| ev.score > b.score) {
+                    ck.best = Some((x.clone(), ev.clone()));
+                }
+            }
+        }
+        let gen_best = results.iter().filter_map(|r| r.as_ref().ok()).map(|e| e.score).fold(0.0, f64::max);
+        ck.es.tell(&fitness);
+        ck.history.push((ck.es.generation, gen_best));
+        ck.write(&ckpt_path)?;
+        if let Some((x, _)) = &ck.best {
+            let set = best_parameter_set(problem, x, "cpg", &format!("optimized-{name}"));
+            std::fs::write(opts.out.join("best.ssv"), set.to_xml()).map_err(|e| format!("writing best.ssv: {e}"))?;
+        }
+        progress(&ck, &results);
+    }
+    let history: Vec<String> =
+        std::iter::once("generation,best_score".to_string()).chain(ck.history.iter().map(|(g, s)| format!("{g},{s}"))).collect();
+    std::fs::write(opts.out.join("history.csv"), history.join("\n") + "\n").map_err(|e| format!("writing history.csv: {e}"))?;
+    Ok(ck)
+}

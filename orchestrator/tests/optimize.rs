@@ -1,0 +1,90 @@
+//! `gait optimize` on the real coupled system and its bad input (needs the packaged FMUs).
+
+use orchestrator::optimize::{problem, search, Problem, SearchOptions};
+use orchestrator::run::{run, RunOptions};
+use orchestrator::scenario::Scenario;
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+}
+
+fn fmu_dir() -> PathBuf {
+    std::env::var_os("GAIT_FMU_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target/fmu"))
+}
+
+fn reference() -> PathBuf {
+    root().join("data/gait/kinematics_winter_normal_cadence.csv")
+}
+
+fn short_problem(params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> Result<Problem, String> {
+    let sc = Scenario::parse("name = 'short'\nduration = 1.0\n[parameters]\ncpg = '../params/cpg/default.ssv'", &root().join("scenarios")).unwrap();
+    problem(sc, &root().join("system/SystemStructure.ssd"), &fmu_dir(), &reference(), params, bounds)
+}
+
+fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
+    SearchOptions { generations, population: Some(4), sigma: 0.3, seed: 3, workers: 2, out: out.to_path_buf(), resume }
+}
+
+const PARAMS: [&str; 3] = ["cpg.ankle.w_m", "cpg.knee.w_m", "cpg.hip1.pf.theta"];
+
+#[test]
+fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() {
+    let names: Vec<String> = PARAMS.iter().map(|s| s.to_string()).collect();
+    let p = short_problem(Some(names), &[]).unwrap();
+    assert_eq!(p.dims.len(), 3);
+    let dir = tempfile::tempdir().unwrap();
+    let a = search(&p, &opts(&dir.path().join("a"), 2, false), |_, _| ()).unwrap();
+    let b = search(&p, &opts(&dir.path().join("b"), 2, false), |_, _| ()).unwrap();
+    assert_eq!(a.es, b.es, "same seed, same search");
+    // one generation, then resume for the second
+    search(&p, &opts(&dir.path().join("c"), 1, false), |_, _| ()).unwrap();
+    let c = search(&p, &opts(&dir.path().join("c"), 2, true), |_, _| ()).unwrap();
+    assert_eq!(c.es, a.es, "resumed = uninterrupted");
+    assert_eq!(a.history.len(), 2);
+    // the best set runs in gait run
+    let best = dir.path().join("a/best.ssv");
+    assert!(best.exists());
+    let mut sc = Scenario::parse("name = 'check'\nduration = 0.2", dir.path()).unwrap();
+    sc.parameters.insert("cpg".into(), best);
+    let ro = RunOptions {
+        system: root().join("system/SystemStructure.ssd"),
+        fmu_dir: fmu_dir(),
+        out: dir.path().join("run"),
+        force: false,
+        scheme: None,
+        initial_inputs: Default::default(),
+        reference: reference(),
+    };
+    assert!(run(&sc, &ro, |_, _| ()).unwrap().completed);
+    // an existing search is not silently restarted
+    let e = search(&p, &opts(&dir.path().join("a"), 2, false), |_, _| ()).unwrap_err();
+    assert!(e.contains("--resume"), "{e}");
+}
+
+#[test]
+fn bad_search_input_is_named() {
+    let e = short_problem(Some(vec!["cpg.hip1.nonsense".into()]), &[]).err().unwrap();
+    assert!(e.contains("hip1.nonsense"), "{e}");
+    let e = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[("cpg.knee.w_m".into(), 0.8, 0.2)]).err().unwrap();
+    assert!(e.contains("cpg.knee.w_m") && e.contains("min < max"), "{e}");
+    let e = short_problem(Some(vec!["cpg.r.heel.force".into()]), &[]).err().unwrap();
+    assert!(e.contains("not a parameter"), "{e}");
+    let sc = Scenario::parse("name = 's'\nduration = 1.0", Path::new(".")).unwrap();
+    let e = problem(sc, &root().join("system/SystemStructure.ssd"), &fmu_dir(), Path::new("/nope/ref.csv"), None, &[]).err().unwrap();
+    assert!(e.contains("/nope/ref.csv"), "{e}");
+    // an unwritable checkpoint: its folder is a file
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("file");
+    std::fs::write(&file, "x").unwrap();
+    let p = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
+    let e = search(&p, &opts(&file.join("sub"), 1, false), |_, _| ()).unwrap_err();
+    assert!(e.contains("cannot create") && e.contains("file/sub"), "{e}");
+}
+
+#[test]
+fn the_default_search_space_is_the_46_cpg_parameters() {
+    let p = short_problem(None, &[]).unwrap();
+    assert_eq!(p.dims.len(), 46);
+    assert!(p.dims.iter().all(|d| d.lo < d.hi && (d.lo..=d.hi).contains(&d.start)));
+}
