@@ -60,7 +60,9 @@ impl Cmaes {
         let nf = n as f64;
         let lambda = lambda.unwrap_or(4 + (3.0 * nf.ln()).floor() as usize).max(2);
         let mu = lambda / 2;
-        let raw: Vec<f64> = (0..mu).map(|i| (mu as f64 + 0.5).ln() - ((i + 1) as f64).ln()).collect();
+        let raw: Vec<f64> = (0..mu)
+            .map(|i| (mu as f64 + 0.5).ln() - ((i + 1) as f64).ln())
+            .collect();
         let sum: f64 = raw.iter().sum();
         let weights: Vec<f64> = raw.iter().map(|w| w / sum).collect();
         let mueff = 1.0 / weights.iter().map(|w| w * w).sum::<f64>();
@@ -107,32 +109,55 @@ impl Cmaes {
 
     fn bd(&self, z: &[f64]) -> Vec<f64> {
         let n = self.n;
-        (0..n).map(|i| (0..n).map(|j| self.b[i * n + j] * self.d[j] * z[j]).sum()).collect()
+        (0..n)
+            .map(|i| (0..n).map(|j| self.b[i * n + j] * self.d[j] * z[j]).sum())
+            .collect()
     }
 
     /// λ new candidates.
     pub fn ask(&mut self) -> Vec<Vec<f64>> {
         let n = self.n;
-        self.last_z = (0..self.lambda).map(|_| (0..n).map(|_| StandardNormal.sample(&mut self.rng)).collect()).collect();
+        self.last_z = (0..self.lambda)
+            .map(|_| (0..n).map(|_| StandardNormal.sample(&mut self.rng)).collect())
+            .collect();
         self.last_z
             .clone()
             .iter()
-            .map(|z| self.bd(z).iter().zip(&self.mean).map(|(y, m)| m + self.sigma * y).collect())
+            .map(|z| {
+                self.bd(z)
+                    .iter()
+                    .zip(&self.mean)
+                    .map(|(y, m)| m + self.sigma * y)
+                    .collect()
+            })
             .collect()
     }
 
     /// The candidates' values (lower is better), in the order `ask` gave them.
     pub fn tell(&mut self, fitness: &[f64]) {
         let n = self.n;
-        assert_eq!(fitness.len(), self.last_z.len(), "one value per candidate of the last ask");
+        assert_eq!(
+            fitness.len(),
+            self.last_z.len(),
+            "one value per candidate of the last ask"
+        );
         let mut order: Vec<usize> = (0..fitness.len()).collect();
         // NaN sorts last: a failed evaluation is the worst
-        order.sort_by(|&a, &b| fitness[a].partial_cmp(&fitness[b]).unwrap_or_else(|| fitness[a].is_nan().cmp(&fitness[b].is_nan())));
+        order.sort_by(|&a, &b| {
+            fitness[a]
+                .partial_cmp(&fitness[b])
+                .unwrap_or_else(|| fitness[a].is_nan().cmp(&fitness[b].is_nan()))
+        });
         self.evaluations += fitness.len() as u64;
         let best = order[0];
         if fitness[best] < self.best_f {
             self.best_f = fitness[best];
-            self.best_x = self.bd(&self.last_z[best]).iter().zip(&self.mean).map(|(y, m)| m + self.sigma * y).collect();
+            self.best_x = self
+                .bd(&self.last_z[best])
+                .iter()
+                .zip(&self.mean)
+                .map(|(y, m)| m + self.sigma * y)
+                .collect();
         }
         self.history.push(fitness[best]);
         // weighted means of the selected steps, in z and y = B·D·z
@@ -147,7 +172,9 @@ impl Cmaes {
             self.mean[j] += self.sigma * yw[j];
         }
         // step-size path: ps ← (1−cs)·ps + √(cs(2−cs)μeff)·B·z_w
-        let bz: Vec<f64> = (0..n).map(|i| (0..n).map(|j| self.b[i * n + j] * zw[j]).sum()).collect();
+        let bz: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| self.b[i * n + j] * zw[j]).sum())
+            .collect();
         let k_s = (self.cs * (2.0 - self.cs) * self.mueff).sqrt();
         for j in 0..n {
             self.ps[j] = (1.0 - self.cs) * self.ps[j] + k_s * bz[j];
@@ -197,7 +224,9 @@ impl Cmaes {
         let window = 10 + (30.0 * self.n as f64 / self.lambda as f64).ceil() as usize;
         if self.history.len() >= window {
             let recent = &self.history[self.history.len() - window..];
-            let (lo, hi) = recent.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
+            let (lo, hi) = recent
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
             if hi - lo < tol_fun {
                 return Some(Stop::FunctionTolerance(hi - lo));
             }
@@ -235,7 +264,9 @@ mod tests {
     }
 
     fn rosenbrock(x: &[f64]) -> f64 {
-        x.windows(2).map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2)).sum()
+        x.windows(2)
+            .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
+            .sum()
     }
 
     #[test]

@@ -308,7 +308,11 @@ pub struct FallWatch {
 
 impl FallWatch {
     pub fn new(start_height: f64) -> FallWatch {
-        FallWatch { start_height, window: std::collections::VecDeque::new(), sum: 0.0 }
+        FallWatch {
+            start_height,
+            window: std::collections::VecDeque::new(),
+            sum: 0.0,
+        }
     }
 
     /// Add a sample; true once the body has fallen.
@@ -450,12 +454,23 @@ pub struct Score {
 
 impl Score {
     pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
-        let survive = if m.fell { 0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3) } else { 1.0 };
+        let survive = if m.fell {
+            0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
+        } else {
+            1.0
+        };
         let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
         let n = m.heel_strikes_right.min(m.heel_strikes_left) as f64;
         let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
-        Score { total: m.similarity * survive * speed * steps * slip, similarity: m.similarity, survive, speed, steps, slip }
+        Score {
+            total: m.similarity * survive * speed * steps * slip,
+            similarity: m.similarity,
+            survive,
+            speed,
+            steps,
+            slip,
+        }
     }
 }
 

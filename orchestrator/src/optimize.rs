@@ -37,14 +37,23 @@ pub fn cpg_parameters(system: &System) -> Result<Vec<String>, String> {
         .variables()
         .iter()
         .filter(|v| v.causality == fmi2_model_description::Causality::Parameter)
-        .filter(|v| ["hip1.", "hip2.", "knee.", "ankle."].iter().any(|p| v.name.starts_with(p)))
+        .filter(|v| {
+            ["hip1.", "hip2.", "knee.", "ankle."]
+                .iter()
+                .any(|p| v.name.starts_with(p))
+        })
         .map(|v| format!("cpg.{}", v.name))
         .collect();
     Ok(names)
 }
 
 /// Resolve names and bounds: bounds from the model description unless given (`name=lo:hi`).
-pub fn dimensions(system: &System, names: &[String], bounds: &[(String, f64, f64)], start: &[Setting]) -> Result<Vec<Dimension>, String> {
+pub fn dimensions(
+    system: &System,
+    names: &[String],
+    bounds: &[(String, f64, f64)],
+    start: &[Setting],
+) -> Result<Vec<Dimension>, String> {
     let mut out = Vec::new();
     for name in names {
         let (c, vr) = system.resolve(name)?;
@@ -55,16 +64,29 @@ pub fn dimensions(system: &System, names: &[String], bounds: &[(String, f64, f64
         let (lo, hi) = match bounds.iter().find(|b| &b.0 == name) {
             Some((_, lo, hi)) => (*lo, *hi),
             None => (
-                v.min().ok_or_else(|| format!("{name}: no min in the model description; give bounds as {name}=lo:hi"))?,
-                v.max().ok_or_else(|| format!("{name}: no max in the model description; give bounds as {name}=lo:hi"))?,
+                v.min()
+                    .ok_or_else(|| format!("{name}: no min in the model description; give bounds as {name}=lo:hi"))?,
+                v.max()
+                    .ok_or_else(|| format!("{name}: no max in the model description; give bounds as {name}=lo:hi"))?,
             ),
         };
         if !(lo.is_finite() && hi.is_finite() && lo < hi) {
             return Err(format!("{name}: bounds [{lo}, {hi}] need finite min < max"));
         }
         let var = name.split_once('.').map(|x| x.1).unwrap_or(name);
-        let s = start.iter().rev().find(|s| s.0 == c && s.1 == var).map(|s| s.2).or(v.start()).unwrap_or(0.5 * (lo + hi));
-        out.push(Dimension { name: name.clone(), lo, hi, start: s.clamp(lo, hi) });
+        let s = start
+            .iter()
+            .rev()
+            .find(|s| s.0 == c && s.1 == var)
+            .map(|s| s.2)
+            .or(v.start())
+            .unwrap_or(0.5 * (lo + hi));
+        out.push(Dimension {
+            name: name.clone(),
+            lo,
+            hi,
+            start: s.clamp(lo, hi),
+        });
     }
     for (b, _, _) in bounds {
         if !names.contains(b) {
@@ -82,6 +104,10 @@ pub struct Problem {
     pub reference: Reference,
     pub base: Vec<(String, f64)>,
     pub dims: Vec<Dimension>,
+    /// stop an episode at a fall (the search); off to time full episodes (benchmarks)
+    pub early_stop: bool,
+    /// wall time spent building the masters (instantiation, initialization), for benchmarks
+    pub startup_seconds: std::sync::Mutex<f64>,
 }
 
 /// What one evaluation found.
@@ -99,16 +125,31 @@ pub struct Evaluation {
 
 impl Problem {
     fn values(&self, x: &[f64]) -> Vec<f64> {
-        self.dims.iter().zip(x).map(|(d, u)| d.lo + u.clamp(0.0, 1.0) * (d.hi - d.lo)).collect()
+        self.dims
+            .iter()
+            .zip(x)
+            .map(|(d, u)| d.lo + u.clamp(0.0, 1.0) * (d.hi - d.lo))
+            .collect()
     }
 
     /// Run one episode with the searched values; stops early when the body falls.
     pub fn evaluate(&self, system: System, x: &[f64]) -> Result<(Evaluation, System), String> {
         let values = self.values(x);
         let mut all: Vec<Setting> = Vec::new();
-        for (name, v) in self.base.iter().cloned().chain(self.dims.iter().map(|d| d.name.clone()).zip(values)) {
+        for (name, v) in self
+            .base
+            .iter()
+            .cloned()
+            .chain(self.dims.iter().map(|d| d.name.clone()).zip(values))
+        {
             let (c, vr) = system.resolve(&name)?;
-            all.push((c, system.components[c].fmu.description().variables()[vr as usize].name.clone(), v));
+            all.push((
+                c,
+                system.components[c].fmu.description().variables()[vr as usize]
+                    .name
+                    .clone(),
+                v,
+            ));
         }
         let sc = &self.scenario;
         let duration = sc.duration + 1.0;
@@ -119,11 +160,21 @@ impl Problem {
             scheme: sc.scheme,
             initial_inputs: InitialInputs::FromOutputs,
         };
+        let built = std::time::Instant::now();
         let mut m = Master::new(system, &all, &sc.schedules, config).map_err(|e| e.to_string())?;
+        *self.startup_seconds.lock().unwrap_or_else(|e| e.into_inner()) += built.elapsed().as_secs_f64();
         let names: Vec<String> = (0..m.system.components.len()).flat_map(|c| m.output_names(c)).collect();
-        let body = m.system.component("body").ok_or("the system has no component \"body\"")?;
+        let body = m
+            .system
+            .component("body")
+            .ok_or("the system has no component \"body\"")?;
         let body_names = m.output_names(body);
-        let idx = |n: &str| body_names.iter().position(|x| x == n).ok_or_else(|| format!("body has no output {n}"));
+        let idx = |n: &str| {
+            body_names
+                .iter()
+                .position(|x| x == n)
+                .ok_or_else(|| format!("body has no output {n}"))
+        };
         let (ty, harness) = (idx("body.pelvis.ty")?, idx("body.harness.force")?);
         let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
         let mut time = Vec::new();
@@ -146,7 +197,7 @@ impl Problem {
             }
             record(&m, &mut cols, &mut time);
             let o = m.outputs(body);
-            if watch.push(m.time(), o[ty], o[harness]) {
+            if watch.push(m.time(), o[ty], o[harness]) && self.early_stop {
                 break;
             }
         }
@@ -193,7 +244,8 @@ impl Checkpoint {
     }
 
     pub fn read(path: &Path) -> Result<Checkpoint, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read the checkpoint {}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("cannot read the checkpoint {}: {e}", path.display()))?;
         serde_json::from_str(&text).map_err(|e| format!("checkpoint {}: {e}", path.display()))
     }
 }
@@ -234,7 +286,9 @@ pub fn evaluate_all(problem: &Problem, systems: &mut Vec<System>, xs: &[Vec<f64>
             })
             .collect();
         for (h, slot) in handles.into_iter().zip(pool.iter_mut()) {
-            let (out, system) = h.join().unwrap_or_else(|_| (Vec::new(), Err("a worker panicked".into())));
+            let (out, system) = h
+                .join()
+                .unwrap_or_else(|_| (Vec::new(), Err("a worker panicked".into())));
             for (i, r) in out {
                 results[i] = Some(r);
             }
@@ -244,7 +298,10 @@ pub fn evaluate_all(problem: &Problem, systems: &mut Vec<System>, xs: &[Vec<f64>
         }
     });
     systems.extend(pool.into_iter().flatten());
-    results.into_iter().map(|r| r.unwrap_or_else(|| Err("not evaluated (a worker failed)".into()))).collect()
+    results
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("not evaluated (a worker failed)".into())))
+        .collect()
 }
 
 pub fn load_system(problem: &Problem) -> Result<System, String> {
@@ -268,8 +325,20 @@ pub fn problem(
         None => cpg_parameters(&system)?,
     };
     let dims = dimensions(&system, &names, bounds, &base_settings)?;
-    let base = base_settings.iter().map(|(c, n, v)| (format!("{}.{n}", system.components[*c].name), *v)).collect();
-    Ok(Problem { scenario, system_file: system_file.into(), fmu_dir: fmu_dir.into(), reference: Reference::read(reference)?, base, dims })
+    let base = base_settings
+        .iter()
+        .map(|(c, n, v)| (format!("{}.{n}", system.components[*c].name), *v))
+        .collect();
+    Ok(Problem {
+        scenario,
+        system_file: system_file.into(),
+        fmu_dir: fmu_dir.into(),
+        reference: Reference::read(reference)?,
+        base,
+        dims,
+        early_stop: true,
+        startup_seconds: std::sync::Mutex::new(0.0),
+    })
 }
 
 /// The best values as a parameter set for one component (names without the component prefix),
@@ -289,7 +358,10 @@ pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &
             }
         }
     }
-    ParameterSet { name: name.into(), values }
+    ParameterSet {
+        name: name.into(),
+        values,
+    }
 }
 
 /// The search's objective for CMA-ES (minimized): −score, plus the out-of-bounds penalty.
@@ -330,19 +402,33 @@ pub fn search(
     let mut ck = if opts.resume {
         let ck = Checkpoint::read(&ckpt_path)?;
         if ck.dims != problem.dims || ck.scenario != name {
-            return Err(format!("{}: the checkpoint searches other parameters or another scenario", ckpt_path.display()));
+            return Err(format!(
+                "{}: the checkpoint searches other parameters or another scenario",
+                ckpt_path.display()
+            ));
         }
         ck
     } else {
         if ckpt_path.exists() {
-            return Err(format!("{} exists: continue it with --resume, or choose another --out", ckpt_path.display()));
+            return Err(format!(
+                "{} exists: continue it with --resume, or choose another --out",
+                ckpt_path.display()
+            ));
         }
         let es = Cmaes::new(unit_start(&problem.dims), opts.sigma, opts.seed, opts.population);
-        Checkpoint { scenario: name.clone(), dims: problem.dims.clone(), es, best: None, history: Vec::new() }
+        Checkpoint {
+            scenario: name.clone(),
+            dims: problem.dims.clone(),
+            es,
+            best: None,
+            history: Vec::new(),
+        }
     };
     // fail now, not after the first generation, if the checkpoint cannot be written
     ck.write(&ckpt_path)?;
-    let mut systems = (0..opts.workers.max(1)).map(|_| load_system(problem)).collect::<Result<Vec<_>, _>>()?;
+    let mut systems = (0..opts.workers.max(1))
+        .map(|_| load_system(problem))
+        .collect::<Result<Vec<_>, _>>()?;
     while ck.es.generation < opts.generations {
         let xs = ck.es.ask();
         let results = evaluate_all(problem, &mut systems, &xs);
@@ -354,7 +440,11 @@ pub fn search(
                 }
             }
         }
-        let gen_best = results.iter().filter_map(|r| r.as_ref().ok()).map(|e| e.score).fold(0.0, f64::max);
+        let gen_best = results
+            .iter()
+            .filter_map(|r| r.as_ref().ok())
+            .map(|e| e.score)
+            .fold(0.0, f64::max);
         ck.es.tell(&fitness);
         ck.history.push((ck.es.generation, gen_best));
         ck.write(&ckpt_path)?;
@@ -364,8 +454,10 @@ pub fn search(
         }
         progress(&ck, &results);
     }
-    let history: Vec<String> =
-        std::iter::once("generation,best_score".to_string()).chain(ck.history.iter().map(|(g, s)| format!("{g},{s}"))).collect();
-    std::fs::write(opts.out.join("history.csv"), history.join("\n") + "\n").map_err(|e| format!("writing history.csv: {e}"))?;
+    let history: Vec<String> = std::iter::once("generation,best_score".to_string())
+        .chain(ck.history.iter().map(|(g, s)| format!("{g},{s}")))
+        .collect();
+    std::fs::write(opts.out.join("history.csv"), history.join("\n") + "\n")
+        .map_err(|e| format!("writing history.csv: {e}"))?;
     Ok(ck)
 }

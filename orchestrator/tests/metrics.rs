@@ -44,7 +44,13 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
     let mut col = |n: &str, values: Vec<f64>| cols.push((format!("body.{n}"), values));
     let fallen = |x: f64| v.fall_at.is_some_and(|fa| x >= fa);
     col("pelvis.tx", t.iter().map(|x| speed * x).collect());
-    let height = |x: f64| if fallen(x) { 0.3 } else { 0.94 + 0.02 * (std::f64::consts::TAU * 2.0 * f * x).cos() };
+    let height = |x: f64| {
+        if fallen(x) {
+            0.3
+        } else {
+            0.94 + 0.02 * (std::f64::consts::TAU * 2.0 * f * x).cos()
+        }
+    };
     col("pelvis.ty", t.iter().map(|x| height(*x)).collect());
     col("pelvis.vx", vec![speed; t.len()]);
     col("harness.force", vec![0.0; t.len()]);
@@ -52,8 +58,17 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
         let fixed = v.left_fixed && side == "l";
         let amp = if v.stiff { 0.1 } else { 1.0 };
         for (k, j) in ["hip", "knee", "ankle"].iter().enumerate() {
-            let angle = |x: f64| if fixed { 0.0 } else { (amp * sample(&r.mean[k], phase(x, shift))).to_radians() };
-            col(&format!("joint.{j}_{side}.angle"), t.iter().map(|x| angle(*x)).collect());
+            let angle = |x: f64| {
+                if fixed {
+                    0.0
+                } else {
+                    (amp * sample(&r.mean[k], phase(x, shift))).to_radians()
+                }
+            };
+            col(
+                &format!("joint.{j}_{side}.angle"),
+                t.iter().map(|x| angle(*x)).collect(),
+            );
             col(&format!("joint.{j}_{side}.limit_torque"), vec![0.0; t.len()]);
         }
         // stance 0–60 % of the cycle: heel loaded 0–30 %, toes 20–60 %
@@ -61,13 +76,30 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
         let heel_on = |p: f64| !v.tiptoe && !fixed && p < 0.3;
         let toe_on = |p: f64| fixed || (0.2..0.6).contains(&p);
         let load = |on: bool| if on { 0.8 * BODY_WEIGHT } else { 0.0 };
-        col(&format!("foot_{side}.heel.force"), p.iter().map(|p| load(heel_on(*p))).collect());
-        col(&format!("foot_{side}.toe.force"), p.iter().map(|p| load(toe_on(*p))).collect());
-        col(&format!("foot_{side}.grf.y"), p.iter().map(|p| load(heel_on(*p) || toe_on(*p))).collect());
+        col(
+            &format!("foot_{side}.heel.force"),
+            p.iter().map(|p| load(heel_on(*p))).collect(),
+        );
+        col(
+            &format!("foot_{side}.toe.force"),
+            p.iter().map(|p| load(toe_on(*p))).collect(),
+        );
+        col(
+            &format!("foot_{side}.grf.y"),
+            p.iter().map(|p| load(heel_on(*p) || toe_on(*p))).collect(),
+        );
         // a fixed leg is dragged along at the body's speed; loaded feet slide at `slide`
         let still = if fixed { speed } else { v.slide };
-        col(&format!("marker.heel_{side}.vx"), p.iter().map(|p| if heel_on(*p) { still } else { 2.0 * speed }).collect());
-        col(&format!("marker.toe_{side}.vx"), p.iter().map(|p| if toe_on(*p) { still } else { 2.0 * speed }).collect());
+        col(
+            &format!("marker.heel_{side}.vx"),
+            p.iter()
+                .map(|p| if heel_on(*p) { still } else { 2.0 * speed })
+                .collect(),
+        );
+        col(
+            &format!("marker.toe_{side}.vx"),
+            p.iter().map(|p| if toe_on(*p) { still } else { 2.0 * speed }).collect(),
+        );
     }
     Signals::from_columns(t, cols)
 }
@@ -108,7 +140,10 @@ fn standing_still_has_no_strides_and_no_similarity() {
 
 fn score_of(speed: f64, duration: f64, v: Variant) -> f64 {
     let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
-    metrics(&variant_walk(speed, 0.9, duration, v), &r, &[], 2.0).unwrap().score.total
+    metrics(&variant_walk(speed, 0.9, duration, v), &r, &[], 2.0)
+        .unwrap()
+        .score
+        .total
 }
 
 #[test]
@@ -116,11 +151,63 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
     let walk = score_of(1.2, 7.0, Variant::default());
     assert!(walk >= 0.9, "human-like walk {walk}");
     let cases = [
-        ("forward dive falling at 3 s", score_of(2.0, 7.0, Variant { fall_at: Some(3.0), ..Variant::default() })),
-        ("dive falling 0.2 s after the scoring window", score_of(2.0, 7.0, Variant { fall_at: Some(6.2), ..Variant::default() })),
-        ("standing still", score_of(0.0, 7.0, Variant { stiff: true, ..Variant::default() })),
-        ("tiptoe creeping, sliding feet", score_of(0.3, 7.0, Variant { tiptoe: true, stiff: true, slide: 0.2, ..Variant::default() })),
-        ("one leg paddling, the other fixed", score_of(0.8, 7.0, Variant { left_fixed: true, ..Variant::default() })),
+        (
+            "forward dive falling at 3 s",
+            score_of(
+                2.0,
+                7.0,
+                Variant {
+                    fall_at: Some(3.0),
+                    ..Variant::default()
+                },
+            ),
+        ),
+        (
+            "dive falling 0.2 s after the scoring window",
+            score_of(
+                2.0,
+                7.0,
+                Variant {
+                    fall_at: Some(6.2),
+                    ..Variant::default()
+                },
+            ),
+        ),
+        (
+            "standing still",
+            score_of(
+                0.0,
+                7.0,
+                Variant {
+                    stiff: true,
+                    ..Variant::default()
+                },
+            ),
+        ),
+        (
+            "tiptoe creeping, sliding feet",
+            score_of(
+                0.3,
+                7.0,
+                Variant {
+                    tiptoe: true,
+                    stiff: true,
+                    slide: 0.2,
+                    ..Variant::default()
+                },
+            ),
+        ),
+        (
+            "one leg paddling, the other fixed",
+            score_of(
+                0.8,
+                7.0,
+                Variant {
+                    left_fixed: true,
+                    ..Variant::default()
+                },
+            ),
+        ),
     ];
     for (name, s) in cases {
         assert!(s <= 0.2, "{name}: {s}");

@@ -10,7 +10,9 @@ fn root() -> PathBuf {
 }
 
 fn fmu_dir() -> PathBuf {
-    std::env::var_os("GAIT_FMU_DIR").map(PathBuf::from).unwrap_or_else(|| root().join("target/fmu"))
+    std::env::var_os("GAIT_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target/fmu"))
 }
 
 fn reference() -> PathBuf {
@@ -18,12 +20,31 @@ fn reference() -> PathBuf {
 }
 
 fn short_problem(params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> Result<Problem, String> {
-    let sc = Scenario::parse("name = 'short'\nduration = 1.0\n[parameters]\ncpg = '../params/cpg/default.ssv'", &root().join("scenarios")).unwrap();
-    problem(sc, &root().join("system/SystemStructure.ssd"), &fmu_dir(), &reference(), params, bounds)
+    let sc = Scenario::parse(
+        "name = 'short'\nduration = 1.0\n[parameters]\ncpg = '../params/cpg/default.ssv'",
+        &root().join("scenarios"),
+    )
+    .unwrap();
+    problem(
+        sc,
+        &root().join("system/SystemStructure.ssd"),
+        &fmu_dir(),
+        &reference(),
+        params,
+        bounds,
+    )
 }
 
 fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
-    SearchOptions { generations, population: Some(4), sigma: 0.3, seed: 3, workers: 2, out: out.to_path_buf(), resume }
+    SearchOptions {
+        generations,
+        population: Some(4),
+        sigma: 0.3,
+        seed: 3,
+        workers: 2,
+        out: out.to_path_buf(),
+        resume,
+    }
 }
 
 const PARAMS: [&str; 3] = ["cpg.ankle.w_m", "cpg.knee.w_m", "cpg.hip1.pf.theta"];
@@ -64,14 +85,27 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
 
 #[test]
 fn bad_search_input_is_named() {
-    let e = short_problem(Some(vec!["cpg.hip1.nonsense".into()]), &[]).err().unwrap();
+    let e = short_problem(Some(vec!["cpg.hip1.nonsense".into()]), &[])
+        .err()
+        .unwrap();
     assert!(e.contains("hip1.nonsense"), "{e}");
-    let e = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[("cpg.knee.w_m".into(), 0.8, 0.2)]).err().unwrap();
+    let e = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[("cpg.knee.w_m".into(), 0.8, 0.2)])
+        .err()
+        .unwrap();
     assert!(e.contains("cpg.knee.w_m") && e.contains("min < max"), "{e}");
     let e = short_problem(Some(vec!["cpg.r.heel.force".into()]), &[]).err().unwrap();
     assert!(e.contains("not a parameter"), "{e}");
     let sc = Scenario::parse("name = 's'\nduration = 1.0", Path::new(".")).unwrap();
-    let e = problem(sc, &root().join("system/SystemStructure.ssd"), &fmu_dir(), Path::new("/nope/ref.csv"), None, &[]).err().unwrap();
+    let e = problem(
+        sc,
+        &root().join("system/SystemStructure.ssd"),
+        &fmu_dir(),
+        Path::new("/nope/ref.csv"),
+        None,
+        &[],
+    )
+    .err()
+    .unwrap();
     assert!(e.contains("/nope/ref.csv"), "{e}");
     // an unwritable checkpoint: its folder is a file
     let dir = tempfile::tempdir().unwrap();

@@ -65,6 +65,7 @@ pub fn bench() -> Result<()> {
     run(cargo().args(["bench", "-p", "body-model", "--bench", "forces"]))?;
     run(cargo().args(["run", "--release", "-p", "body-fmu", "--example", "bench_body"]))?;
     run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_coupled"]))?;
+    run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_optimize"]))?;
     run(cargo()
         .args([
             "run",

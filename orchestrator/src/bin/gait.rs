@@ -149,7 +149,9 @@ fn optimize(
 ) -> Result<(), String> {
     use orchestrator::optimize::{problem, search};
     let problem = problem(sc, system, fmu_dir, reference, params, bounds)?;
-    let lambda = opts.population.unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
+    let lambda = opts
+        .population
+        .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
     let bar = ProgressBar::new(opts.generations * lambda as u64);
     bar.set_style(
         ProgressStyle::with_template("{msg}\n[{bar:40}] {pos}/{len} evaluations, {elapsed}, ETA {eta}")
@@ -183,7 +185,11 @@ fn optimize(
         );
     }
     match &ck.best {
-        Some((_, ev)) => println!("best score {:.4}; parameters in {}", ev.score, opts.out.join("best.ssv").display()),
+        Some((_, ev)) => println!(
+            "best score {:.4}; parameters in {}",
+            ev.score,
+            opts.out.join("best.ssv").display()
+        ),
         None => println!("no successful evaluation"),
     }
     Ok(())
@@ -224,7 +230,9 @@ fn real_main() -> Result<(), String> {
         } => {
             let mut sc = Scenario::read(&scenario_path(&scenario))?;
             for p in &parameter_sets {
-                let (component, file) = p.split_once('=').ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
+                let (component, file) = p
+                    .split_once('=')
+                    .ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
                 sc.parameters.insert(component.to_string(), PathBuf::from(file));
             }
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
@@ -316,8 +324,18 @@ fn real_main() -> Result<(), String> {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&sc.name));
             let bounds = bounds.iter().map(|b| parse_bound(b)).collect::<Result<Vec<_>, _>>()?;
-            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())).max(1);
-            let opts = orchestrator::optimize::SearchOptions { generations, population, sigma, seed, workers, out, resume };
+            let workers = workers
+                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+                .max(1);
+            let opts = orchestrator::optimize::SearchOptions {
+                generations,
+                population,
+                sigma,
+                seed,
+                workers,
+                out,
+                resume,
+            };
             optimize(sc, &system, &fmu_dir, &reference, params, &bounds, opts)
         }
         Command::Compare { a, b, out } => {
