@@ -4,6 +4,7 @@
 //! Written here rather than taken from the `cmaes` crate because the search must checkpoint and
 //! resume bit-exactly: the whole state — including the random generator — is plain serde data.
 //! Linear algebra (the eigendecomposition of C) is nalgebra's.
+#![allow(clippy::needless_range_loop)] // the update formulas index several vectors at once
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use rand::SeedableRng;

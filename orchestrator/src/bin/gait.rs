@@ -131,7 +131,7 @@ fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
     let (lo, hi) = range.split_once(':').ok_or_else(bad)?;
     let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
     let hi: f64 = hi.trim().parse().map_err(|_| bad())?;
-    if !(lo < hi) {
+    if lo >= hi || lo.is_nan() || hi.is_nan() {
         return Err(format!("bound {name}: min {lo} is not below max {hi}"));
     }
     Ok((name.trim().to_string(), lo, hi))
