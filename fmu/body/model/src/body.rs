@@ -237,12 +237,7 @@ impl BodyModel {
         gen: &mut [f64; NQ],
         mut report: Option<&mut Report>,
     ) {
-        let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| {
-            let j = pose.jacobian(seg, p);
-            for (g, c) in gen.iter_mut().zip(&j) {
-                *g += c[0] * f[0] + c[1] * f[1];
-            }
-        };
+        let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| pose.add_point_force(seg, p, f, gen);
         let velocity = |seg: usize, p: [f64; 2]| {
             let j = pose.jacobian(seg, p);
             let mut v = [0.0; 2];

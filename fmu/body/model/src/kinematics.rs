@@ -145,6 +145,28 @@ impl Pose {
         [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
     }
 
+    /// Add J(p)ᵀ·f to `gen`: the generalized force of a force `f` at the point `p` fixed to `seg`
+    /// (what [`Pose::jacobian`] gives, without building the matrix).
+    #[inline]
+    pub fn add_point_force(&self, seg: usize, p: [f64; 2], f: [f64; 2], gen: &mut [f64; NQ]) {
+        gen[TX] += f[0];
+        gen[TY] += f[1];
+        // a unit rotation about c moves p by ẑ × (p − c): its work is (p − c) × f
+        let moment = |c: [f64; 2]| (p[0] - c[0]) * f[1] - (p[1] - c[1]) * f[0];
+        gen[TILT] += moment(self.origin[PELVIS]);
+        if let Some(s) = side_of(seg) {
+            let h = hip(s);
+            let level = seg - thigh(s);
+            gen[h] += moment(self.joints[s][0]);
+            if level >= 1 {
+                gen[h + 1] -= moment(self.joints[s][1]);
+            }
+            if level >= 2 {
+                gen[h + 2] += moment(self.joints[s][2]);
+            }
+        }
+    }
+
     /// ∂p/∂q of a point fixed to `seg` at ground position `p`: column j is ∂(x, y)/∂q_j.
     pub fn jacobian(&self, seg: usize, p: [f64; 2]) -> [[f64; 2]; NQ] {
         let mut j = [[0.0; 2]; NQ];
@@ -171,6 +193,23 @@ impl Pose {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn point_forces_are_the_jacobian_transposed() {
+        let g = Geometry::new(&ModelData::load());
+        let q = [0.1, 0.3, 0.95, 0.4, 0.7, -0.2, -0.3, 0.2, 0.15];
+        let pose = g.pose(&q);
+        for seg in 0..NSEG {
+            let p = pose.point(seg, [0.02, -0.1]);
+            let f = [3.0, -7.0];
+            let mut gen = [0.0; NQ];
+            pose.add_point_force(seg, p, f, &mut gen);
+            let j = pose.jacobian(seg, p);
+            for k in 0..NQ {
+                assert!((gen[k] - (j[k][0] * f[0] + j[k][1] * f[1])).abs() < 1e-12);
+            }
+        }
+    }
 
     #[test]
     fn jacobians_match_finite_differences() {

@@ -114,7 +114,10 @@ pub struct PathModel {
 #[derive(Debug, Clone, Copy)]
 struct Node {
     p: [f64; 3],
-    jac: [[f64; 2]; NQ],
+    /// the segment it moves with
+    seg: usize,
+    /// a patella point also moves with the knee angle: (knee coordinate, ∂p/∂θ in ground)
+    knee: Option<(usize, [f64; 2])>,
     /// position along the original path (anchor k = k; tangent points in between)
     rank: f64,
     /// the next part (to the following node) is an arc of this length on this cylinder
@@ -212,28 +215,16 @@ impl PathModel {
         match anchor {
             Anchor::Fixed { seg, local } => {
                 let xy = pose.point(*seg, [local[0], local[1]]);
-                Node {
-                    p: [xy[0], xy[1], g.segment_z[*seg] + local[2]],
-                    jac: pose.jacobian(*seg, xy),
-                    rank,
-                    arc: None,
-                }
+                Node { p: [xy[0], xy[1], g.segment_z[*seg] + local[2]], seg: *seg, knee: None, rank, arc: None }
             }
             Anchor::Patella { side, local } => {
                 let knee = hip(*side) + 1;
                 let seg = thigh(*side);
                 let (pf, dpf) = self.patella.in_femur(*side, *local, q[knee]);
                 let xy = pose.point(seg, pf);
-                let mut jac = pose.jacobian(seg, xy);
                 let d = pose.rotate(seg, dpf);
-                jac[knee] = [jac[knee][0] + d[0], jac[knee][1] + d[1]];
                 let z = g.segment_z[seg] + self.patella.origin_in_femur[*side][2] + local[2];
-                Node {
-                    p: [xy[0], xy[1], z],
-                    jac,
-                    rank,
-                    arc: None,
-                }
+                Node { p: [xy[0], xy[1], z], seg, knee: Some((knee, d)), rank, arc: None }
             }
         }
     }
@@ -259,7 +250,8 @@ impl PathModel {
             let z = self.geometry.segment_z[c.seg] + c.origin[2] + v[2];
             Node {
                 p: [xy[0], xy[1], z],
-                jac: pose.jacobian(c.seg, xy),
+                seg: c.seg,
+                knee: None,
                 rank,
                 arc: None,
             }
@@ -302,9 +294,11 @@ impl PathModel {
         if path.wraps.len() > 1 {
             self.settle_wraps(pose, &mut nodes);
         }
+        // ∂L/∂q = Σ over straight parts a→b of ê·(J_b − J_a) = Σ_nodes J_nᵀ·(ê_in − ê_out)
         let mut length = 0.0;
         let mut gradient = [0.0; NQ];
-        for w in nodes.windows(2) {
+        let mut pull = vec![[0.0f64; 2]; nodes.len()];
+        for (i, w) in nodes.windows(2).enumerate() {
             let (a, b) = (&w[0], &w[1]);
             if let Some((arc, _)) = a.arc {
                 length += arc;
@@ -315,9 +309,14 @@ impl PathModel {
             length += l;
             if l > 0.0 {
                 let e = [d[0] / l, d[1] / l];
-                for (j, g) in gradient.iter_mut().enumerate() {
-                    *g += e[0] * (b.jac[j][0] - a.jac[j][0]) + e[1] * (b.jac[j][1] - a.jac[j][1]);
-                }
+                pull[i] = [pull[i][0] - e[0], pull[i][1] - e[1]];
+                pull[i + 1] = [pull[i + 1][0] + e[0], pull[i + 1][1] + e[1]];
+            }
+        }
+        for (n, f) in nodes.iter().zip(&pull) {
+            pose.add_point_force(n.seg, [n.p[0], n.p[1]], *f, &mut gradient);
+            if let Some((k, d)) = n.knee {
+                gradient[k] += d[0] * f[0] + d[1] * f[1];
             }
         }
         PathState { length, gradient }

@@ -42,9 +42,11 @@ pub struct Wrapped {
 
 /// Wrap the segment P→Q (cylinder frame) around the cylinder of radius `r`; `None` if the path
 /// does not touch it (or an end point lies inside).
+// (x² + y²).sqrt() rather than hypot: glibc's careful hypot was 8 % of a body step, and these
+// magnitudes (centimetres) cannot overflow
 pub fn wrap(p: [f64; 3], q: [f64; 3], r: f64, quadrant: Quadrant) -> Option<Wrapped> {
-    let dp = p[0].hypot(p[1]);
-    let dq = q[0].hypot(q[1]);
+    let dp = (p[0] * p[0] + p[1] * p[1]).sqrt();
+    let dq = (q[0] * q[0] + q[1] * q[1]).sqrt();
     if dp <= r || dq <= r {
         return None;
     }
@@ -57,7 +59,7 @@ pub fn wrap(p: [f64; 3], q: [f64; 3], r: f64, quadrant: Quadrant) -> Option<Wrap
         0.0
     };
     let closest = [p[0] + t * d[0], p[1] + t * d[1]];
-    if closest[0].hypot(closest[1]) >= r {
+    if closest[0] * closest[0] + closest[1] * closest[1] >= r * r {
         return None;
     }
     let phi_p = p[1].atan2(p[0]);
