@@ -92,6 +92,36 @@ fn range(values: &[&[f64]]) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// A titled chart with its mesh drawn: the one layout every panel shares.
+fn chart<'a, 'b>(
+    area: &'a Area<'b>,
+    title: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+) -> Result<Chart<'a, 'b>, String> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 15))
+        .margin(6)
+        .x_label_area_size(22)
+        .y_label_area_size(48)
+        .build_cartesian_2d(x, y)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_labels(6)
+        .y_labels(5)
+        .label_style(("sans-serif", 11))
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
+
 /// One panel: lines over time, optional shaded windows.
 fn panel(
     area: &Area,
@@ -125,20 +155,7 @@ fn panel_xy(
     } else {
         (0.0, 1.0)
     };
-    let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 15))
-        .margin(6)
-        .x_label_area_size(22)
-        .y_label_area_size(48)
-        .build_cartesian_2d(t0..t1, y0..y1)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_labels(6)
-        .y_labels(5)
-        .label_style(("sans-serif", 11))
-        .draw()
-        .map_err(err)?;
+    let mut chart = chart(area, title, t0..t1, y0..y1)?;
     for &(a, b) in shade {
         chart
             .draw_series(std::iter::once(Rectangle::new(
@@ -381,20 +398,7 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
             } else {
                 format!("{j}: {} right cycles after 2 s vs human mean ± SD", cycles.len())
             };
-            let mut chart = ChartBuilder::on(area)
-                .caption(title, ("sans-serif", 15))
-                .margin(6)
-                .x_label_area_size(22)
-                .y_label_area_size(48)
-                .build_cartesian_2d(0.0..100.0, y0..y1)
-                .map_err(err)?;
-            chart
-                .configure_mesh()
-                .x_labels(6)
-                .y_labels(5)
-                .label_style(("sans-serif", 11))
-                .draw()
-                .map_err(err)?;
+            let mut chart = chart(area, &title, 0.0..100.0, y0..y1)?;
             let pct: Vec<f64> = refs.iter().map(|x| x.0).collect();
             let poly: Vec<(f64, f64)> = pct
                 .iter()

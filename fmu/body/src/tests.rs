@@ -35,6 +35,16 @@ pub(crate) fn run(i: &mut Instance<BodyFmu>, seconds: f64, h: f64) {
     }
 }
 
+/// Value references of every Real output.
+fn real_outputs() -> Vec<u32> {
+    MODEL
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real)
+        .map(|v| v.vr)
+        .collect()
+}
+
 fn body_weight() -> f64 {
     let d = body_model::data::ModelData::load();
     body_model::body::segments(&d).iter().map(|s| s.mass).sum::<f64>() * 9.80665
@@ -75,12 +85,7 @@ fn free_fall_conserves_energy() {
 fn zero_excitation_with_the_harness_settles_without_nan() {
     let mut i = instance(&[]);
     run(&mut i, 3.0, 1e-3);
-    let outs: Vec<u32> = MODEL
-        .variables
-        .iter()
-        .filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let outs = real_outputs();
     let mut vals = vec![0.0; outs.len()];
     i.get("get", BaseType::Real, &outs, &mut vals).unwrap();
     assert!(vals.iter().all(|x| x.is_finite()));
@@ -212,12 +217,7 @@ fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_ba
     assert_eq!(e.status, fmi2_export::Fmi2Status::Discard, "{}", e.message);
     assert!(e.message.contains("discarded"), "{}", e.message);
     assert_eq!(i.mode(), fmi2_export::Mode::StepFailed);
-    let outs: Vec<u32> = MODEL
-        .variables
-        .iter()
-        .filter(|v| v.causality == fmi2_export::Causality::Output && v.base_type == BaseType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let outs = real_outputs();
     assert!(
         outs.iter().all(|&r| i.values().get(r).is_finite()),
         "outputs keep the last good values"

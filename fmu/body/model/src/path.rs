@@ -215,7 +215,13 @@ impl PathModel {
         match anchor {
             Anchor::Fixed { seg, local } => {
                 let xy = pose.point(*seg, [local[0], local[1]]);
-                Node { p: [xy[0], xy[1], g.segment_z[*seg] + local[2]], seg: *seg, knee: None, rank, arc: None }
+                Node {
+                    p: [xy[0], xy[1], g.segment_z[*seg] + local[2]],
+                    seg: *seg,
+                    knee: None,
+                    rank,
+                    arc: None,
+                }
             }
             Anchor::Patella { side, local } => {
                 let knee = hip(*side) + 1;
@@ -224,7 +230,13 @@ impl PathModel {
                 let xy = pose.point(seg, pf);
                 let d = pose.rotate(seg, dpf);
                 let z = g.segment_z[seg] + self.patella.origin_in_femur[*side][2] + local[2];
-                Node { p: [xy[0], xy[1], z], seg, knee: Some((knee, d)), rank, arc: None }
+                Node {
+                    p: [xy[0], xy[1], z],
+                    seg,
+                    knee: Some((knee, d)),
+                    rank,
+                    arc: None,
+                }
             }
         }
     }
