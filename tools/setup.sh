@@ -19,7 +19,7 @@ if ((${#apt_packages[@]})); then
 fi
 
 if ! .venv/bin/python -c "import fmpy, pytest, matplotlib, numpy" >/dev/null 2>&1; then
-    echo "setup: creating .venv with $(tr '\n' ' ' < tools/requirements.txt | sed 's/#[^f]*//')"
+    echo "setup: creating .venv with $(grep -v '^#' tools/requirements.txt | tr '\n' ' ')"
     python3 -m venv .venv
     .venv/bin/pip install -q --disable-pip-version-check -r tools/requirements.txt
 fi
