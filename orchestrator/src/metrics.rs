@@ -434,14 +434,22 @@ pub fn metrics(
     Some(m)
 }
 
-/// The gated score S = S_kin · g_survive · g_speed · g_steps · g_slip (documented definition):
+/// The score (documented definition), staged so that a search first learns to survive, then to
+/// step forward, then to walk like a human:
+///
+/// S = 0.1·g_survive + 0.2·g_survive·g_speed·g_steps + 0.7·g_survive·g_speed·g_steps·g_slip·S_kin
+///
 /// - g_survive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
-///   window), else 0.1·(t_survived/T)³: any fall costs at least 90 %, a late fall as much as an
-///   early one would otherwise be worth it (a linear gate rewarded diving in a prototype);
+///   window), else 0.1·(t_survived/T)³: any fall costs at least 90 % of every stage, a late fall
+///   as much as an early one would otherwise be worth it (a linear gate rewarded diving in a
+///   prototype);
 /// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
 /// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
-///   step with both legs;
+///   step with both legs, heels down;
 /// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep.
+///
+/// Standing still scores 0.1, any gait without alternating heel strikes at most 0.1, a human-like
+/// walk ≈ 1.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
     pub total: f64,
@@ -463,8 +471,10 @@ impl Score {
         let n = m.heel_strikes_right.min(m.heel_strikes_left) as f64;
         let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
+        let stepping = survive * speed * steps;
+        let total = 0.1 * survive + 0.2 * stepping + 0.7 * stepping * slip * m.similarity;
         Score {
-            total: m.similarity * survive * speed * steps * slip,
+            total,
             similarity: m.similarity,
             survive,
             speed,

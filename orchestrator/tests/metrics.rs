@@ -210,6 +210,7 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
         ),
     ];
     for (name, s) in cases {
+        eprintln!("{name}: {s:.3}");
         assert!(s <= 0.2, "{name}: {s}");
     }
 }

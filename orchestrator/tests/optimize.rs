@@ -56,6 +56,12 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     assert_eq!(p.dims.len(), 3);
     let dir = tempfile::tempdir().unwrap();
     let a = search(&p, &opts(&dir.path().join("a"), 2, false), |_, _| ()).unwrap();
+    // the search beats where it started
+    let mut systems = vec![orchestrator::optimize::load_system(&p).unwrap()];
+    let start = orchestrator::optimize::evaluate_all(&p, &mut systems, &[orchestrator::optimize::unit_start(&p.dims)]);
+    let start = start[0].as_ref().unwrap().score;
+    let best = a.best.as_ref().unwrap().1.score;
+    assert!(best > start, "best {best} vs start {start}");
     let b = search(&p, &opts(&dir.path().join("b"), 2, false), |_, _| ()).unwrap();
     assert_eq!(a.es, b.es, "same seed, same search");
     // one generation, then resume for the second
