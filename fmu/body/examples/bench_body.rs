@@ -27,10 +27,13 @@ fn main() {
     let seconds = 2.0;
     let h = 1e-3;
     let steps = (seconds / h) as usize;
-    let cases: [(&str, Vec<(u32, f64)>); 5] = [
+    let cases: [(&str, Vec<(u32, f64)>); 8] = [
         ("SemiExplicitEuler2 (default), accuracy 1e-3", vec![]),
         ("RungeKuttaMerson, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
         ("SemiExplicitEuler, fixed 0.1 ms", vec![(vr::INTEGRATOR_METHOD, 2.0)]),
+        ("RungeKutta3, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 3.0)]),
+        ("Verlet, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 4.0)]),
+        ("RungeKutta2, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 5.0)]),
         ("default integrator, muscles off", vec![(vr::MUSCLES_ENABLED, 0.0)]),
         ("default integrator, contact off", vec![(vr::CONTACT_ENABLED, 0.0)]),
     ];

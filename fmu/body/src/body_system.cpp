@@ -103,7 +103,10 @@ public:
             case 0: integ.reset(new SemiExplicitEuler2Integrator(system)); break;
             case 1: integ.reset(new RungeKuttaMersonIntegrator(system)); break;
             case 2: integ.reset(new SemiExplicitEulerIntegrator(system, spec.fixed_step)); break;
-            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0, 1 or 2");
+            case 3: integ.reset(new RungeKutta3Integrator(system)); break;
+            case 4: integ.reset(new VerletIntegrator(system)); break;
+            case 5: integ.reset(new RungeKutta2Integrator(system)); break;
+            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0 to 5");
         }
         if (spec.integrator != 2) {
             integ->setAccuracy(spec.accuracy);
