@@ -14,7 +14,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
-    /// Build and package FMUs into target/fmu/<name>.fmu (default: all)
+    /// Build and package FMUs into target/fmu/NAME.fmu (default: all)
     Package { names: Vec<String> },
     /// The main job: package the FMUs and run them, writing plots to out/
     Main,
@@ -22,7 +22,7 @@ enum Task {
     Test,
     /// Benchmarks that print numbers (nothing is asserted)
     Bench,
-    /// Rewrite params/<fmu>/default.ssv from the start values of modelDescription/<fmu>.xml
+    /// Rewrite params/FMU/default.ssv from the start values of modelDescription/FMU.xml
     DefaultParams,
 }
 

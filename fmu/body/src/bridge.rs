@@ -63,7 +63,7 @@ pub struct LastEvaluation {
 pub struct ForceModel {
     pub model: Arc<BodyModel>,
     pub last: Arc<std::sync::Mutex<LastEvaluation>>,
-    /// wall time spent in [`ForceModel::compute`] (ns), for the benchmark's breakdown
+    /// wall time spent in `ForceModel::compute` (ns), for the benchmark's breakdown
     pub nanos: Arc<std::sync::atomic::AtomicU64>,
 }
 

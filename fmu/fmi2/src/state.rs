@@ -2,12 +2,12 @@
 //! and the model's own state), versioned and checksummed so that a truncated or corrupted
 //! buffer is refused with a message instead of being half-applied.
 //!
-//! Layout: `MAGIC` (8 bytes) · bincode([`SavedInstance`]) · CRC-32 of all preceding bytes (LE).
+//! Layout: `MAGIC` (8 bytes) · bincode(`SavedInstance`) · CRC-32 of all preceding bytes (LE).
 
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";
-/// Bumped whenever [`SavedInstance`] or a model's saved state changes shape.
+/// Bumped whenever `SavedInstance` or a model's saved state changes shape.
 pub const FORMAT_VERSION: u32 = 1;
 /// Refuse absurd sizes before allocating (corrupted length fields).
 const MAX_STATE_BYTES: u64 = 1 << 30;

@@ -29,7 +29,7 @@ enum Command {
     /// Run a scenario (a name from scenarios/ or a .toml file) into an output folder
     Run {
         scenario: String,
-        /// output folder (default out/<scenario>)
+        /// output folder (default out/SCENARIO)
         #[arg(long)]
         out: Option<PathBuf>,
         /// replace an existing output folder
@@ -83,10 +83,10 @@ enum Command {
         /// parallel workers (default: the cores)
         #[arg(long)]
         workers: Option<usize>,
-        /// output folder: checkpoint.json, best.ssv, history.csv (default out/optimize/<scenario>)
+        /// output folder: checkpoint.json, best.ssv, history.csv (default out/optimize/SCENARIO)
         #[arg(long)]
         out: Option<PathBuf>,
-        /// continue the search saved in <out>/checkpoint.json
+        /// continue the search saved in OUT/checkpoint.json
         #[arg(long)]
         resume: bool,
         #[arg(long, default_value = "system/SystemStructure.ssd")]
