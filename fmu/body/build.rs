@@ -1,7 +1,7 @@
 //! Generates the variable table from `modelDescription/body.xml` and per-muscle/joint tables of
 //! value references (muscle order from the model's data), and compiles the Simbody side.
 
-use fmi2_model_description::codegen::{build_script, const_name};
+use fmi2_model_description::codegen::{build_script, const_name, vr_path};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -11,12 +11,7 @@ fn main() {
     let xml = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/body.xml");
     build_script(&xml, "model_description.rs");
     let md = fmi2_model_description::read(&xml).unwrap_or_else(|e| panic!("{e}"));
-    let vr = |name: String| -> String {
-        match md.variable(&name) {
-            Some(_) => format!("vr::{}", const_name(&name)),
-            None => panic!("{}: the body model needs a variable {name:?}", xml.display()),
-        }
-    };
+    let vr = |name: String| vr_path(&md, &xml, &name);
     let muscles: Vec<String> = body_model::data::ModelData::load()
         .muscles
         .into_iter()

@@ -292,7 +292,13 @@ fn activations(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf,
                     PALETTE[i % PALETTE.len()],
                 ));
             }
-            panel(&cells[k], &format!("right {title}: activation (one excitation per group)"), &s.time, &lines, shade)?;
+            panel(
+                &cells[k],
+                &format!("right {title}: activation (one excitation per group)"),
+                &s.time,
+                &lines,
+                shade,
+            )?;
         }
         Ok(())
     })

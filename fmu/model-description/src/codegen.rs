@@ -100,6 +100,15 @@ pub fn generate(md: &ModelDescription) -> Result<String, DescriptionError> {
     Ok(out)
 }
 
+/// The generated constant's path (`vr::R_HIP1_FLEX_RG`) of a variable a model's own generated
+/// tables need; a build error naming the file and the variable when the XML lacks it.
+pub fn vr_path(md: &ModelDescription, xml: &Path, name: &str) -> String {
+    match md.variable(name) {
+        Some(_) => format!("vr::{}", const_name(name)),
+        None => panic!("{}: the model needs a variable {name:?}", xml.display()),
+    }
+}
+
 /// For `build.rs`: read `xml`, write the generated code to `$OUT_DIR/<out_name>`, and tell cargo
 /// to rerun when the XML changes. Panics with the description error (a build error is the right
 /// outcome for a broken contract).
