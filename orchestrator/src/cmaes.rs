@@ -6,7 +6,7 @@
 //! Linear algebra (the eigendecomposition of C) is nalgebra's.
 #![allow(clippy::needless_range_loop)] // the update formulas index several vectors at once
 
-use nalgebra::{DMatrix, DVector, SymmetricEigen};
+use nalgebra::{DMatrix, SymmetricEigen};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -234,15 +234,6 @@ impl Cmaes {
         }
         let axis = self.sigma * self.d.iter().cloned().fold(0.0, f64::max);
         (axis < tol_x).then_some(Stop::StepTolerance(axis))
-    }
-
-    pub fn dimension(&self) -> usize {
-        self.n
-    }
-
-    /// Mean of the distribution as a vector (for reports).
-    pub fn mean_vector(&self) -> DVector<f64> {
-        DVector::from_vec(self.mean.clone())
     }
 }
 

@@ -47,9 +47,8 @@ pub fn mot(s: &Signals, name: &str) -> Option<String> {
 }
 
 /// Write `<dir>/coordinates.mot` from the run's signals (nothing without a body).
-pub fn write_mot(dir: &Path, name: &str) -> Result<(), String> {
-    let s = Signals::read(&dir.join("signals.csv"))?;
-    if let Some(text) = mot(&s, name) {
+pub fn write_mot(dir: &Path, s: &Signals, name: &str) -> Result<(), String> {
+    if let Some(text) = mot(s, name) {
         std::fs::write(dir.join("coordinates.mot"), text).map_err(|e| format!("writing coordinates.mot: {e}"))?;
     }
     Ok(())

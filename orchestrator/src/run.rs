@@ -215,7 +215,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     };
     let json = serde_json::to_string_pretty(&summary).expect("summary serializes");
     std::fs::write(opts.out.join("summary.json"), json).map_err(|e| format!("writing the summary: {e}"))?;
-    crate::motion::write_mot(&opts.out, &scenario.name)?;
+    crate::motion::write_mot(&opts.out, &recorded, &scenario.name)?;
     Ok(summary)
 }
 

@@ -177,8 +177,8 @@ impl Simulation {
         }
     }
 
-    fn write_outputs(&self, v: &mut Values) {
-        let s = self.state();
+    /// Write every output for the state `s` (the one the system holds now).
+    fn write_outputs(&self, s: &SavedBody, v: &mut Values) {
         let q: [f64; NQ] = s.q.clone().try_into().expect("9 coordinates");
         let u: [f64; NQ] = s.u.clone().try_into().expect("9 speeds");
         let rep = {
@@ -281,7 +281,7 @@ impl Model for BodyFmu {
             .pin_mut()
             .set_state(start, &q, &u, &z, FIRST_STEP)
             .map_err(|e| format!("initial state: {e}"))?;
-        sim.write_outputs(values);
+        sim.write_outputs(&sim.state(), values);
         log.event(&format!(
             "body placed with the pelvis at {:.4} m, harness pulls below {:.4} m",
             q[TY], rest
@@ -310,7 +310,7 @@ impl Model for BodyFmu {
         }
         let after = sim.state();
         let mut next = values.clone();
-        sim.write_outputs(&mut next);
+        sim.write_outputs(&after, &mut next);
         let finite = after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite())
             && MODEL.variables.iter().all(|v| next.get(v.vr).is_finite());
         if !finite {

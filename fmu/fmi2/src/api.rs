@@ -562,7 +562,7 @@ pub unsafe fn get_real_status<M: Model>(c: Fmi2Component, kind: c_int, value: *m
                 "fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)"
             ));
         }
-        *v = i.last_successful_time();
+        *v = i.time();
         Ok(())
     })
 }

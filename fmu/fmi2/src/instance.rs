@@ -405,8 +405,4 @@ impl<M: Model> Instance<M> {
         self.logger.set_debug_logging(on, categories);
         Ok(())
     }
-
-    pub fn last_successful_time(&self) -> f64 {
-        self.time
-    }
 }

@@ -407,15 +407,6 @@ impl PathModel {
             previous = Some((x, fx));
         }
     }
-
-    /// Names of the wraps a muscle uses.
-    pub fn wrap_names(&self, m: usize) -> Vec<&str> {
-        self.paths[m]
-            .wraps
-            .iter()
-            .map(|(c, _)| self.cylinders[*c].name.as_str())
-            .collect()
-    }
 }
 
 /// Tangent points move less than this (m) in the last pass of [`PathModel::settle_wraps`]: the
