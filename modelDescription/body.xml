@@ -362,6 +362,98 @@
     <!-- 328 --><ScalarVariable name="init.knee_l.speed" valueReference="327" description="initial rate of the knee angle (+ = flexion)" causality="parameter" variability="fixed"><Real start="0.0" min="-100.0" max="100.0" unit="rad/s"/></ScalarVariable>
     <!-- 329 --><ScalarVariable name="init.ankle_l.speed" valueReference="328" description="initial rate of the ankle angle (+ = dorsiflexion)" causality="parameter" variability="fixed"><Real start="0.0" min="-100.0" max="100.0" unit="rad/s"/></ScalarVariable>
     <!-- 330 --><ScalarVariable name="init.activation" valueReference="329" description="initial activation of every muscle" causality="parameter" variability="fixed"><Real start="0.01" min="0.01" max="1.0"/></ScalarVariable>
+    <!-- 331 --><ScalarVariable name="contact.friction_model" valueReference="330" description="0 = regularized Coulomb-Stribeck (creeps at about the transition velocity), 1 = elastic bristle (Dahl) with true stiction (default)" causality="parameter" variability="fixed"><Integer start="1" min="0" max="1"/></ScalarVariable>
+    <!-- 332 --><ScalarVariable name="contact.bristle_length" valueReference="331" description="bristle friction: tangential deflection at which a sphere starts sliding" causality="parameter" variability="fixed"><Real start="0.005" min="0.0001" max="0.1" unit="m"/></ScalarVariable>
+    <!-- 333 --><ScalarVariable name="contact.bristle_damping" valueReference="332" description="bristle friction: damping of the deflection rate, per newton of normal force" causality="parameter" variability="fixed"><Real start="1.0" min="0.0" max="100.0" unit="s/m"/></ScalarVariable>
+    <!-- 334 --><ScalarVariable name="pelvis.tilt_speed" valueReference="333" description="pelvis (trunk) pitch rate, + = tilting backwards" causality="output" variability="continuous" initial="calculated"><Real unit="rad/s"/></ScalarVariable>
+    <!-- 335 --><ScalarVariable name="muscle.iliacus_r.fiber_length" valueReference="334" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 336 --><ScalarVariable name="muscle.psoas_r.fiber_length" valueReference="335" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 337 --><ScalarVariable name="muscle.glmax1_r.fiber_length" valueReference="336" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 338 --><ScalarVariable name="muscle.glmax2_r.fiber_length" valueReference="337" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 339 --><ScalarVariable name="muscle.glmax3_r.fiber_length" valueReference="338" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 340 --><ScalarVariable name="muscle.glmed1_r.fiber_length" valueReference="339" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 341 --><ScalarVariable name="muscle.glmed2_r.fiber_length" valueReference="340" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 342 --><ScalarVariable name="muscle.glmed3_r.fiber_length" valueReference="341" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 343 --><ScalarVariable name="muscle.recfem_r.fiber_length" valueReference="342" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 344 --><ScalarVariable name="muscle.bflh_r.fiber_length" valueReference="343" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 345 --><ScalarVariable name="muscle.semimem_r.fiber_length" valueReference="344" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 346 --><ScalarVariable name="muscle.semiten_r.fiber_length" valueReference="345" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 347 --><ScalarVariable name="muscle.gasmed_r.fiber_length" valueReference="346" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 348 --><ScalarVariable name="muscle.gaslat_r.fiber_length" valueReference="347" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 349 --><ScalarVariable name="muscle.vasint_r.fiber_length" valueReference="348" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 350 --><ScalarVariable name="muscle.vaslat_r.fiber_length" valueReference="349" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 351 --><ScalarVariable name="muscle.vasmed_r.fiber_length" valueReference="350" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 352 --><ScalarVariable name="muscle.edl_r.fiber_length" valueReference="351" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 353 --><ScalarVariable name="muscle.ehl_r.fiber_length" valueReference="352" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 354 --><ScalarVariable name="muscle.tibant_r.fiber_length" valueReference="353" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 355 --><ScalarVariable name="muscle.soleus_r.fiber_length" valueReference="354" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 356 --><ScalarVariable name="muscle.bfsh_r.fiber_length" valueReference="355" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 357 --><ScalarVariable name="muscle.iliacus_l.fiber_length" valueReference="356" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 358 --><ScalarVariable name="muscle.psoas_l.fiber_length" valueReference="357" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 359 --><ScalarVariable name="muscle.glmax1_l.fiber_length" valueReference="358" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 360 --><ScalarVariable name="muscle.glmax2_l.fiber_length" valueReference="359" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 361 --><ScalarVariable name="muscle.glmax3_l.fiber_length" valueReference="360" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 362 --><ScalarVariable name="muscle.glmed1_l.fiber_length" valueReference="361" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 363 --><ScalarVariable name="muscle.glmed2_l.fiber_length" valueReference="362" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 364 --><ScalarVariable name="muscle.glmed3_l.fiber_length" valueReference="363" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 365 --><ScalarVariable name="muscle.recfem_l.fiber_length" valueReference="364" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 366 --><ScalarVariable name="muscle.bflh_l.fiber_length" valueReference="365" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 367 --><ScalarVariable name="muscle.semimem_l.fiber_length" valueReference="366" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 368 --><ScalarVariable name="muscle.semiten_l.fiber_length" valueReference="367" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 369 --><ScalarVariable name="muscle.gasmed_l.fiber_length" valueReference="368" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 370 --><ScalarVariable name="muscle.gaslat_l.fiber_length" valueReference="369" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 371 --><ScalarVariable name="muscle.vasint_l.fiber_length" valueReference="370" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 372 --><ScalarVariable name="muscle.vaslat_l.fiber_length" valueReference="371" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 373 --><ScalarVariable name="muscle.vasmed_l.fiber_length" valueReference="372" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 374 --><ScalarVariable name="muscle.edl_l.fiber_length" valueReference="373" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 375 --><ScalarVariable name="muscle.ehl_l.fiber_length" valueReference="374" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 376 --><ScalarVariable name="muscle.tibant_l.fiber_length" valueReference="375" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 377 --><ScalarVariable name="muscle.soleus_l.fiber_length" valueReference="376" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 378 --><ScalarVariable name="muscle.bfsh_l.fiber_length" valueReference="377" description="fiber length in optimal fiber lengths" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 379 --><ScalarVariable name="muscle.iliacus_r.normalized_force" valueReference="378" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 380 --><ScalarVariable name="muscle.psoas_r.normalized_force" valueReference="379" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 381 --><ScalarVariable name="muscle.glmax1_r.normalized_force" valueReference="380" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 382 --><ScalarVariable name="muscle.glmax2_r.normalized_force" valueReference="381" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 383 --><ScalarVariable name="muscle.glmax3_r.normalized_force" valueReference="382" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 384 --><ScalarVariable name="muscle.glmed1_r.normalized_force" valueReference="383" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 385 --><ScalarVariable name="muscle.glmed2_r.normalized_force" valueReference="384" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 386 --><ScalarVariable name="muscle.glmed3_r.normalized_force" valueReference="385" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 387 --><ScalarVariable name="muscle.recfem_r.normalized_force" valueReference="386" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 388 --><ScalarVariable name="muscle.bflh_r.normalized_force" valueReference="387" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 389 --><ScalarVariable name="muscle.semimem_r.normalized_force" valueReference="388" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 390 --><ScalarVariable name="muscle.semiten_r.normalized_force" valueReference="389" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 391 --><ScalarVariable name="muscle.gasmed_r.normalized_force" valueReference="390" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 392 --><ScalarVariable name="muscle.gaslat_r.normalized_force" valueReference="391" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 393 --><ScalarVariable name="muscle.vasint_r.normalized_force" valueReference="392" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 394 --><ScalarVariable name="muscle.vaslat_r.normalized_force" valueReference="393" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 395 --><ScalarVariable name="muscle.vasmed_r.normalized_force" valueReference="394" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 396 --><ScalarVariable name="muscle.edl_r.normalized_force" valueReference="395" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 397 --><ScalarVariable name="muscle.ehl_r.normalized_force" valueReference="396" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 398 --><ScalarVariable name="muscle.tibant_r.normalized_force" valueReference="397" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 399 --><ScalarVariable name="muscle.soleus_r.normalized_force" valueReference="398" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 400 --><ScalarVariable name="muscle.bfsh_r.normalized_force" valueReference="399" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 401 --><ScalarVariable name="muscle.iliacus_l.normalized_force" valueReference="400" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 402 --><ScalarVariable name="muscle.psoas_l.normalized_force" valueReference="401" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 403 --><ScalarVariable name="muscle.glmax1_l.normalized_force" valueReference="402" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 404 --><ScalarVariable name="muscle.glmax2_l.normalized_force" valueReference="403" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 405 --><ScalarVariable name="muscle.glmax3_l.normalized_force" valueReference="404" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 406 --><ScalarVariable name="muscle.glmed1_l.normalized_force" valueReference="405" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 407 --><ScalarVariable name="muscle.glmed2_l.normalized_force" valueReference="406" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 408 --><ScalarVariable name="muscle.glmed3_l.normalized_force" valueReference="407" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 409 --><ScalarVariable name="muscle.recfem_l.normalized_force" valueReference="408" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 410 --><ScalarVariable name="muscle.bflh_l.normalized_force" valueReference="409" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 411 --><ScalarVariable name="muscle.semimem_l.normalized_force" valueReference="410" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 412 --><ScalarVariable name="muscle.semiten_l.normalized_force" valueReference="411" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 413 --><ScalarVariable name="muscle.gasmed_l.normalized_force" valueReference="412" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 414 --><ScalarVariable name="muscle.gaslat_l.normalized_force" valueReference="413" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 415 --><ScalarVariable name="muscle.vasint_l.normalized_force" valueReference="414" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 416 --><ScalarVariable name="muscle.vaslat_l.normalized_force" valueReference="415" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 417 --><ScalarVariable name="muscle.vasmed_l.normalized_force" valueReference="416" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 418 --><ScalarVariable name="muscle.edl_l.normalized_force" valueReference="417" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 419 --><ScalarVariable name="muscle.ehl_l.normalized_force" valueReference="418" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 420 --><ScalarVariable name="muscle.tibant_l.normalized_force" valueReference="419" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 421 --><ScalarVariable name="muscle.soleus_l.normalized_force" valueReference="420" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 422 --><ScalarVariable name="muscle.bfsh_l.normalized_force" valueReference="421" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -610,6 +702,95 @@
       <Unknown index="287" dependencies=""/>
       <Unknown index="288" dependencies=""/>
       <Unknown index="289" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="45"/>
@@ -857,6 +1038,95 @@
       <Unknown index="287"/>
       <Unknown index="288"/>
       <Unknown index="289"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -13,6 +13,8 @@
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialization, resets, state save and restore"/>
@@ -715,6 +717,100 @@
     <ScalarVariable name="sn.body_weight" valueReference="172" description="body weight that normalizes the ground forces (75.337 kg)" causality="parameter" variability="tunable">
       <Real start="738.8" min="1.0" max="100000.0" unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="r.hip1.ext.force" valueReference="173" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="r.hip2.ext.force" valueReference="174" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="r.knee.flex.force" valueReference="175" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="r.knee.ext.force" valueReference="176" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="r.ankle.ext.force" valueReference="177" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="r.hip1.flex.fiber_length" valueReference="178" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="r.hip2.ext.fiber_length" valueReference="179" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="r.ankle.flex.fiber_length" valueReference="180" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="r.knee.angle" valueReference="181" description="knee flexion (reflexes)" causality="input" variability="continuous"><Real start="0.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="r.knee.speed" valueReference="182" description="knee flexion rate (reflexes)" causality="input" variability="continuous"><Real start="0.0" unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="r.hip.angle" valueReference="183" description="hip flexion (swing-leg placement)" causality="input" variability="continuous"><Real start="0.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="r.hip.speed" valueReference="184" description="hip flexion rate (swing-leg placement)" causality="input" variability="continuous"><Real start="0.0" unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="l.hip1.ext.force" valueReference="185" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="l.hip2.ext.force" valueReference="186" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="l.knee.flex.force" valueReference="187" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="l.knee.ext.force" valueReference="188" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="l.ankle.ext.force" valueReference="189" description="force over maximum isometric force of the representative muscle (reflexes)" causality="input" variability="continuous"><Real start="0.0"/></ScalarVariable>
+    <ScalarVariable name="l.hip1.flex.fiber_length" valueReference="190" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="l.hip2.ext.fiber_length" valueReference="191" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="l.ankle.flex.fiber_length" valueReference="192" description="fiber length of the representative muscle in optimal fiber lengths (reflexes)" causality="input" variability="continuous"><Real start="1.0"/></ScalarVariable>
+    <ScalarVariable name="l.knee.angle" valueReference="193" description="knee flexion (reflexes)" causality="input" variability="continuous"><Real start="0.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="l.knee.speed" valueReference="194" description="knee flexion rate (reflexes)" causality="input" variability="continuous"><Real start="0.0" unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="l.hip.angle" valueReference="195" description="hip flexion (swing-leg placement)" causality="input" variability="continuous"><Real start="0.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="l.hip.speed" valueReference="196" description="hip flexion rate (swing-leg placement)" causality="input" variability="continuous"><Real start="0.0" unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="trunk.pitch_speed" valueReference="197" description="trunk pitch rate, + = tilting backwards (reflexes)" causality="input" variability="continuous"><Real start="0.0" unit="rad/s"/></ScalarVariable>
+    <ScalarVariable name="pelvis.forward_speed" valueReference="198" description="forward speed of the pelvis (swing-leg placement)" causality="input" variability="continuous"><Real start="0.0" unit="m/s"/></ScalarVariable>
+    <ScalarVariable name="r.hip1.flex.reflex" valueReference="199" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.hip1.ext.reflex" valueReference="200" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.hip2.flex.reflex" valueReference="201" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.hip2.ext.reflex" valueReference="202" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.knee.flex.reflex" valueReference="203" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.knee.ext.reflex" valueReference="204" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.ankle.flex.reflex" valueReference="205" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.ankle.ext.reflex" valueReference="206" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="r.stance" valueReference="207" description="1 in stance, 0 in swing (load switch)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.hip1.flex.reflex" valueReference="208" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.hip1.ext.reflex" valueReference="209" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.hip2.flex.reflex" valueReference="210" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.hip2.ext.reflex" valueReference="211" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.knee.flex.reflex" valueReference="212" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.knee.ext.reflex" valueReference="213" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.ankle.flex.reflex" valueReference="214" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.ankle.ext.reflex" valueReference="215" description="reflex drive after the descending gate" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.stance" valueReference="216" description="1 in stance, 0 in swing (load switch)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="reflex.enabled" valueReference="217" description="extension: Geyer-Herr reflex layer on the motoneurons (off = the seed)" causality="parameter" variability="tunable"><Boolean start="false"/></ScalarVariable>
+    <ScalarVariable name="reflex.gate_theta" valueReference="218" description="theta_MLR at which the reflexes are fully gated off" causality="parameter" variability="tunable"><Real start="1.0" min="0.01" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.delay.hip" valueReference="219" description="neural delay of the hip reflexes" causality="parameter" variability="tunable"><Real start="0.005" min="0.0" max="0.1" unit="s"/></ScalarVariable>
+    <ScalarVariable name="reflex.delay.knee" valueReference="220" description="neural delay of the knee reflexes" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="0.1" unit="s"/></ScalarVariable>
+    <ScalarVariable name="reflex.delay.ankle" valueReference="221" description="neural delay of the ankle reflexes (and GAS)" causality="parameter" variability="tunable"><Real start="0.02" min="0.0" max="0.1" unit="s"/></ScalarVariable>
+    <ScalarVariable name="reflex.sol_force" valueReference="222" description="stance: soleus positive force feedback" causality="parameter" variability="tunable"><Real start="1.2" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.gas_force" valueReference="223" description="stance: gastrocnemius positive force feedback" causality="parameter" variability="tunable"><Real start="1.1" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.vas_force" valueReference="224" description="stance: vasti positive force feedback" causality="parameter" variability="tunable"><Real start="1.15" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.ta_length" valueReference="225" description="tibialis anterior length feedback (stance and swing)" causality="parameter" variability="tunable"><Real start="1.1" min="0.0" max="5.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.ta_offset" valueReference="226" description="tibialis anterior length offset (optimal fiber lengths)" causality="parameter" variability="tunable"><Real start="0.71" min="0.3" max="1.5"/></ScalarVariable>
+    <ScalarVariable name="reflex.sol_ta" valueReference="227" description="stance: soleus force inhibition of tibialis anterior" causality="parameter" variability="tunable"><Real start="0.3" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.vas_knee" valueReference="228" description="stance: knee-hyperextension inhibition of the vasti (1/rad)" causality="parameter" variability="tunable"><Real start="2.0" min="0.0" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.vas_knee_offset" valueReference="229" description="stance: knee flexion below which the vasti are inhibited while extending" causality="parameter" variability="tunable"><Real start="0.17" min="0.0" max="0.6" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="reflex.vas_contra" valueReference="230" description="stance: vasti inhibition by the other leg load in double support (trailing leg)" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="5.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.trunk_kp" valueReference="231" description="stance: trunk-lean proportional gain onto the hip (1/rad)" causality="parameter" variability="tunable"><Real start="1.91" min="0.0" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.trunk_kd" valueReference="232" description="stance: trunk-lean derivative gain onto the hip (s/rad)" causality="parameter" variability="tunable"><Real start="0.2" min="0.0" max="2.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.trunk_ref" valueReference="233" description="reference forward trunk lean" causality="parameter" variability="tunable"><Real start="0.105" min="-0.3" max="0.3" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_init" valueReference="234" description="double support: hip flexor drive added (gluteus drive removed) on the trailing leg" causality="parameter" variability="tunable"><Real start="0.25" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.hfl_length" valueReference="235" description="swing: hip flexor length feedback" causality="parameter" variability="tunable"><Real start="0.35" min="0.0" max="5.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.hfl_offset" valueReference="236" description="swing: hip flexor length offset (optimal fiber lengths)" causality="parameter" variability="tunable"><Real start="0.6" min="0.3" max="1.5"/></ScalarVariable>
+    <ScalarVariable name="reflex.ham_hfl" valueReference="237" description="swing: hamstring length inhibition of the hip flexors" causality="parameter" variability="tunable"><Real start="4.0" min="0.0" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.ham_offset" valueReference="238" description="swing: hamstring length offset (optimal fiber lengths)" causality="parameter" variability="tunable"><Real start="0.85" min="0.3" max="1.5"/></ScalarVariable>
+    <ScalarVariable name="reflex.hfl_lean" valueReference="239" description="swing: hip flexor drive from the forward lean error (1/rad)" causality="parameter" variability="tunable"><Real start="1.15" min="0.0" max="5.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.glu_force" valueReference="240" description="swing: gluteus force feedback (late-swing braking)" causality="parameter" variability="tunable"><Real start="0.4" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.ham_force" valueReference="241" description="swing: hamstring force feedback (late-swing braking)" causality="parameter" variability="tunable"><Real start="0.65" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_kp" valueReference="242" description="swing-leg placement: proportional gain on the thigh angle (1/rad; 0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_kd" valueReference="243" description="swing-leg placement: derivative gain on the thigh angle (s/rad)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="2.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_angle" valueReference="244" description="swing-leg placement: target thigh angle to the vertical at zero speed" causality="parameter" variability="tunable"><Real start="0.35" min="-0.5" max="1.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_speed_gain" valueReference="245" description="swing-leg placement: target thigh angle per forward speed (rad per m/s)" causality="parameter" variability="tunable"><Real start="0.1" min="-1.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="stance.load_on" valueReference="246" description="load (force over body weight) above which a swing leg touches down" causality="parameter" variability="tunable"><Real start="0.1" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="stance.load_off" valueReference="247" description="load below which a stance leg lifts off" causality="parameter" variability="tunable"><Real start="0.05" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="stance.dwell" valueReference="248" description="minimum time in stance or swing before the next switch" causality="parameter" variability="tunable"><Real start="0.15" min="0.0" max="1.0" unit="s"/></ScalarVariable>
+    <ScalarVariable name="reset.enabled" valueReference="249" description="extension: reset the leg RG phases at its touchdown (off = the seed)" causality="parameter" variability="fixed"><Boolean start="false"/></ScalarVariable>
+    <ScalarVariable name="reset.phase" valueReference="250" description="touchdown phase (fraction of a period) added to each CPG phase at a reset" causality="parameter" variability="fixed"><Real start="0.0" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="gain.hip1.flex" valueReference="251" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.hip1.ext" valueReference="252" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.hip2.flex" valueReference="253" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.hip2.ext" valueReference="254" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.knee.flex" valueReference="255" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.knee.ext" valueReference="256" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.ankle.flex" valueReference="257" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="gain.ankle.ext" valueReference="258" description="extension: gain on the final excitation of the group" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="3.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.hip1.flex" valueReference="259" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.05" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.hip1.ext" valueReference="260" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.05" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.hip2.flex" valueReference="261" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.hip2.ext" valueReference="262" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.05" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.knee.flex" valueReference="263" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.knee.ext" valueReference="264" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.09" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.ankle.flex" valueReference="265" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="prestim.ankle.ext" valueReference="266" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -805,6 +901,24 @@
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -894,6 +1008,24 @@
       <Unknown index="109"/>
       <Unknown index="110"/>
       <Unknown index="111"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -22,7 +22,15 @@ fn main() {
         let refs: Vec<String> = names.into_iter().map(&vr).collect();
         writeln!(out, "pub const {name}: [u32; {}] = [{}];", refs.len(), refs.join(", ")).unwrap();
     };
-    for field in ["excitation", "activation", "fiber_velocity", "force", "length"] {
+    for field in [
+        "excitation",
+        "activation",
+        "fiber_velocity",
+        "force",
+        "length",
+        "fiber_length",
+        "normalized_force",
+    ] {
         table(
             &format!("MUSCLE_{}", field.to_uppercase()),
             muscles.iter().map(|m| format!("muscle.{m}.{field}")).collect(),

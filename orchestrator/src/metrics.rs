@@ -434,22 +434,29 @@ pub fn metrics(
     Some(m)
 }
 
-/// The score (documented definition), staged so that a search first learns to survive, then to
-/// step forward, then to walk like a human:
+/// The score (documented definition), staged so that a search first learns to survive while
+/// moving forward, then to step, then to walk like a human:
 ///
-/// S = 0.1·g_survive + 0.2·g_survive·g_speed·g_steps + 0.7·g_survive·g_speed·g_steps·g_slip·S_kin
+/// S = g_limits·(0.1·g_alive·g_move + 0.2·g_survive·g_speed·g_steps + 0.7·g_survive·g_speed·g_steps·g_slip·S_kin)
 ///
-/// - g_survive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
-///   window), else 0.1·(t_survived/T)³: any fall costs at least 90 % of every stage, a late fall
-///   as much as an early one would otherwise be worth it (a linear gate rewarded diving in a
-///   prototype);
+/// - g_alive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
+///   window), else (t_survived/T)³; g_survive = g_alive without a fall, else 0.1·(t_survived/T)³:
+///   any fall costs at least 90 % of the stepping stages, a late fall as much as an early one
+///   would otherwise be worth it (a linear gate rewarded diving in a prototype);
+/// - g_move = 0.4 + 0.3·g_speed + 0.3·g_steps: standing still is worth less than moving on
+///   (a search stuck on a standing body learned nothing more: it was the best it could reach
+///   without risk);
 /// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
 /// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
 ///   step with both legs, heels down;
-/// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep.
+/// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep;
+/// - g_limits = 1/(1 + (τ̄/30 N·m)²), τ̄ the mean over the window of the summed joint-limit torques:
+///   a body must stand and walk on its muscles, not lean on its joint stops (the searches found
+///   gaits propped on locked knees, hips and ankles at their limits, τ̄ ≈ 300 N·m; human gait
+///   barely touches them).
 ///
-/// Standing still scores 0.1, any gait without alternating heel strikes at most 0.1, a human-like
-/// walk ≈ 1.
+/// Standing still scores 0.04, any gait without alternating heel strikes at most 0.1, a
+/// human-like walk ≈ 1.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
     pub total: f64,
@@ -458,21 +465,25 @@ pub struct Score {
     pub speed: f64,
     pub steps: f64,
     pub slip: f64,
+    pub limits: f64,
 }
 
 impl Score {
     pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
-        let survive = if m.fell {
-            0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
+        let alive = if m.fell {
+            (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
         } else {
             1.0
         };
+        let survive = if m.fell { 0.1 * alive } else { 1.0 };
         let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
         let n = m.heel_strikes_right.min(m.heel_strikes_left) as f64;
         let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
         let stepping = survive * speed * steps;
-        let total = 0.1 * survive + 0.2 * stepping + 0.7 * stepping * slip * m.similarity;
+        let moving = 0.4 + 0.3 * speed + 0.3 * steps;
+        let limits = 1.0 / (1.0 + (m.mean_limit_torque / 30.0).powi(2));
+        let total = limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
         Score {
             total,
             similarity: m.similarity,
@@ -480,6 +491,7 @@ impl Score {
             speed,
             steps,
             slip,
+            limits,
         }
     }
 }

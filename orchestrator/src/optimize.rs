@@ -47,6 +47,27 @@ pub fn cpg_parameters(system: &System) -> Result<Vec<String>, String> {
     Ok(names)
 }
 
+/// Expand every `@file` among `names` into the names it lists, one per line (blank lines and
+/// `#` comments skipped).
+pub fn expand_parameter_files(names: &[String]) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for n in names {
+        match n.strip_prefix('@') {
+            Some(file) => {
+                let text = std::fs::read_to_string(file).map_err(|e| format!("--params @{file}: {e}"))?;
+                out.extend(
+                    text.lines()
+                        .map(|l| l.split('#').next().unwrap_or("").trim())
+                        .filter(|l| !l.is_empty())
+                        .map(String::from),
+                );
+            }
+            None => out.push(n.clone()),
+        }
+    }
+    Ok(out)
+}
+
 /// Resolve names and bounds: bounds from the model description unless given (`name=lo:hi`).
 pub fn dimensions(
     system: &System,
@@ -119,6 +140,9 @@ pub struct Evaluation {
     pub speed: f64,
     pub steps: f64,
     pub slip: f64,
+    /// the joint-limit factor of the score (absent in checkpoints of older searches)
+    #[serde(default)]
+    pub limits: f64,
     pub mean_forward_speed: f64,
     pub simulated: f64,
 }
@@ -217,6 +241,7 @@ impl Problem {
             speed: s.speed,
             steps: s.steps,
             slip: s.slip,
+            limits: s.limits,
             mean_forward_speed: gm.mean_forward_speed,
             simulated,
         };
@@ -345,13 +370,16 @@ pub fn problem(
 /// on top of that component's base values.
 pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &str) -> ParameterSet {
     let prefix = format!("{component}.");
-    let mut values: Vec<(String, f64)> = problem
+    // the base holds a scenario's parameter sets, then its `[set]` values: a later value of a
+    // name replaces an earlier one, as when they are applied
+    let mut values: Vec<(String, f64)> = Vec::new();
+    let named = problem
         .base
         .iter()
-        .filter_map(|(n, v)| n.strip_prefix(&prefix).map(|s| (s.to_string(), *v)))
-        .collect();
-    for (d, v) in problem.dims.iter().zip(problem.values(x)) {
-        if let Some(short) = d.name.strip_prefix(&prefix) {
+        .cloned()
+        .chain(problem.dims.iter().map(|d| d.name.clone()).zip(problem.values(x)));
+    for (n, v) in named {
+        if let Some(short) = n.strip_prefix(&prefix) {
             match values.iter_mut().find(|(n, _)| n == short) {
                 Some(slot) => slot.1 = v,
                 None => values.push((short.to_string(), v)),

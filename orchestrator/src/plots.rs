@@ -48,6 +48,15 @@ impl Signals {
     pub fn get(&self, name: &str) -> Option<&[f64]> {
         self.columns.get(name).map(|v| v.as_slice())
     }
+
+    /// The samples at times ≤ `end`.
+    pub fn until(&self, end: f64) -> Signals {
+        let n = self.time.iter().take_while(|t| **t <= end + 1e-9).count();
+        Signals {
+            time: self.time[..n].to_vec(),
+            columns: self.columns.iter().map(|(k, v)| (k.clone(), v[..n].to_vec())).collect(),
+        }
+    }
 }
 
 const FONT_CANDIDATES: &[&str] = &[

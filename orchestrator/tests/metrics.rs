@@ -209,8 +209,11 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
             ),
         ),
     ];
-    for (name, s) in cases {
+    for (name, s) in &cases {
         eprintln!("{name}: {s:.3}");
-        assert!(s <= 0.2, "{name}: {s}");
+        assert!(*s <= 0.2, "{name}: {s}");
     }
+    // an early fall stays below anything that does not fall
+    let of = |n: &str| cases.iter().find(|c| c.0 == n).unwrap().1;
+    assert!(of("forward dive falling at 3 s") < of("tiptoe creeping, sliding feet"));
 }

@@ -1,6 +1,6 @@
 //! `gait optimize` on the real coupled system and its bad input (needs the packaged FMUs).
 
-use orchestrator::optimize::{problem, search, Problem, SearchOptions};
+use orchestrator::optimize::{best_parameter_set, expand_parameter_files, problem, search, Problem, SearchOptions};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -127,4 +127,41 @@ fn the_default_search_space_is_the_46_cpg_parameters() {
     let p = short_problem(None, &[]).unwrap();
     assert_eq!(p.dims.len(), 46);
     assert!(p.dims.iter().all(|d| d.lo < d.hi && (d.lo..=d.hi).contains(&d.start)));
+}
+
+#[test]
+fn the_best_set_holds_each_name_once_with_the_value_that_was_evaluated() {
+    let mut p = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
+    // as a scenario with a parameter set and a `[set]` entry for the same names
+    p.base.push(("cpg.knee.w_m".into(), 0.05));
+    p.base.push(("cpg.hip1.w_m".into(), 0.25));
+    let set = best_parameter_set(&p, &[0.5], "cpg", "best");
+    let of = |n: &str| {
+        set.values
+            .iter()
+            .filter(|(k, _)| k == n)
+            .map(|(_, v)| *v)
+            .collect::<Vec<_>>()
+    };
+    let d = &p.dims[0];
+    assert_eq!(of("knee.w_m"), vec![d.lo + 0.5 * (d.hi - d.lo)]);
+    assert_eq!(of("hip1.w_m"), vec![0.25]);
+}
+
+#[test]
+fn parameter_files_expand_in_place() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("p.txt");
+    std::fs::write(
+        &f,
+        "# reflexes\ncpg.reflex.sol_force\n\ncpg.reflex.vas_force  # vasti\n",
+    )
+    .unwrap();
+    let names = vec!["cpg.knee.w_m".to_string(), format!("@{}", f.display())];
+    assert_eq!(
+        expand_parameter_files(&names).unwrap(),
+        ["cpg.knee.w_m", "cpg.reflex.sol_force", "cpg.reflex.vas_force"]
+    );
+    let e = expand_parameter_files(&["@/nope/p.txt".to_string()]).unwrap_err();
+    assert!(e.contains("/nope/p.txt"), "{e}");
 }

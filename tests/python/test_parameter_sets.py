@@ -7,13 +7,19 @@ from fmpy.ssp.ssd import read_ssv
 from conftest import ROOT
 
 
+def number(x):
+    """An SSV or model-description value as a float (Booleans as 0/1)."""
+    s = str(x).lower()
+    return {"true": 1.0, "false": 0.0}[s] if s in ("true", "false") else float(x)
+
+
 def values(path):
-    return {p.name: float(p.value) for p in read_ssv(str(path), validate=True).parameters}
+    return {p.name: number(p.value) for p in read_ssv(str(path), validate=True).parameters}
 
 
 def test_default_set_is_valid_ssp_and_equals_the_start_values(cpg):
     default = values(ROOT / "params/cpg/default.ssv")
-    starts = {v.name: float(v.start) for v in cpg.md.modelVariables if v.causality == "parameter"}
+    starts = {v.name: number(v.start) for v in cpg.md.modelVariables if v.causality == "parameter"}
     assert default == starts
 
 

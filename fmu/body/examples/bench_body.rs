@@ -27,8 +27,12 @@ fn main() {
     let seconds = 2.0;
     let h = 1e-3;
     let steps = (seconds / h) as usize;
-    let cases: [(&str, Vec<(u32, f64)>); 8] = [
+    let cases: [(&str, Vec<(u32, f64)>); 9] = [
         ("SemiExplicitEuler2 (default), accuracy 1e-3", vec![]),
+        (
+            "default integrator, regularized friction",
+            vec![(vr::CONTACT_FRICTION_MODEL, 0.0)],
+        ),
         ("RungeKuttaMerson, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
         ("SemiExplicitEuler, fixed 0.1 ms", vec![(vr::INTEGRATOR_METHOD, 2.0)]),
         ("RungeKutta3, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 3.0)]),

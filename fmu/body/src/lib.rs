@@ -9,7 +9,7 @@
 pub mod bridge;
 
 use body_model::body::{BodyModel, BodyParams, HarnessParams, LimitParams, NMUSCLES};
-use body_model::contact::ContactParams;
+use body_model::contact::{ContactParams, FrictionModel};
 use body_model::kinematics::{hip, NQ, TILT, TX, TY};
 use bridge::ffi;
 use fmi2_export::{state, Context, Logger, Model, ModelInfo, StepOutcome, Values};
@@ -49,6 +49,13 @@ pub fn body_params(v: &Values) -> BodyParams {
             dynamic_friction: v.get(vr::CONTACT_MU_DYNAMIC),
             viscous_friction: v.get(vr::CONTACT_MU_VISCOUS),
             transition_velocity: v.get(vr::CONTACT_TRANSITION_VELOCITY),
+            friction: match v.get(vr::CONTACT_FRICTION_MODEL) as i64 {
+                0 => FrictionModel::Regularized,
+                _ => FrictionModel::Bristle {
+                    length: v.get(vr::CONTACT_BRISTLE_LENGTH),
+                    damping: v.get(vr::CONTACT_BRISTLE_DAMPING),
+                },
+            },
         },
         harness: HarnessParams {
             enabled: flag(v, vr::HARNESS_ENABLED),
@@ -198,6 +205,7 @@ impl Simulation {
         v.set(vr::PELVIS_TY, q[TY]);
         v.set(vr::PELVIS_VX, u[TX]);
         v.set(vr::PELVIS_VY, u[TY]);
+        v.set(vr::PELVIS_TILT_SPEED, u[TILT]);
         v.set(vr::COM_X, rep.com[0]);
         v.set(vr::COM_Y, rep.com[1]);
         v.set(vr::COM_VX, rep.com_velocity[0]);
@@ -213,6 +221,15 @@ impl Simulation {
             v.set(tables::MUSCLE_FIBER_VELOCITY[m], rep.muscles[m].fiber_velocity);
             v.set(tables::MUSCLE_FORCE[m], rep.muscles[m].force);
             v.set(tables::MUSCLE_LENGTH[m], rep.mtu_length[m]);
+            let muscle = &self.model.muscles[m];
+            v.set(
+                tables::MUSCLE_FIBER_LENGTH[m],
+                rep.muscles[m].fiber_length / muscle.optimal_length,
+            );
+            v.set(
+                tables::MUSCLE_NORMALIZED_FORCE[m],
+                rep.muscles[m].force / muscle.max_force,
+            );
         }
         v.set(vr::HARNESS_FORCE, rep.harness_force);
         for (k, (name, m)) in rep.markers.iter().enumerate() {

@@ -5,7 +5,9 @@
 //! layer's value store at each step (tunable parameters take effect from the next step) and
 //! writes every output at the end of the step.
 
-use cpg_network::{CpgParams, Inputs, Network, Outputs, Params, RgParams, SensorParams, Weights, CPGS};
+use cpg_network::{
+    CpgParams, Inputs, Network, Outputs, Params, ReflexParams, RgParams, SensorParams, StanceParams, Weights, CPGS,
+};
 use fmi2_export::{state, Context, Logger, Model, ModelInfo, StepOutcome, Values};
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +28,11 @@ pub struct CpgModel {
 
 fn per_half(v: &Values, table: &[[[u32; 2]; 4]; 2]) -> [[[f64; 2]; 4]; 2] {
     table.map(|cpgs| cpgs.map(|halves| halves.map(|r| v.get(r))))
+}
+
+/// As [`per_half`] for inputs that exist for some groups only; `absent` for the others.
+fn some_per_half(v: &Values, table: &[[[Option<u32>; 2]; 4]; 2], absent: f64) -> [[[f64; 2]; 4]; 2] {
+    table.map(|cpgs| cpgs.map(|halves| halves.map(|r| r.map_or(absent, |r| v.get(r)))))
 }
 
 fn write_per_half(v: &mut Values, table: &[[[u32; 2]; 4]; 2], x: &[[[f64; 2]; 4]; 2]) {
@@ -85,6 +92,48 @@ pub fn params_from(v: &Values) -> Params {
             trunk_theta_front: v.get(vr::SN_TRUNK_THETA_FRONT),
             body_weight: v.get(vr::SN_BODY_WEIGHT),
         },
+        reflex: ReflexParams {
+            enabled: v.flag(vr::REFLEX_ENABLED),
+            gate_theta: v.get(vr::REFLEX_GATE_THETA),
+            delay: [
+                v.get(vr::REFLEX_DELAY_HIP),
+                v.get(vr::REFLEX_DELAY_KNEE),
+                v.get(vr::REFLEX_DELAY_ANKLE),
+            ],
+            sol_force: v.get(vr::REFLEX_SOL_FORCE),
+            gas_force: v.get(vr::REFLEX_GAS_FORCE),
+            vas_force: v.get(vr::REFLEX_VAS_FORCE),
+            ta_length: v.get(vr::REFLEX_TA_LENGTH),
+            ta_offset: v.get(vr::REFLEX_TA_OFFSET),
+            sol_ta: v.get(vr::REFLEX_SOL_TA),
+            vas_knee: v.get(vr::REFLEX_VAS_KNEE),
+            vas_knee_offset: v.get(vr::REFLEX_VAS_KNEE_OFFSET),
+            vas_contra: v.get(vr::REFLEX_VAS_CONTRA),
+            trunk_kp: v.get(vr::REFLEX_TRUNK_KP),
+            trunk_kd: v.get(vr::REFLEX_TRUNK_KD),
+            trunk_ref: v.get(vr::REFLEX_TRUNK_REF),
+            swing_init: v.get(vr::REFLEX_SWING_INIT),
+            hfl_length: v.get(vr::REFLEX_HFL_LENGTH),
+            hfl_offset: v.get(vr::REFLEX_HFL_OFFSET),
+            ham_hfl: v.get(vr::REFLEX_HAM_HFL),
+            ham_offset: v.get(vr::REFLEX_HAM_OFFSET),
+            hfl_lean: v.get(vr::REFLEX_HFL_LEAN),
+            glu_force: v.get(vr::REFLEX_GLU_FORCE),
+            ham_force: v.get(vr::REFLEX_HAM_FORCE),
+            swing_kp: v.get(vr::REFLEX_SWING_KP),
+            swing_kd: v.get(vr::REFLEX_SWING_KD),
+            swing_angle: v.get(vr::REFLEX_SWING_ANGLE),
+            swing_speed_gain: v.get(vr::REFLEX_SWING_SPEED_GAIN),
+            prestim: tables::PRESTIM.map(|c| c.map(|r| v.get(r))),
+        },
+        stance: StanceParams {
+            load_on: v.get(vr::STANCE_LOAD_ON),
+            load_off: v.get(vr::STANCE_LOAD_OFF),
+            dwell: v.get(vr::STANCE_DWELL),
+            reset: v.flag(vr::RESET_ENABLED),
+            reset_phase: v.get(vr::RESET_PHASE),
+        },
+        gain: tables::GAIN.map(|c| c.map(|r| v.get(r))),
     }
 }
 
@@ -98,6 +147,14 @@ pub fn inputs_from(v: &Values) -> Inputs {
         heel_force: tables::HEEL_FORCE.map(|r| v.get(r)),
         toe_force: tables::TOE_FORCE.map(|r| v.get(r)),
         fiber_velocity: per_half(v, &tables::FIBER_VELOCITY),
+        force: some_per_half(v, &tables::FORCE, 0.0),
+        fiber_length: some_per_half(v, &tables::FIBER_LENGTH, 1.0),
+        knee_angle: tables::KNEE_ANGLE.map(|r| v.get(r)),
+        knee_speed: tables::KNEE_SPEED.map(|r| v.get(r)),
+        trunk_pitch_speed: v.get(vr::TRUNK_PITCH_SPEED),
+        hip_angle: tables::HIP_ANGLE.map(|r| v.get(r)),
+        hip_speed: tables::HIP_SPEED.map(|r| v.get(r)),
+        forward_speed: v.get(vr::PELVIS_FORWARD_SPEED),
     }
 }
 
@@ -107,7 +164,9 @@ fn write_outputs(o: &Outputs, v: &mut Values) {
     write_per_half(v, &tables::PF, &o.pf);
     write_per_half(v, &tables::MN, &o.mn);
     write_per_half(v, &tables::IA, &o.ia);
+    write_per_half(v, &tables::REFLEX, &o.reflex);
     for side in 0..2 {
+        v.set(tables::STANCE[side], o.stance[side]);
         v.set(tables::GB[side], o.gb[side]);
         v.set(tables::GF[side], o.gf[side]);
     }

@@ -50,26 +50,54 @@ fn varied_inputs(v: &mut Values, scale: f64) {
             "mlr.theta" => 0.05 * scale,
             "mlr.rhythm" => 0.5 * scale,
             "trunk.pitch" => 0.03 * scale,
-            n if n.ends_with(".force") => 150.0 * scale,
+            n if n.ends_with(".heel.force") || n.ends_with(".toe.force") => 150.0 * scale,
+            n if n.ends_with(".force") => 0.3 * scale,
+            n if n.ends_with(".fiber_length") => 1.0 + 0.1 * scale,
+            n if n.ends_with(".knee.angle") => 0.05 * scale,
+            n if n.ends_with(".knee.speed") => -0.2 * scale,
+            n if n.ends_with(".hip.speed") => 0.5 * scale,
             _ => 0.2 * scale,
         };
         v.set(var.vr, x);
     }
 }
 
-/// Initialize with `values`, then step with other inputs; `perturb` acts on both.
-fn outputs_after_one_step(values: Values, perturb: impl Fn(&mut Values)) -> Vec<f64> {
+/// Vertical heel and toe force per side at initialization and in each of two steps: programs
+/// that between them visit every branch of the network (double stance, swing, a touchdown
+/// with a trailing leg).
+const LOAD_PROGRAMS: [[[f64; 2]; 3]; 3] = [
+    [[150.0; 2], [150.0; 2], [150.0; 2]],
+    [[0.0; 2], [150.0, 0.0], [150.0; 2]],
+    [[0.0; 2], [0.0; 2], [0.0; 2]],
+];
+
+/// Initialize with `values`, then step twice with other inputs under a load program;
+/// `perturb` acts throughout.
+fn outputs_after_two_steps(values: Values, loads: &[[f64; 2]; 3], perturb: impl Fn(&mut Values)) -> Vec<f64> {
     let mut m = CpgModel::new(&Context {
         instance_name: String::new(),
         resources: None,
     })
     .unwrap();
     let mut v = values;
+    let set_loads = |v: &mut Values, l: &[f64; 2]| {
+        for (side, load) in l.iter().enumerate() {
+            v.set(tables::HEEL_FORCE[side], *load);
+            v.set(tables::TOE_FORCE[side], *load);
+        }
+    };
+    set_loads(&mut v, &loads[0]);
     perturb(&mut v);
     m.initialize(0.0, &mut v, &Logger::silent()).unwrap();
-    varied_inputs(&mut v, 2.0);
-    perturb(&mut v);
-    assert_eq!(m.do_step(0.0, 0.01, &mut v, &Logger::silent()), StepOutcome::Ok);
+    for (k, l) in loads[1..].iter().enumerate() {
+        varied_inputs(&mut v, 2.0 + k as f64);
+        set_loads(&mut v, l);
+        perturb(&mut v);
+        assert_eq!(
+            m.do_step(0.01 * k as f64, 0.01, &mut v, &Logger::silent()),
+            StepOutcome::Ok
+        );
+    }
     MODEL
         .variables
         .iter()
@@ -82,24 +110,67 @@ fn outputs_after_one_step(values: Values, perturb: impl Fn(&mut Values)) -> Vec<
 fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     let mut base = Values::from_start(&MODEL);
     base.set(vr::RG_EPSILON, 0.3);
+    // every extension on, so that its parameters and inputs must matter too
+    base.set(vr::REFLEX_ENABLED, 1.0);
+    base.set(vr::RESET_ENABLED, 1.0);
+    base.set(vr::RESET_PHASE, 0.3);
+    base.set(vr::REFLEX_SWING_KP, 1.0);
+    base.set(vr::REFLEX_SWING_KD, 0.2);
+    // half gains keep the excitations off their clamps
+    for g in tables::GAIN.iter().flatten() {
+        base.set(*g, 0.5);
+    }
+    // delays between the test's 10 ms samples
+    base.set(vr::REFLEX_DELAY_HIP, 0.015);
+    base.set(vr::REFLEX_DELAY_KNEE, 0.012);
+    base.set(vr::REFLEX_DELAY_ANKLE, 0.018);
     varied_inputs(&mut base, 1.0);
     for out in MODEL.variables.iter().filter(|x| x.causality == Causality::Output) {
         base.set(out.vr, f64::NAN);
     }
-    let reference = outputs_after_one_step(base.clone(), |_| ());
-    assert!(reference.iter().all(|x| x.is_finite()), "an output is not written");
+    let reference: Vec<Vec<f64>> = LOAD_PROGRAMS
+        .iter()
+        .map(|l| outputs_after_two_steps(base.clone(), l, |_| ()))
+        .collect();
+    assert!(
+        reference.iter().flatten().all(|x| x.is_finite()),
+        "an output is not written"
+    );
+    // thresholds: their wiring is checked in `stance_thresholds_reach_the_network`
+    let thresholds = ["stance.load_on", "stance.load_off", "stance.dwell"];
     for var in MODEL
         .variables
         .iter()
         .filter(|x| matches!(x.causality, Causality::Input | Causality::Parameter))
+        .filter(|x| !thresholds.contains(&x.name))
     {
-        let got = outputs_after_one_step(base.clone(), |v| {
-            let x = v.get(var.vr);
-            let d = 0.01 * x.abs().max(0.1);
-            v.set(var.vr, if x + d <= var.max { x + d } else { x - d });
+        let changed = LOAD_PROGRAMS.iter().zip(&reference).any(|(l, r)| {
+            let got = outputs_after_two_steps(base.clone(), l, |v| {
+                let x = v.get(var.vr);
+                let d = 0.01 * x.abs().max(0.1);
+                let y = match var.base_type {
+                    BaseType::Boolean => 1.0 - x,
+                    // the knee-hyperextension reflex reads only the sign of the knee speed
+                    _ if var.name.ends_with(".knee.speed") => -x,
+                    _ if x + d <= var.max => x + d,
+                    _ => x - d,
+                };
+                v.set(var.vr, y);
+            });
+            &got != r
         });
-        assert!(got != reference, "{} changes no output", var.name);
+        assert!(changed, "{} changes no output", var.name);
     }
+}
+
+#[test]
+fn stance_thresholds_reach_the_network() {
+    let mut v = Values::from_start(&MODEL);
+    v.set(vr::STANCE_LOAD_ON, 0.31);
+    v.set(vr::STANCE_LOAD_OFF, 0.21);
+    v.set(vr::STANCE_DWELL, 0.11);
+    let s = params_from(&v).stance;
+    assert_eq!((s.load_on, s.load_off, s.dwell), (0.31, 0.21, 0.11));
 }
 
 #[test]

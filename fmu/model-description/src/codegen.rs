@@ -163,6 +163,18 @@ mod tests {
     }
 
     #[test]
+    fn rejects_units_not_defined() {
+        let md = crate::parse(&XML.replace(r#"<Real/>"#, r#"<Real unit="rad/s"/>"#)).unwrap();
+        let e = generate(&md).unwrap_err();
+        assert!(e.0.contains("\"y\"") && e.0.contains("rad/s"), "{e}");
+        let defined = XML.replace(r#"<Real/>"#, r#"<Real unit="rad/s"/>"#).replace(
+            "<ModelVariables>",
+            r#"<UnitDefinitions><Unit name="rad/s"/></UnitDefinitions><ModelVariables>"#,
+        );
+        generate(&crate::parse(&defined).unwrap()).unwrap();
+    }
+
+    #[test]
     fn constant_names() {
         assert_eq!(const_name("r.hip1.flex.rg"), "R_HIP1_FLEX_RG");
         assert_eq!(const_name("2x"), "_2X");

@@ -20,6 +20,8 @@ pub struct ModelDescription {
     pub co_simulation: Option<CoSimulation>,
     #[serde(rename = "LogCategories", default)]
     pub log_categories: Option<LogCategories>,
+    #[serde(rename = "UnitDefinitions", default)]
+    pub unit_definitions: Option<UnitDefinitions>,
     #[serde(rename = "DefaultExperiment", default)]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
@@ -38,6 +40,18 @@ pub struct CoSimulation {
     pub can_serialize_fmu_state: bool,
     #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
     pub can_be_instantiated_only_once_per_process: bool,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct UnitDefinitions {
+    #[serde(rename = "Unit", default)]
+    pub units: Vec<UnitDefinition>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct UnitDefinition {
+    #[serde(rename = "@name")]
+    pub name: String,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -232,11 +246,19 @@ impl ModelDescription {
         if self.co_simulation.is_none() {
             return err("no <CoSimulation> element".into());
         }
+        let units: HashSet<&str> = self
+            .unit_definitions
+            .iter()
+            .flat_map(|u| u.units.iter().map(|u| u.name.as_str()))
+            .collect();
         let mut names = HashSet::new();
         for (i, v) in self.variables().iter().enumerate() {
             let at = || format!("variable {:?} (position {i})", v.name);
             if !names.insert(v.name.as_str()) {
                 return err(format!("{}: duplicate name", at()));
+            }
+            if let Some(u) = v.unit().filter(|u| !units.contains(u)) {
+                return err(format!("{}: unit {u:?} is not in <UnitDefinitions>", at()));
             }
             if v.value_reference as usize != i {
                 return err(format!(

@@ -64,7 +64,8 @@ enum Command {
     Optimize {
         /// the scenario episodes run (one second past its duration)
         scenario: String,
-        /// parameters to search, `component.variable` (default: the 46 CPG parameters)
+        /// parameters to search, `component.variable`, or `@file` with one name per line (`#`
+        /// comments) (default: the 46 CPG parameters)
         #[arg(long, value_delimiter = ',')]
         params: Option<Vec<String>>,
         /// bounds overriding the model description's, `name=lo:hi` (repeatable)
@@ -147,7 +148,8 @@ fn optimize(
     bounds: &[(String, f64, f64)],
     opts: orchestrator::optimize::SearchOptions,
 ) -> Result<(), String> {
-    use orchestrator::optimize::{problem, search};
+    use orchestrator::optimize::{expand_parameter_files, problem, search};
+    let params = params.map(|p| expand_parameter_files(&p)).transpose()?;
     let problem = problem(sc, system, fmu_dir, reference, params, bounds)?;
     let lambda = opts
         .population
@@ -163,8 +165,8 @@ fn optimize(
     let ck = search(&problem, &opts, |ck, results| {
         if let Some((_, ev)) = &ck.best {
             bar.set_message(format!(
-                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3}; {:.2} m/s)",
-                ck.es.generation, ev.score, ev.similarity, ev.survive, ev.speed, ev.steps, ev.slip, ev.mean_forward_speed
+                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s)",
+                ck.es.generation, ev.score, ev.similarity, ev.survive, ev.speed, ev.steps, ev.slip, ev.limits, ev.mean_forward_speed
             ));
         }
         let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
@@ -289,13 +291,14 @@ fn real_main() -> Result<(), String> {
             }
             if let Some(m) = &summary.metrics {
                 println!(
-                    "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, {}",
+                    "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, joint-limit torque {:.0} N·m, {}",
                     m.score.total,
                     m.similarity,
                     m.mean_forward_speed,
                     m.heel_strikes_right,
                     m.heel_strikes_left,
                     100.0 * m.mean_harness_share_of_body_weight,
+                    m.mean_limit_torque,
                     if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
                 );
             }

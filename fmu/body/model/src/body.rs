@@ -2,10 +2,11 @@
 //! generalized forces on the 9 coordinates, plus the muscle state derivatives. The multibody
 //! dynamics (mass matrix, gravity, integration) is the caller's (Simbody in the FMU).
 //!
-//! Muscle states `z`: 44 activations, then the normalized fiber length of every compliant muscle
-//! in muscle order.
+//! States `z`: 44 activations, then the normalized fiber length of every compliant muscle in
+//! muscle order, then (bristle friction only) the deflection of the 6 contact spheres' bristles
+//! (right heel, toe 1, toe 2, left ...).
 
-use crate::contact::{sphere_force, ContactParams};
+use crate::contact::{sphere_contact, ContactParams, FrictionModel};
 use crate::data::{ModelData, SegmentData};
 use crate::kinematics::{foot, hip, shank, thigh, Pose, NQ, NSEG, PELVIS, TY};
 use crate::muscle::{activation_derivative, Muscle, MuscleState, MIN_ACTIVATION};
@@ -157,7 +158,15 @@ impl BodyModel {
     }
 
     pub fn nz(&self) -> usize {
+        self.bristle_start() + if self.has_bristles() { 6 } else { 0 }
+    }
+
+    fn bristle_start(&self) -> usize {
         NMUSCLES + self.fiber_state.iter().flatten().count()
+    }
+
+    fn has_bristles(&self) -> bool {
+        self.params.contact_enabled && matches!(self.params.contact.friction, FrictionModel::Bristle { .. })
     }
 
     pub fn pose(&self, q: &[f64; NQ]) -> Pose {
@@ -225,16 +234,20 @@ impl BodyModel {
                 zdot[NMUSCLES + k] = 0.0;
             }
         }
-        self.external(&pose, q, u, gen, None);
+        self.external(&pose, q, u, z, gen, Some(zdot), None);
     }
 
-    /// Contact, harness and limits; with `report`, their values are recorded.
+    /// Contact, harness and limits (and the bristle rates into `zdot`); with `report`, their
+    /// values are recorded.
+    #[allow(clippy::too_many_arguments)]
     fn external(
         &self,
         pose: &Pose,
         q: &[f64; NQ],
         u: &[f64; NQ],
+        z: &[f64],
         gen: &mut [f64; NQ],
+        mut zdot: Option<&mut [f64]>,
         mut report: Option<&mut Report>,
     ) {
         let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| pose.add_point_force(seg, p, f, gen);
@@ -248,17 +261,25 @@ impl BodyModel {
             v
         };
         if self.params.contact_enabled {
+            let bristles = self.has_bristles().then(|| self.bristle_start());
             for side in 0..2 {
                 for k in 0..3 {
                     let c = self.spheres[side][k];
                     let centre = pose.point(foot(side), [c[0], c[1]]);
                     let r = self.radii[k];
+                    let s = bristles.map_or(0.0, |b| z[b + 3 * side + k]);
                     if centre[1] >= r {
+                        if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
+                            zd[b + 3 * side + k] = -s / crate::contact::BRISTLE_RELAXATION;
+                        }
                         continue;
                     }
                     let bottom = [centre[0], centre[1] - r];
                     let v = velocity(foot(side), bottom);
-                    let f = sphere_force(&self.params.contact, r, centre[1], v[0], v[1]);
+                    let (f, sdot) = sphere_contact(&self.params.contact, r, centre[1], v[0], v[1], s);
+                    if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
+                        zd[b + 3 * side + k] = sdot;
+                    }
                     apply(gen, foot(side), bottom, f);
                     if let Some(rep) = report.as_deref_mut() {
                         rep.spheres[side][k] = f;
@@ -333,7 +354,7 @@ impl BodyModel {
             rep.mtu_length.push(path.length);
         }
         let mut scratch = [0.0; NQ];
-        self.external(&pose, q, u, &mut scratch, Some(&mut rep));
+        self.external(&pose, q, u, z, &mut scratch, None, Some(&mut rep));
         let segs = segments(&self.data);
         let total: f64 = segs.iter().map(|s| s.mass).sum();
         for (k, s) in segs.iter().enumerate() {
@@ -377,7 +398,8 @@ impl BodyModel {
     pub fn initial_z(&self, q: &[f64; NQ], a: f64) -> Vec<f64> {
         let pose = self.pose(q);
         let mut z = vec![a; NMUSCLES];
-        z.resize(self.nz(), 1.0);
+        z.resize(self.bristle_start(), 1.0);
+        z.resize(self.nz(), 0.0);
         for m in 0..NMUSCLES {
             if let Some(k) = self.fiber_state[m] {
                 let length = self.paths.evaluate(m, &pose, q).length;

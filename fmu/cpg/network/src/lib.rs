@@ -9,18 +9,26 @@
 //! - **SN** ([`sensors`]): Ia stretch-velocity neurons, heel/toe load (GB/GF) and trunk pitch
 //!   (FB/FF).
 //!
+//! Extensions, each behind a switch and off by default (the seed's network): a Geyer–Herr
+//! reflex layer ([`reflex`]), a stance/swing switch with phase reset at touchdown ([`stance`]),
+//! and a gain per half-centre on the excitation.
+//!
 //! Equations, connections and defaults: `shared/design/cpg.md`, restated in the docs of each
 //! module. Use [`Network::new`] and [`Network::step`]; no FMI involved.
 
 pub mod network;
 pub mod params;
+pub mod reflex;
 pub mod rhythm;
 pub mod sensors;
 mod sigmoid;
+pub mod stance;
 
 pub use network::{Inputs, Network, Outputs};
 pub use params::{CpgParams, ParamError, Params, RgParams, SensorParams, Weights};
+pub use reflex::ReflexParams;
 pub use sigmoid::sigmoid;
+pub use stance::StanceParams;
 
 /// Right (0) and left (1).
 pub const SIDES: [&str; 2] = ["r", "l"];

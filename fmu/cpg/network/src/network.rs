@@ -17,17 +17,81 @@
 //! | ankle flex | + w_sh2·SH2 + w_fb·FB + w_gb·GB |
 //! | ankle ext | + w_ff·FF + w_gf·GF |
 //!
-//! The RG layer gets no sensory input (as in the seed): its phases are set once, at
-//! construction, from the `phase` parameters (left leg + half a period).
+//! The RG layer gets no sensory input in the seed's configuration: its phases are set once, at
+//! construction, from the `phase` parameters (left leg + half a period). With `reset.enabled`
+//! a leg's phases are reset at its touchdown ([`crate::stance`]).
+//!
+//! Extensions (all off by default, which is the seed's network): the reflex layer
+//! ([`crate::reflex`]) and a gain per half-centre on the final excitation:
+//! `excitation = clamp(gain·(w_m·MN + g·R), 0, 1)`.
 //!
 //! Co-simulation timing: [`Network::step`] holds the inputs over the step and gives the
 //! outputs at its end, so the outputs never depend on inputs set at the same instant (no
 //! direct feedthrough; the sensory pathway has a delay of one communication step).
 
 use crate::params::{ParamError, Params};
+use crate::reflex::{self, LegSignals};
 use crate::rhythm::{self, LimitCycle, PairState};
+use crate::stance::LegPhase;
 use crate::{sensors, sigmoid, PerHalf, ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
+
+/// Longest input history kept for the reflex delays (communication steps).
+const HISTORY: usize = 128;
+
+/// The inputs the reflexes read through a delay.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Sample {
+    force: PerHalf,
+    fiber_length: PerHalf,
+    knee_angle: [f64; 2],
+    knee_speed: [f64; 2],
+    trunk_pitch: f64,
+    trunk_pitch_speed: f64,
+    hip_angle: [f64; 2],
+    hip_speed: [f64; 2],
+    forward_speed: f64,
+}
+
+impl Sample {
+    fn of(i: &Inputs) -> Sample {
+        Sample {
+            force: i.force,
+            fiber_length: i.fiber_length,
+            knee_angle: i.knee_angle,
+            knee_speed: i.knee_speed,
+            trunk_pitch: i.trunk_pitch,
+            trunk_pitch_speed: i.trunk_pitch_speed,
+            hip_angle: i.hip_angle,
+            hip_speed: i.hip_speed,
+            forward_speed: i.forward_speed,
+        }
+    }
+
+    /// (1 − w)·self + w·other.
+    fn lerp(&self, other: &Sample, w: f64) -> Sample {
+        let f = |a: f64, b: f64| a + w * (b - a);
+        let half = |a: &PerHalf, b: &PerHalf| {
+            let mut o = *a;
+            for (x, y) in o.iter_mut().flatten().flatten().zip(b.iter().flatten().flatten()) {
+                *x = f(*x, *y);
+            }
+            o
+        };
+        Sample {
+            force: half(&self.force, &other.force),
+            fiber_length: half(&self.fiber_length, &other.fiber_length),
+            knee_angle: [0, 1].map(|s| f(self.knee_angle[s], other.knee_angle[s])),
+            knee_speed: [0, 1].map(|s| f(self.knee_speed[s], other.knee_speed[s])),
+            trunk_pitch: f(self.trunk_pitch, other.trunk_pitch),
+            trunk_pitch_speed: f(self.trunk_pitch_speed, other.trunk_pitch_speed),
+            hip_angle: [0, 1].map(|s| f(self.hip_angle[s], other.hip_angle[s])),
+            hip_speed: [0, 1].map(|s| f(self.hip_speed[s], other.hip_speed[s])),
+            forward_speed: f(self.forward_speed, other.forward_speed),
+        }
+    }
+}
 
 /// Inputs of the network (held constant over a step).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -46,6 +110,20 @@ pub struct Inputs {
     pub toe_force: [f64; 2],
     /// Fiber velocity of each group's representative muscle (l_opt/s, + = lengthening).
     pub fiber_velocity: PerHalf,
+    /// Force over maximum isometric force of each group's representative muscle.
+    pub force: PerHalf,
+    /// Fiber length (l_opt) of each group's representative muscle.
+    pub fiber_length: PerHalf,
+    /// Knee flexion (rad) and its rate per side.
+    pub knee_angle: [f64; 2],
+    pub knee_speed: [f64; 2],
+    /// Trunk pitch rate (rad/s, + = tilting back).
+    pub trunk_pitch_speed: f64,
+    /// Hip flexion (rad) and its rate per side.
+    pub hip_angle: [f64; 2],
+    pub hip_speed: [f64; 2],
+    /// Forward speed of the pelvis (m/s).
+    pub forward_speed: f64,
 }
 
 impl Default for Inputs {
@@ -58,16 +136,34 @@ impl Default for Inputs {
             heel_force: [0.0; 2],
             toe_force: [0.0; 2],
             fiber_velocity: [[[0.0; 2]; 4]; 2],
+            force: [[[0.0; 2]; 4]; 2],
+            fiber_length: [[[1.0; 2]; 4]; 2],
+            knee_angle: [0.0; 2],
+            knee_speed: [0.0; 2],
+            trunk_pitch_speed: 0.0,
+            hip_angle: [0.0; 2],
+            hip_speed: [0.0; 2],
+            forward_speed: 0.0,
         }
     }
 }
 
 impl Inputs {
     fn check(&self) -> Result<(), ParamError> {
-        let scalars = [self.mlr_alpha, self.mlr_theta, self.mlr_rhythm, self.trunk_pitch];
-        let forces = self.heel_force.iter().chain(&self.toe_force);
-        let velocities = self.fiber_velocity.iter().flatten().flatten();
-        if scalars.iter().chain(forces).chain(velocities).all(|x| x.is_finite()) {
+        let scalars = [
+            self.mlr_alpha,
+            self.mlr_theta,
+            self.mlr_rhythm,
+            self.trunk_pitch,
+            self.trunk_pitch_speed,
+            self.forward_speed,
+        ];
+        let legs = self.heel_force.iter().chain(&self.toe_force).chain(&self.knee_angle);
+        let legs = legs.chain(&self.hip_angle).chain(&self.hip_speed);
+        let muscles = [self.fiber_velocity, self.force, self.fiber_length];
+        let muscles = muscles.iter().flatten().flatten().flatten();
+        let all = scalars.iter().chain(legs).chain(&self.knee_speed).chain(muscles);
+        if all.copied().all(f64::is_finite) {
             Ok(())
         } else {
             Err(ParamError(format!("network inputs must be finite: {self:?}")))
@@ -88,6 +184,10 @@ pub struct Outputs {
     pub gf: [f64; 2],
     pub fb: f64,
     pub ff: f64,
+    /// Reflex drive R after the gate.
+    pub reflex: PerHalf,
+    /// 1 in stance, 0 in swing, per side.
+    pub stance: [f64; 2],
     /// Small-signal frequency of the current σs, mean over the 16 cells (Hz).
     pub learned_frequency: f64,
 }
@@ -102,6 +202,16 @@ pub struct Network {
     load: [[f64; 2]; 2],
     /// `None` when the RG parameters give a damped (non-oscillating) cell.
     cycle: Option<LimitCycle>,
+    /// The RG state each CPG is reset to at a touchdown (`None`: damped RG, no reset).
+    reset_to: Option<[PairState; 4]>,
+    /// Stance/swing per side.
+    legs: [LegPhase; 2],
+    /// Time since construction (s).
+    time: f64,
+    /// Last step size (s): the unit of the delay buffer.
+    last_step: f64,
+    /// Reflex inputs of the latest steps, newest first.
+    history: VecDeque<Sample>,
     outputs: Outputs,
 }
 
@@ -129,11 +239,21 @@ impl Network {
                 sensors::load(s, inputs.toe_force[side]),
             ]
         });
+        let reset_to = cycle.as_ref().map(|cycle| {
+            [0, 1, 2, 3]
+                .map(|c| rhythm::state_at_phase(&params.rg, cycle, params.cpg[c].phase + params.stance.reset_phase))
+        });
+        let legs = [0, 1].map(|side| LegPhase::initial(&params.stance, load[side][0] + load[side][1]));
         let mut net = Network {
             params,
             rg,
             load,
             cycle,
+            reset_to,
+            legs,
+            time: 0.0,
+            last_step: 0.0,
+            history: VecDeque::from([Sample::of(inputs)]),
             outputs: Outputs::default(),
         };
         net.compute_outputs(inputs);
@@ -144,8 +264,8 @@ impl Network {
         &self.params
     }
 
-    /// Replace the parameters from the next step on. Phases and `rg.frequency` act only at
-    /// construction; the other RG constants change the running cells.
+    /// Replace the parameters from the next step on. Phases, `reset.phase` and `rg.frequency`
+    /// act only at construction; the other RG constants change the running cells.
     pub fn set_params(&mut self, params: Params) -> Result<(), ParamError> {
         params.validate()?;
         self.params = params;
@@ -182,6 +302,9 @@ impl Network {
                 sensors::load(s, inputs.toe_force[side]),
             ]
         });
+        self.history.push_front(Sample::of(inputs));
+        self.history.truncate(HISTORY);
+        self.last_step = dt;
         for _ in 0..n as usize {
             for pairs in self.rg.iter_mut() {
                 for pair in pairs.iter_mut() {
@@ -194,20 +317,100 @@ impl Network {
                 }
             }
         }
+        self.time += dt;
+        for side in 0..2 {
+            let load = self.load[side][0] + self.load[side][1];
+            let touchdown = self.legs[side].update(&p.stance, load, self.time);
+            if let (true, true, Some(reset)) = (touchdown, p.stance.reset, &self.reset_to) {
+                for (pair, to) in self.rg[side].iter_mut().zip(reset) {
+                    pair.v = to.v;
+                    pair.q = to.q;
+                }
+            }
+        }
         self.compute_outputs(inputs);
         Ok(())
+    }
+
+    /// Stance (true) or swing per side.
+    pub fn stance(&self) -> [bool; 2] {
+        self.legs.map(|l| l.stance)
+    }
+
+    /// The reflex inputs `delay` seconds before the end of the current step, linearly
+    /// interpolated between the step samples (the held inputs are already one step old at its
+    /// end, so shorter delays give them; the oldest kept when the history is shorter).
+    fn delayed(&self, delay: f64) -> Sample {
+        let newest = self.history[0];
+        if self.last_step <= 0.0 {
+            return newest;
+        }
+        let back = (delay / self.last_step - 1.0).max(0.0);
+        let k = back.floor() as usize;
+        let last = self.history.len() - 1;
+        if k >= last {
+            return self.history[last];
+        }
+        self.history[k].lerp(&self.history[k + 1], back - k as f64)
+    }
+
+    /// Reflex drive of both legs (before the gate).
+    fn reflex_drive(&self) -> PerHalf {
+        let p = &self.params.reflex;
+        let mut out = [[[0.0; 2]; 4]; 2];
+        let loads = [0, 1].map(|s| self.load[s][0] + self.load[s][1]);
+        let stance = self.stance();
+        let at = [0, 1, 2].map(|k| self.delayed(p.delay[k]));
+        for side in 0..2 {
+            let other = 1 - side;
+            let mut force = [[0.0; 2]; 4];
+            let mut fiber_length = [[0.0; 2]; 4];
+            for c in 0..4 {
+                for x in 0..2 {
+                    let i = &at[reflex::delay_level(c, x)];
+                    force[c][x] = i.force[side][c][x];
+                    fiber_length[c][x] = i.fiber_length[side][c][x];
+                }
+            }
+            let signals = LegSignals {
+                force,
+                fiber_length,
+                knee_angle: at[1].knee_angle[side],
+                knee_speed: at[1].knee_speed[side],
+                lean: -at[0].trunk_pitch,
+                lean_rate: -at[0].trunk_pitch_speed,
+                hip_angle: at[0].hip_angle[side],
+                hip_speed: at[0].hip_speed[side],
+                forward_speed: at[0].forward_speed,
+                load: loads[side],
+                other_load: loads[other],
+                stance: stance[side],
+                trailing: stance[side] && stance[other] && self.legs[side].since < self.legs[other].since,
+            };
+            out[side] = reflex::leg_drive(p, &signals);
+        }
+        out
     }
 
     fn compute_outputs(&mut self, inputs: &Inputs) {
         let p = &self.params;
         let s = &p.sensors;
         let w = &p.weights;
+        let drive_r = if p.reflex.enabled {
+            let g = reflex::gate(&p.reflex, inputs.mlr_theta);
+            self.reflex_drive().map(|c| c.map(|h| h.map(|r| g * r)))
+        } else {
+            [[[0.0; 2]; 4]; 2]
+        };
+        let stance = self.stance();
         let o = &mut self.outputs;
+        o.reflex = drive_r;
+        o.stance = stance.map(|b| if b { 1.0 } else { 0.0 });
         o.fb = sensors::lean_back(s, inputs.trunk_pitch);
         o.ff = sensors::lean_forward(s, inputs.trunk_pitch);
         let (fb, ff) = (o.fb, o.ff);
         let mut sigma_sum = 0.0;
-        for side in 0..2 {
+        for (side, reflex) in drive_r.iter().enumerate() {
             let gb = sensors::ground(s, self.load[side][0]);
             let gf = sensors::ground(s, self.load[side][1]);
             o.gb[side] = gb;
@@ -240,7 +443,8 @@ impl Network {
                     o.pf[side][c][x] = pf;
                     o.mn[side][c][x] = mn;
                     o.ia[side][c][x] = ia[c][x];
-                    o.excitation[side][c][x] = (cp.w_m * mn).clamp(0.0, 1.0);
+                    let e = p.gain[c][x] * (cp.w_m * mn + reflex[c][x]);
+                    o.excitation[side][c][x] = e.clamp(0.0, 1.0);
                     sigma_sum += pair.sigma_s[x];
                 }
             }

@@ -4,6 +4,8 @@
 //! `Default` gives the values of `modelDescription/cpg.xml` (a test of the FMU crate checks that
 //! they agree, so the XML stays the source of truth).
 
+use crate::reflex::ReflexParams;
+use crate::stance::StanceParams;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -19,7 +21,7 @@ impl std::fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
-fn check(name: &str, x: f64, ok: bool, rule: &str) -> Result<(), ParamError> {
+pub(crate) fn check(name: &str, x: f64, ok: bool, rule: &str) -> Result<(), ParamError> {
     if x.is_finite() && ok {
         Ok(())
     } else {
@@ -266,6 +268,12 @@ pub struct Params {
     pub cpg: [CpgParams; 4],
     pub weights: Weights,
     pub sensors: SensorParams,
+    /// Extension: the reflex layer (off by default).
+    pub reflex: ReflexParams,
+    /// Extension: the stance/swing switch and phase reset (reset off by default).
+    pub stance: StanceParams,
+    /// Extension: gain `[cpg][half]` on the final excitation (1 by default).
+    pub gain: [[f64; 2]; 4],
 }
 
 impl Default for Params {
@@ -278,6 +286,9 @@ impl Default for Params {
             cpg,
             weights: Weights::uniform(0.5),
             sensors: SensorParams::default(),
+            reflex: ReflexParams::default(),
+            stance: StanceParams::default(),
+            gain: [[1.0; 2]; 4],
         }
     }
 }
@@ -291,6 +302,13 @@ impl Params {
         for (name, w) in self.weights.named() {
             check(name, w, w >= 0.0, ">= 0")?;
         }
+        for (c, gains) in crate::CPGS.iter().zip(&self.gain) {
+            for (h, g) in crate::HALVES.iter().zip(gains) {
+                check(&format!("gain.{c}.{h}"), *g, *g >= 0.0, ">= 0")?;
+            }
+        }
+        self.reflex.validate()?;
+        self.stance.validate()?;
         self.sensors.validate()
     }
 }

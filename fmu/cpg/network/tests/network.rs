@@ -425,3 +425,100 @@ fn bad_parameters_and_inputs_are_named() {
     assert!(net.step(&Inputs::default(), 0.0).is_err());
     assert!(net.step(&Inputs::default(), -1.0).is_err());
 }
+
+/// Inputs with the right foot loaded by `load`·BW (heel and toe halves), the left unloaded.
+fn right_foot_load(load: f64) -> Inputs {
+    let bw = SensorParams::default().body_weight;
+    Inputs {
+        heel_force: [0.5 * load * bw, 0.0],
+        toe_force: [0.5 * load * bw, 0.0],
+        ..Inputs::default()
+    }
+}
+
+#[test]
+fn touchdown_resets_the_legs_phases_only_when_switched_on() {
+    for reset in [false, true] {
+        let p = params_with(|p| {
+            p.stance.reset = reset;
+            p.stance.reset_phase = 0.25;
+        });
+        let mut net = Network::new(p, &right_foot_load(0.0)).unwrap();
+        let cycle = *net.limit_cycle().unwrap();
+        // swing for a while: the rhythm runs freely
+        for _ in 0..700 {
+            net.step(&right_foot_load(0.0), 0.001).unwrap();
+        }
+        assert_eq!(net.stance(), [false, false]);
+        let left_before = *net.rg_state(LEFT, HIP1);
+        let free = {
+            let mut n = net.clone();
+            n.step(&right_foot_load(0.0), 0.02).unwrap();
+            *n.rg_state(RIGHT, KNEE)
+        };
+        // the load filter (10 ms) crosses load_on within the step of 20 ms
+        net.step(&right_foot_load(1.0), 0.02).unwrap();
+        assert_eq!(net.stance(), [true, false]);
+        let knee = net.rg_state(RIGHT, KNEE);
+        let target = rhythm::state_at_phase(&p.rg, &cycle, p.cpg[KNEE].phase + 0.25);
+        if reset {
+            assert_eq!((knee.v, knee.q), (target.v, target.q), "reset to the touchdown phase");
+        } else {
+            assert!((knee.v[0] - target.v[0]).abs() > 1e-3, "no reset when switched off");
+            assert_eq!(*knee, free, "the free rhythm continues");
+        }
+        // the unloaded leg is never reset
+        assert_ne!(net.rg_state(LEFT, HIP1).v, left_before.v);
+    }
+}
+
+#[test]
+fn the_seeds_configuration_ignores_the_reflex_inputs() {
+    let base = Params::default();
+    assert!(!base.reflex.enabled && !base.stance.reset);
+    let run = |perturb: bool| {
+        let mut net = Network::new(base, &Inputs::default()).unwrap();
+        let mut i = right_foot_load(0.6);
+        if perturb {
+            i.force = [[[0.7; 2]; 4]; 2];
+            i.fiber_length = [[[1.3; 2]; 4]; 2];
+            i.knee_angle = [0.05; 2];
+            i.knee_speed = [-1.0; 2];
+            i.trunk_pitch_speed = 0.4;
+        }
+        for _ in 0..500 {
+            net.step(&i, 0.001).unwrap();
+        }
+        *net.outputs()
+    };
+    let (a, b) = (run(false), run(true));
+    assert_eq!(a.excitation, b.excitation);
+    assert_eq!(a.reflex, [[[0.0; 2]; 4]; 2]);
+}
+
+#[test]
+fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.prestim = [[0.0; 2]; 4];
+    p.cpg.iter_mut().for_each(|c| c.w_m = 0.0);
+    let mut net = Network::new(p, &right_foot_load(1.0)).unwrap();
+    assert_eq!(net.stance(), [true, false]);
+    // a step of soleus force at t = 0: the drive follows 20 ms later (ankle delay)
+    let mut i = right_foot_load(1.0);
+    i.force[RIGHT][ANKLE][EXT] = 0.5;
+    let mut first = None;
+    for k in 1..=40 {
+        net.step(&i, 0.001).unwrap();
+        if first.is_none() && net.outputs().excitation[RIGHT][ANKLE][EXT] > 0.0 {
+            first = Some(k);
+        }
+    }
+    let first = first.expect("soleus excited");
+    assert!((20..=21).contains(&first), "soleus reflex after {first} ms");
+    assert!((net.outputs().excitation[RIGHT][ANKLE][EXT] - 1.2 * 0.5).abs() < 1e-12);
+    // θMLR = 5 gates it off
+    i.mlr_theta = 5.0;
+    net.step(&i, 0.001).unwrap();
+    assert_eq!(net.outputs().excitation[RIGHT][ANKLE][EXT], 0.0);
+}

@@ -1,0 +1,380 @@
+//! Reflex layer: muscle reflexes onto the motoneurons in the spirit of Geyer & Herr 2010
+//! ("A muscle-reflex model that encodes principles of legged mechanics produces human walking
+//! dynamics and muscle activities", IEEE TNSRE 18(3)), switched by `reflex.enabled`.
+//!
+//! Geyer & Herr's seven muscles map onto the CPG groups: HFL = hip1 flex, GLU = hip1 ext,
+//! HAM = hip2 ext, GAS = knee flex, VAS = knee ext, TA = ankle flex, SOL = ankle ext (rectus
+//! femoris, hip2 flex, gets no reflex). F = normalized force F/Fmax and L = normalized fiber
+//! length of the group's representative muscle, both delayed by the group's joint delay
+//! (`reflex.delay.hip`, `.knee`, `.ankle`; GAS and SOL, TA use the ankle one). [x]+ = max(x, 0).
+//!
+//! | phase | group | drive R |
+//! |---|---|---|
+//! | stance | SOL | G_sol·F_SOL |
+//! | stance | GAS | G_gas·F_GAS |
+//! | stance | VAS | G_vas·F_VAS − k_knee·[φ_off − φ]+ (only while extending) − k_contra·load_other (trailing leg in double support) |
+//! | stance | TA | G_ta·[L_TA − l_ta]+ − G_sol_ta·F_SOL |
+//! | stance | GLU, HAM | [k_p·(λ − λ_ref) + k_d·λ̇]+ · load; GLU − Δs when trailing in double support |
+//! | stance | HFL | [−k_p·(λ − λ_ref) − k_d·λ̇]+ · load; + Δs when trailing in double support |
+//! | swing | HFL | G_hfl·[L_HFL − l_hfl]+ − G_ham_hfl·[L_HAM − l_ham]+ + k_lean·(λ − λ_ref) |
+//! | swing | GLU | G_glu·F_GLU |
+//! | swing | HAM | G_ham·F_HAM |
+//! | swing | TA | G_ta·[L_TA − l_ta]+ |
+//! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
+//!
+//! The last row is the swing-leg placement of Song & Geyer 2015 ("A neural circuitry that
+//! emphasizes spinal feedback generates diverse behaviours of human locomotion", J Physiol
+//! 593(16)), in SIMBICON's form (Yin et al. 2007): a PD on the thigh's angle to the vertical
+//! α = hip flexion − trunk pitch towards α* = α₀ + c_v·v (v the pelvis' forward speed), so a
+//! faster body steps further ahead. Off at the default k_sp = k_sd = 0 (Geyer & Herr 2010 has
+//! none).
+//!
+//! Every group also gets a constant prestimulation S0 (`prestim.<cpg>.<half>`; Geyer & Herr:
+//! 0.09 for VAS, 0.05 for HAM, GLU and HFL, 0.01 for the others), which seeds the positive
+//! force feedback at touchdown.
+//!
+//! λ = forward trunk lean (−`trunk.pitch`), λ̇ its rate, φ = knee flexion, load = the leg's
+//! filtered vertical ground force over body weight (clamped to [0, 1]). "Trailing" is the leg
+//! whose stance began first while both legs are loaded. Simplifications against Geyer & Herr:
+//! the swing lean term is continuous (not sampled at take-off) and stance/swing comes from
+//! the load switch of [`crate::stance`].
+//!
+//! The drive is added linearly to the motoneuron output (excitation = clamp(gain·(w_m·MN +
+//! g·R), 0, 1)): Geyer & Herr's stimulations are linear, and the CPG drive keeps its sigmoid.
+//! g = clamp(1 − θMLR/`reflex.gate_theta`, 0, 1) is the descending gate: the brain-stem signal
+//! that silences the CPG (θMLR = 5) silences the reflexes too.
+
+use crate::params::{check, ParamError};
+use crate::{ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
+use serde::{Deserialize, Serialize};
+
+/// Gains, offsets and delays of the reflex layer (defaults: Geyer & Herr 2010, Table I).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ReflexParams {
+    pub enabled: bool,
+    /// θMLR at which the reflexes are fully gated off.
+    pub gate_theta: f64,
+    /// Neural delays (s) of the hip, knee and ankle reflexes.
+    pub delay: [f64; 3],
+    pub sol_force: f64,
+    pub gas_force: f64,
+    pub vas_force: f64,
+    pub ta_length: f64,
+    pub ta_offset: f64,
+    pub sol_ta: f64,
+    /// Knee-hyperextension inhibition of VAS (1/rad) and the knee flexion below which it acts.
+    pub vas_knee: f64,
+    pub vas_knee_offset: f64,
+    /// VAS inhibition by the other leg's load in double support (trailing leg).
+    pub vas_contra: f64,
+    /// Trunk-lean PD onto the stance hip: gains and reference forward lean (rad).
+    pub trunk_kp: f64,
+    pub trunk_kd: f64,
+    pub trunk_ref: f64,
+    /// Swing initiation Δs of the trailing leg in double support.
+    pub swing_init: f64,
+    pub hfl_length: f64,
+    pub hfl_offset: f64,
+    pub ham_hfl: f64,
+    pub ham_offset: f64,
+    pub hfl_lean: f64,
+    pub glu_force: f64,
+    pub ham_force: f64,
+    /// Swing-leg placement: PD gains (1/rad, s/rad), target thigh angle α₀ (rad) and its
+    /// gain on the forward speed c_v (rad per m/s).
+    pub swing_kp: f64,
+    pub swing_kd: f64,
+    pub swing_angle: f64,
+    pub swing_speed_gain: f64,
+    /// Prestimulation S0 per `[cpg][half]`.
+    pub prestim: [[f64; 2]; 4],
+}
+
+impl Default for ReflexParams {
+    fn default() -> Self {
+        ReflexParams {
+            enabled: false,
+            gate_theta: 1.0,
+            delay: [0.005, 0.010, 0.020],
+            sol_force: 1.2,
+            gas_force: 1.1,
+            vas_force: 1.15,
+            ta_length: 1.1,
+            ta_offset: 0.71,
+            sol_ta: 0.3,
+            vas_knee: 2.0,
+            vas_knee_offset: 0.17,
+            vas_contra: 1.0,
+            trunk_kp: 1.91,
+            trunk_kd: 0.2,
+            trunk_ref: 0.105,
+            swing_init: 0.25,
+            hfl_length: 0.35,
+            hfl_offset: 0.6,
+            ham_hfl: 4.0,
+            ham_offset: 0.85,
+            hfl_lean: 1.15,
+            glu_force: 0.4,
+            ham_force: 0.65,
+            swing_kp: 0.0,
+            swing_kd: 0.0,
+            swing_angle: 0.35,
+            swing_speed_gain: 0.1,
+            // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
+            prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
+        }
+    }
+}
+
+impl ReflexParams {
+    /// (parameter name, value) of every real-valued parameter.
+    pub fn named(&self) -> [(&'static str, f64); 28] {
+        [
+            ("reflex.gate_theta", self.gate_theta),
+            ("reflex.delay.hip", self.delay[0]),
+            ("reflex.delay.knee", self.delay[1]),
+            ("reflex.delay.ankle", self.delay[2]),
+            ("reflex.sol_force", self.sol_force),
+            ("reflex.gas_force", self.gas_force),
+            ("reflex.vas_force", self.vas_force),
+            ("reflex.ta_length", self.ta_length),
+            ("reflex.ta_offset", self.ta_offset),
+            ("reflex.sol_ta", self.sol_ta),
+            ("reflex.vas_knee", self.vas_knee),
+            ("reflex.vas_knee_offset", self.vas_knee_offset),
+            ("reflex.vas_contra", self.vas_contra),
+            ("reflex.trunk_kp", self.trunk_kp),
+            ("reflex.trunk_kd", self.trunk_kd),
+            ("reflex.trunk_ref", self.trunk_ref),
+            ("reflex.swing_init", self.swing_init),
+            ("reflex.hfl_length", self.hfl_length),
+            ("reflex.hfl_offset", self.hfl_offset),
+            ("reflex.ham_hfl", self.ham_hfl),
+            ("reflex.ham_offset", self.ham_offset),
+            ("reflex.hfl_lean", self.hfl_lean),
+            ("reflex.glu_force", self.glu_force),
+            ("reflex.ham_force", self.ham_force),
+            ("reflex.swing_kp", self.swing_kp),
+            ("reflex.swing_kd", self.swing_kd),
+            ("reflex.swing_angle", self.swing_angle),
+            ("reflex.swing_speed_gain", self.swing_speed_gain),
+        ]
+    }
+
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, x) in self.named() {
+            let ok = match name {
+                "reflex.gate_theta" => x > 0.0,
+                n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
+                "reflex.trunk_ref" | "reflex.swing_angle" | "reflex.swing_speed_gain" => true,
+                _ => x >= 0.0,
+            };
+            let rule = match name {
+                "reflex.gate_theta" => "> 0",
+                n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
+                _ => ">= 0",
+            };
+            check(name, x, ok, rule)?;
+        }
+        for (c, s0) in crate::CPGS.iter().zip(&self.prestim) {
+            for (h, x) in crate::HALVES.iter().zip(s0) {
+                check(&format!("prestim.{c}.{h}"), *x, (0.0..=1.0).contains(x), "in [0, 1]")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The (CPG, half-centre) groups whose representative muscle's force the reflexes read:
+/// GLU, HAM, GAS, VAS, SOL. The FMU has a `force` input for exactly these.
+pub const FORCE_FEEDBACK: [(usize, usize); 5] = [(HIP1, EXT), (HIP2, EXT), (KNEE, FLEX), (KNEE, EXT), (ANKLE, EXT)];
+/// The groups whose fiber length the reflexes read: HFL, HAM, TA.
+pub const LENGTH_FEEDBACK: [(usize, usize); 3] = [(HIP1, FLEX), (HIP2, EXT), (ANKLE, FLEX)];
+
+/// Longest neural delay (s).
+pub const MAX_DELAY: f64 = 0.1;
+
+/// What the reflexes of one leg read (already delayed where the table says so).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegSignals {
+    /// F/Fmax of each group's representative muscle, each at its group's delay.
+    pub force: [[f64; 2]; 4],
+    /// Fiber length (l_opt) of each group's representative muscle, at its group's delay.
+    pub fiber_length: [[f64; 2]; 4],
+    /// Knee flexion (rad) and its rate, at the knee delay.
+    pub knee_angle: f64,
+    pub knee_speed: f64,
+    /// Forward trunk lean (rad) and its rate, at the hip delay.
+    pub lean: f64,
+    pub lean_rate: f64,
+    /// Hip flexion (rad) and its rate, and the pelvis' forward speed (m/s), at the hip delay.
+    pub hip_angle: f64,
+    pub hip_speed: f64,
+    pub forward_speed: f64,
+    /// This leg's and the other leg's load (F/BW, filtered).
+    pub load: f64,
+    pub other_load: f64,
+    pub stance: bool,
+    /// In double support and the leg whose stance began first.
+    pub trailing: bool,
+}
+
+/// Reflex drive R of one leg's 8 groups (before the gate).
+pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> [[f64; 2]; 4] {
+    let pos = |x: f64| x.max(0.0);
+    let f = &s.force;
+    let l = &s.fiber_length;
+    let mut r = p.prestim;
+    let lean_error = s.lean - p.trunk_ref;
+    let ta_stretch = p.ta_length * pos(l[ANKLE][FLEX] - p.ta_offset);
+    if s.stance {
+        let load = s.load.clamp(0.0, 1.0);
+        let pd = p.trunk_kp * lean_error + p.trunk_kd * s.lean_rate;
+        r[ANKLE][EXT] += p.sol_force * f[ANKLE][EXT];
+        r[KNEE][FLEX] += p.gas_force * f[KNEE][FLEX];
+        let extending = s.knee_speed < 0.0;
+        let hyperextension = if extending {
+            p.vas_knee * pos(p.vas_knee_offset - s.knee_angle)
+        } else {
+            0.0
+        };
+        r[KNEE][EXT] += p.vas_force * f[KNEE][EXT] - hyperextension;
+        r[ANKLE][FLEX] += ta_stretch - p.sol_ta * f[ANKLE][EXT];
+        r[HIP1][EXT] += pos(pd) * load;
+        r[HIP2][EXT] += pos(pd) * load;
+        r[HIP1][FLEX] += pos(-pd) * load;
+        if s.trailing {
+            r[KNEE][EXT] -= p.vas_contra * s.other_load.clamp(0.0, 1.0);
+            r[HIP1][FLEX] += p.swing_init;
+            r[HIP1][EXT] -= p.swing_init;
+        }
+    } else {
+        r[HIP1][FLEX] += p.hfl_length * pos(l[HIP1][FLEX] - p.hfl_offset)
+            - p.ham_hfl * pos(l[HIP2][EXT] - p.ham_offset)
+            + p.hfl_lean * lean_error;
+        r[HIP1][EXT] += p.glu_force * f[HIP1][EXT];
+        r[HIP2][EXT] += p.ham_force * f[HIP2][EXT];
+        r[ANKLE][FLEX] += ta_stretch;
+        // thigh angle to the vertical: hip flexion plus the forward lean
+        let alpha = s.hip_angle + s.lean;
+        let alpha_rate = s.hip_speed + s.lean_rate;
+        let target = p.swing_angle + p.swing_speed_gain * s.forward_speed;
+        let u = p.swing_kp * (target - alpha) - p.swing_kd * alpha_rate;
+        r[HIP1][FLEX] += pos(u);
+        r[HIP1][EXT] += pos(-u);
+    }
+    r
+}
+
+/// The descending gate g ∈ [0, 1] from θMLR.
+pub fn gate(p: &ReflexParams, mlr_theta: f64) -> f64 {
+    (1.0 - mlr_theta / p.gate_theta).clamp(0.0, 1.0)
+}
+
+/// Which delay (0 hip, 1 knee, 2 ankle) a half-centre's signals use: the joint its group
+/// acts on, GAS (knee flex) as an ankle muscle like Geyer & Herr's.
+pub fn delay_level(cpg: usize, half: usize) -> usize {
+    match (cpg, half) {
+        (HIP1 | HIP2, _) => 0,
+        (KNEE, EXT) => 1,
+        _ => 2,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Geyer & Herr's gains without the prestimulation, so that each law shows alone.
+    fn gh() -> ReflexParams {
+        ReflexParams {
+            prestim: [[0.0; 2]; 4],
+            ..ReflexParams::default()
+        }
+    }
+
+    fn quiet(stance: bool) -> LegSignals {
+        LegSignals {
+            force: [[0.0; 2]; 4],
+            fiber_length: [[1.0; 2]; 4],
+            knee_angle: 0.5,
+            knee_speed: 0.0,
+            lean: 0.105,
+            lean_rate: 0.0,
+            hip_angle: 0.0,
+            hip_speed: 0.0,
+            forward_speed: 1.0,
+            load: 1.0,
+            other_load: 0.0,
+            stance,
+            trailing: false,
+        }
+    }
+
+    #[test]
+    fn stance_force_feedback_and_swing_length_feedback() {
+        let p = gh();
+        let mut s = quiet(true);
+        s.force[ANKLE][EXT] = 0.5;
+        let r = leg_drive(&p, &s);
+        assert_eq!(r[ANKLE][EXT], 1.2 * 0.5);
+        // SOL inhibits TA in stance; TA stretched 0.29 past its offset
+        assert!((r[ANKLE][FLEX] - (1.1 * 0.29 - 0.3 * 0.5)).abs() < 1e-12);
+        // upright at the reference lean: no hip PD
+        assert_eq!(r[HIP1][EXT], 0.0);
+        // leaning forward more than the reference: GLU and HAM pull the trunk back
+        s.lean = 0.2;
+        let r = leg_drive(&p, &s);
+        assert!((r[HIP1][EXT] - 1.91 * 0.095).abs() < 1e-12);
+        assert_eq!(r[HIP1][EXT], r[HIP2][EXT]);
+        assert_eq!(r[HIP1][FLEX], 0.0);
+        // swing: no SOL, HFL from its stretch minus the HAM stretch
+        let mut s = quiet(false);
+        s.force[ANKLE][EXT] = 0.5;
+        s.fiber_length[HIP2][EXT] = 0.9;
+        let r = leg_drive(&p, &s);
+        assert_eq!(r[ANKLE][EXT], 0.0);
+        assert!((r[HIP1][FLEX] - (0.35 * 0.4 - 4.0 * 0.05)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn swing_placement_drives_the_thigh_towards_a_speed_dependent_angle() {
+        let p = ReflexParams {
+            swing_kp: 2.0,
+            swing_kd: 0.5,
+            ..gh()
+        };
+        let off = leg_drive(&gh(), &quiet(false));
+        let mut s = quiet(false);
+        // thigh behind its target (0.35 + 0.1·1 m/s): the hip flexors pull it forward
+        s.hip_angle = 0.1 - s.lean;
+        let r = leg_drive(&p, &s);
+        assert!((r[HIP1][FLEX] - off[HIP1][FLEX] - 2.0 * 0.35).abs() < 1e-12);
+        assert_eq!(r[HIP1][EXT], off[HIP1][EXT]);
+        // past it and still swinging forward: the glutei brake
+        s.hip_angle = 0.6 - s.lean;
+        s.hip_speed = 1.0;
+        let r = leg_drive(&p, &s);
+        assert!((r[HIP1][EXT] - off[HIP1][EXT] - (2.0 * 0.15 + 0.5)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn knee_hyperextension_inhibits_vasti_only_while_extending() {
+        let p = gh();
+        let mut s = quiet(true);
+        s.force[KNEE][EXT] = 0.4;
+        s.knee_angle = 0.07;
+        s.knee_speed = 0.5; // flexing
+        assert!((leg_drive(&p, &s)[KNEE][EXT] - 1.15 * 0.4).abs() < 1e-12);
+        s.knee_speed = -0.5;
+        assert!((leg_drive(&p, &s)[KNEE][EXT] - (1.15 * 0.4 - 2.0 * 0.1)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_gate_closes_with_the_freezing_signal() {
+        let p = gh();
+        assert_eq!(gate(&p, 0.0), 1.0);
+        assert_eq!(gate(&p, 0.5), 0.5);
+        assert_eq!(gate(&p, 5.0), 0.0);
+    }
+}

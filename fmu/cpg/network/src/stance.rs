@@ -1,0 +1,120 @@
+//! Per-leg stance/swing switch from the foot load, with a minimum dwell time, and the phase
+//! reset it can trigger (`reset.enabled`).
+//!
+//! A leg enters stance when its filtered vertical load (heel + toe, F/BW) rises above
+//! `stance.load_on` and swing when it falls below `stance.load_off`, but only once it has been
+//! in its current phase for `stance.dwell` seconds: a bouncing contact would otherwise switch
+//! (and reset the rhythm) again and again (a prototype's lesson, `shared/design/objective.md`).
+//!
+//! Phase reset at touchdown: the leg's four RG pairs jump to their limit-cycle state at
+//! `phase_c + reset.phase` (the CPG's own phase offset plus a common touchdown phase), keeping
+//! their learned σs. Ground-contact resetting of a CPG's phase is the classic sensory
+//! entrainment of locomotor rhythm (Duysens & Pearson 1980 for load receptors; in robot
+//! controllers Aoi & Tsuchiya 2005, "Locomotion control of a biped robot using nonlinear
+//! oscillators", Autonomous Robots 19).
+
+use crate::params::{check, ParamError};
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StanceParams {
+    /// Load (F/BW) above which a swing leg touches down.
+    pub load_on: f64,
+    /// Load below which a stance leg lifts off.
+    pub load_off: f64,
+    /// Minimum time (s) in a phase before the next switch.
+    pub dwell: f64,
+    /// Reset the leg's RG phases at touchdown.
+    pub reset: bool,
+    /// Touchdown phase (fraction of a period) added to each CPG's phase.
+    pub reset_phase: f64,
+}
+
+impl Default for StanceParams {
+    fn default() -> Self {
+        StanceParams {
+            load_on: 0.1,
+            load_off: 0.05,
+            dwell: 0.15,
+            reset: false,
+            reset_phase: 0.0,
+        }
+    }
+}
+
+impl StanceParams {
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check("stance.load_on", self.load_on, self.load_on >= 0.0, ">= 0")?;
+        check(
+            "stance.load_off",
+            self.load_off,
+            (0.0..=self.load_on).contains(&self.load_off),
+            "in [0, stance.load_on]",
+        )?;
+        check("stance.dwell", self.dwell, self.dwell >= 0.0, ">= 0")?;
+        check(
+            "reset.phase",
+            self.reset_phase,
+            (0.0..=1.0).contains(&self.reset_phase),
+            "in [0, 1]",
+        )
+    }
+}
+
+/// The gait phase of one leg.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LegPhase {
+    pub stance: bool,
+    /// Time of the last switch (s, network time).
+    pub since: f64,
+}
+
+impl LegPhase {
+    /// The phase a leg starts in: stance when loaded above `load_on`.
+    pub fn initial(p: &StanceParams, load: f64) -> LegPhase {
+        LegPhase {
+            stance: load > p.load_on,
+            since: f64::NEG_INFINITY,
+        }
+    }
+
+    /// Update at time `t` with the leg's filtered load; true at a touchdown.
+    pub fn update(&mut self, p: &StanceParams, load: f64, t: f64) -> bool {
+        if t - self.since < p.dwell {
+            return false;
+        }
+        let switch = if self.stance {
+            load < p.load_off
+        } else {
+            load > p.load_on
+        };
+        if switch {
+            self.stance = !self.stance;
+            self.since = t;
+        }
+        switch && self.stance
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn switches_with_hysteresis_and_dwell() {
+        let p = StanceParams::default();
+        let mut leg = LegPhase::initial(&p, 0.0);
+        assert!(!leg.stance);
+        assert!(leg.update(&p, 0.5, 1.0), "touchdown");
+        // a bounce within the dwell time does not lift the leg off
+        assert!(!leg.update(&p, 0.0, 1.1));
+        assert!(leg.stance);
+        // between the thresholds nothing changes
+        assert!(!leg.update(&p, 0.07, 1.2));
+        assert!(leg.stance);
+        assert!(!leg.update(&p, 0.0, 1.2));
+        assert!(!leg.stance, "lift-off");
+        assert!(!leg.update(&p, 0.5, 1.3), "dwell after lift-off");
+        assert!(leg.update(&p, 0.5, 1.36));
+    }
+}

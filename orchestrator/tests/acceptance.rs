@@ -1,0 +1,115 @@
+//! The seed's results as end-to-end checks on the committed scenarios and parameter sets
+//! (issue 6): `normal` walks, `freezing` stops and restarts. They run the coupled FMUs through
+//! the orchestrator exactly as `gait run` does.
+
+use orchestrator::master::InitialInputs;
+use orchestrator::metrics::{freeze_metrics, metrics, read_emg_norms, Reference};
+use orchestrator::plots::Signals;
+use orchestrator::run::{run, RunOptions};
+use orchestrator::scenario::Scenario;
+use std::path::PathBuf;
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+}
+
+/// Run a committed scenario, optionally longer than written; the recorded signals.
+fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
+    let mut sc = Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap();
+    if let Some(d) = duration {
+        sc.duration = d;
+    }
+    let out = std::env::temp_dir().join(format!("gait-acceptance-{name}-{}", std::process::id()));
+    let opts = RunOptions {
+        system: root().join("system/SystemStructure.ssd"),
+        fmu_dir: std::env::var_os("GAIT_FMU_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| root().join("target/fmu")),
+        out: out.clone(),
+        force: true,
+        scheme: None,
+        initial_inputs: InitialInputs::FromOutputs,
+        reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+    };
+    let summary = run(&sc, &opts, |_, _| ()).unwrap();
+    assert!(summary.completed, "{name}: {:?}", summary.error);
+    let s = Signals::read(&out.join("signals.csv")).unwrap();
+    std::fs::remove_dir_all(&out).ok();
+    s
+}
+
+fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
+    let v = s.get(name).unwrap();
+    let sel: Vec<f64> = s
+        .time
+        .iter()
+        .zip(v)
+        .filter(|(t, _)| **t >= a && **t <= b)
+        .map(|(_, x)| *x)
+        .collect();
+    sel.iter().sum::<f64>() / sel.len() as f64
+}
+
+#[test]
+#[ignore = "issue 6 open: the committed gait misses these targets (numbers in the README); run with --ignored"]
+fn normal_walks_like_the_seed() {
+    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
+    let long = run_scenario("normal", Some(8.0));
+    let to8 = metrics(&long, &reference, &emg, 2.0).unwrap();
+    assert!(!to8.fell, "falls at {:.2} s (before 8 s)", to8.time_survived);
+    let m = metrics(&long.until(6.0), &reference, &emg, 2.0).unwrap();
+    eprintln!("{m:#?}");
+    assert!(
+        (0.8..=1.4).contains(&m.mean_forward_speed),
+        "speed over 2-6 s {:.3} m/s",
+        m.mean_forward_speed
+    );
+    assert!(
+        m.heel_strikes_right >= 3 && m.heel_strikes_left >= 3 && m.alternating,
+        "heel strikes {} right, {} left, alternating {}",
+        m.heel_strikes_right,
+        m.heel_strikes_left,
+        m.alternating
+    );
+    assert!(
+        m.stance_foot_slip < 0.05,
+        "stance-foot slip {:.3} m/s",
+        m.stance_foot_slip
+    );
+    assert!(m.similarity >= 0.75, "S against Winter {:.3}", m.similarity);
+    assert!(
+        m.pelvis_vertical_excursion <= 0.08,
+        "pelvis excursion {:.3} m",
+        m.pelvis_vertical_excursion
+    );
+    assert!(
+        m.mean_harness_share_of_body_weight < 0.30,
+        "harness {:.3} of body weight",
+        m.mean_harness_share_of_body_weight
+    );
+}
+
+#[test]
+#[ignore = "issue 6 open: the committed gait misses these targets (numbers in the README); run with --ignored"]
+fn freezing_stops_and_restarts_like_the_seed() {
+    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let s = run_scenario("freezing", None);
+    let m = metrics(&s, &reference, &[], 2.0).unwrap();
+    assert!(!m.fell, "falls at {:.2} s", m.time_survived);
+    let f = freeze_metrics(&s, (3.0, 7.0)).unwrap();
+    eprintln!("{f:#?}");
+    let excitation: f64 = {
+        let names: Vec<String> = ["r", "l"]
+            .iter()
+            .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
+            .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
+            .collect();
+        names.iter().map(|n| mean_between(&s, n, 3.1, 7.0)).sum::<f64>() / names.len() as f64
+    };
+    assert!(excitation <= 0.05, "mean excitation 3.1-7 s {excitation:.3}");
+    let stop = f.time_to_stop.map(|d| 3.0 + d);
+    assert!(stop.is_some_and(|t| t <= 5.0), "speed below 0.1 m/s at {stop:?} s");
+    let restart = mean_between(&s, "body.pelvis.vx", 9.0, 12.0);
+    assert!(restart >= 0.7, "mean speed 9-12 s {restart:.3} m/s");
+}
