@@ -272,6 +272,7 @@ pub struct GaitMetrics {
     /// mean horizontal speed of the loaded foot points (heel while the heel is loaded, toes while
     /// the toes are), m/s
     pub stance_foot_slip: f64,
+    /// mean over the run (until a fall) of the summed absolute joint-limit torques, N·m
     pub mean_limit_torque: f64,
     pub similarity: f64,
     pub similarity_shift: usize,
@@ -293,9 +294,11 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 }
 
 /// A fall: the pelvis below 70 % of its start height, or the harness carrying more than half the
-/// body weight on average over the last 0.5 s. Returns the sample index.
-pub fn first_fall(t: &[f64], pelvis_height: &[f64], harness: &[f64]) -> Option<usize> {
-    let mut watch = FallWatch::new(pelvis_height.first().copied()?);
+/// body weight on average over the last 0.5 s, except within `holds` (and 1 s after each): the
+/// windows where the descending command freezes the gait and the harness is meant to hold the
+/// silent body (the seed's freezing of gait). Returns the sample index.
+pub fn first_fall(t: &[f64], pelvis_height: &[f64], harness: &[f64], holds: &[(f64, f64)]) -> Option<usize> {
+    let mut watch = FallWatch::new(pelvis_height.first().copied()?, holds);
     (0..t.len()).find(|&i| watch.push(t[i], pelvis_height[i], harness[i]))
 }
 
@@ -304,26 +307,37 @@ pub struct FallWatch {
     start_height: f64,
     window: std::collections::VecDeque<(f64, f64)>,
     sum: f64,
+    first: Option<f64>,
+    holds: Vec<(f64, f64)>,
 }
 
+/// How long after a hold window the harness may still carry the body (getting up again).
+pub const HOLD_RECOVERY: f64 = 1.0;
+
 impl FallWatch {
-    pub fn new(start_height: f64) -> FallWatch {
+    pub fn new(start_height: f64, holds: &[(f64, f64)]) -> FallWatch {
         FallWatch {
             start_height,
             window: std::collections::VecDeque::new(),
             sum: 0.0,
+            first: None,
+            holds: holds.to_vec(),
         }
     }
 
-    /// Add a sample; true once the body has fallen.
+    /// Add a sample; true once the body has fallen. The harness criterion needs a full 0.5 s
+    /// of samples (a short transient at the start is not a fall).
     pub fn push(&mut self, t: f64, pelvis_height: f64, harness: f64) -> bool {
+        let first = *self.first.get_or_insert(t);
         self.window.push_back((t, harness));
         self.sum += harness;
         while self.window.front().is_some_and(|(t0, _)| *t0 < t - 0.5) {
             self.sum -= self.window.pop_front().expect("non-empty").1;
         }
         let carried = self.sum / self.window.len() as f64;
-        pelvis_height < 0.7 * self.start_height || carried > 0.5 * BODY_WEIGHT
+        let full_window = t - first >= 0.5 - 1e-9;
+        let held = self.holds.iter().any(|(a, b)| t >= *a && t < b + HOLD_RECOVERY);
+        pelvis_height < 0.7 * self.start_height || (full_window && !held && carried > 0.5 * BODY_WEIGHT)
     }
 }
 
@@ -333,6 +347,7 @@ pub fn metrics(
     reference: &Reference,
     emg_norms: &[(String, String)],
     window_start: f64,
+    holds: &[(f64, f64)],
 ) -> Option<GaitMetrics> {
     let t = &s.time;
     let g = |n: &str| s.get(&format!("body.{n}"));
@@ -346,7 +361,7 @@ pub fn metrics(
     };
     // falls: pelvis below 70 % of its start height, or the harness carrying most of the weight
     let harness = g("harness.force")?;
-    let fall_at = first_fall(t, ty, harness);
+    let fall_at = first_fall(t, ty, harness, holds);
     m.fell = fall_at.is_some();
     m.time_survived = fall_at.map_or(end - t[0], |i| t[i] - t[0]);
     m.peak_harness_force = harness.iter().cloned().fold(0.0, f64::max);
@@ -414,7 +429,9 @@ pub fn metrics(
         .iter()
         .filter_map(|j| g(&format!("joint.{j}.limit_torque")))
         .collect();
-    m.mean_limit_torque = mean(idx.iter().map(|&i| limits.iter().map(|c| c[i].abs()).sum::<f64>()));
+    // over the whole run (until a fall): a body that falls before the window leaned on its stops too
+    let until = fall_at.unwrap_or(t.len());
+    m.mean_limit_torque = mean((0..until).map(|i| limits.iter().map(|c| c[i].abs()).sum::<f64>()));
     // kinematic similarity over the mean right cycle
     if sr.len() >= 2 {
         let deg = 180.0 / std::f64::consts::PI;
@@ -450,7 +467,8 @@ pub fn metrics(
 /// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
 ///   step with both legs, heels down;
 /// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep;
-/// - g_limits = 1/(1 + (τ̄/30 N·m)²), τ̄ the mean over the window of the summed joint-limit torques:
+/// - g_limits = 1/(1 + (τ̄/50 N·m)²), τ̄ the mean over the run (until a fall) of the summed
+///   joint-limit torques:
 ///   a body must stand and walk on its muscles, not lean on its joint stops (the searches found
 ///   gaits propped on locked knees, hips and ankles at their limits, τ̄ ≈ 300 N·m; human gait
 ///   barely touches them).
@@ -482,7 +500,7 @@ impl Score {
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
         let stepping = survive * speed * steps;
         let moving = 0.4 + 0.3 * speed + 0.3 * steps;
-        let limits = 1.0 / (1.0 + (m.mean_limit_torque / 30.0).powi(2));
+        let limits = 1.0 / (1.0 + (m.mean_limit_torque / 50.0).powi(2));
         let total = limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
         Score {
             total,

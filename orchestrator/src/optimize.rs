@@ -213,7 +213,8 @@ impl Problem {
             }
         };
         record(&m, &mut cols, &mut time);
-        let mut watch = FallWatch::new(m.outputs(body)[ty]);
+        let holds = crate::run::freeze_windows(sc);
+        let mut watch = FallWatch::new(m.outputs(body)[ty], &holds);
         let steps = (duration / sc.step - 1e-9).ceil() as usize;
         for _ in 0..steps {
             if m.step().is_err() {
@@ -227,7 +228,8 @@ impl Problem {
         }
         let simulated = m.time() - sc.start;
         let signals = Signals::from_columns(time, names.into_iter().zip(cols).collect());
-        let gm: GaitMetrics = metrics(&signals, &self.reference, &[], sc.start + 2.0).ok_or("no body signals")?;
+        let gm: GaitMetrics =
+            metrics(&signals, &self.reference, &[], sc.start + 2.0, &holds).ok_or("no body signals")?;
         // a stopped episode is judged against the full duration
         let mut gm = gm;
         if simulated < duration - 1e-9 {

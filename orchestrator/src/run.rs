@@ -190,8 +190,8 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     drop(rec);
     let window = scenario.start + (2.0f64).min(scenario.duration / 3.0);
     let recorded = Signals::read(&signals)?;
-    let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window);
     let windows = freeze_windows(scenario);
+    let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window, &windows);
     let freezing = windows
         .iter()
         .filter_map(|w| crate::metrics::freeze_metrics(&recorded, *w))

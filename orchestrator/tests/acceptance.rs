@@ -56,9 +56,9 @@ fn normal_walks_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
     let long = run_scenario("normal", Some(8.0));
-    let to8 = metrics(&long, &reference, &emg, 2.0).unwrap();
+    let to8 = metrics(&long, &reference, &emg, 2.0, &[]).unwrap();
     assert!(!to8.fell, "falls at {:.2} s (before 8 s)", to8.time_survived);
-    let m = metrics(&long.until(6.0), &reference, &emg, 2.0).unwrap();
+    let m = metrics(&long.until(6.0), &reference, &emg, 2.0, &[]).unwrap();
     eprintln!("{m:#?}");
     assert!(
         (0.8..=1.4).contains(&m.mean_forward_speed),
@@ -95,7 +95,8 @@ fn normal_walks_like_the_seed() {
 fn freezing_stops_and_restarts_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let s = run_scenario("freezing", None);
-    let m = metrics(&s, &reference, &[], 2.0).unwrap();
+    // the harness may hold the silent body during the freeze (and 1 s after it)
+    let m = metrics(&s, &reference, &[], 2.0, &[(3.0, 7.0)]).unwrap();
     assert!(!m.fell, "falls at {:.2} s", m.time_survived);
     let f = freeze_metrics(&s, (3.0, 7.0)).unwrap();
     eprintln!("{f:#?}");

@@ -109,7 +109,7 @@ fn a_human_like_walk_measures_like_one() {
     let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
     let norms = read_emg_norms(&data("emg_onoff_timing_normative.csv")).unwrap();
     let s = synthetic_walk(1.2, 0.9, 8.0);
-    let m = metrics(&s, &r, &norms, 2.0).unwrap();
+    let m = metrics(&s, &r, &norms, 2.0, &[]).unwrap();
     assert!((m.mean_forward_speed - 1.2).abs() < 1e-9);
     assert!(
         m.heel_strikes_right >= 5 && m.heel_strikes_left >= 5 && m.alternating,
@@ -133,14 +133,14 @@ fn a_human_like_walk_measures_like_one() {
 fn standing_still_has_no_strides_and_no_similarity() {
     let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
     let s = synthetic_walk(0.0, 0.0, 6.0);
-    let m = metrics(&s, &r, &[], 2.0).unwrap();
+    let m = metrics(&s, &r, &[], 2.0, &[]).unwrap();
     assert_eq!((m.heel_strikes_right, m.similarity), (0, 0.0));
     assert_eq!(m.mean_forward_speed, 0.0);
 }
 
 fn score_of(speed: f64, duration: f64, v: Variant) -> f64 {
     let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
-    metrics(&variant_walk(speed, 0.9, duration, v), &r, &[], 2.0)
+    metrics(&variant_walk(speed, 0.9, duration, v), &r, &[], 2.0, &[])
         .unwrap()
         .score
         .total
@@ -216,4 +216,34 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
     // an early fall stays below anything that does not fall
     let of = |n: &str| cases.iter().find(|c| c.0 == n).unwrap().1;
     assert!(of("forward dive falling at 3 s") < of("tiptoe creeping, sliding feet"));
+}
+
+#[test]
+fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
+    use orchestrator::metrics::FallWatch;
+    let bw = BODY_WEIGHT;
+    let fell_at = |load: &dyn Fn(f64) -> f64| {
+        let mut w = FallWatch::new(0.95, &[]);
+        (0..2000).map(|k| k as f64 * 1e-3).find(|&t| w.push(t, 0.95, load(t)))
+    };
+    // the whole body weight for 0.2 s after the start, then nothing
+    assert_eq!(fell_at(&|t| if t < 0.2 { bw } else { 0.0 }), None);
+    // 60 % of it from 1 s on: a fall once the 0.5 s mean passes half the weight
+    let t = fell_at(&|t| if t >= 1.0 { 0.6 * bw } else { 0.0 }).unwrap();
+    assert!((1.4..1.5).contains(&t), "fell at {t}");
+    // the pelvis below 70 % of its start height is a fall at once
+    let mut w = FallWatch::new(0.95, &[]);
+    assert!(w.push(0.0, 0.6, 0.0));
+    // a hold window (a commanded freeze) lets the harness carry the body, until 1 s after it
+    let held_until = |load: f64| {
+        let mut w = FallWatch::new(0.95, &[(1.0, 3.0)]);
+        (0..6000)
+            .map(|k| k as f64 * 1e-3)
+            .find(|&t| w.push(t, 0.95, if t >= 1.0 { load } else { 0.0 }))
+    };
+    let t = held_until(bw).unwrap();
+    assert!((4.0..4.01).contains(&t), "fell at {t}");
+    let mut w = FallWatch::new(0.95, &[(1.0, 3.0)]);
+    assert!(!w.push(0.0, 0.95, 0.0));
+    assert!(w.push(2.0, 0.6, bw), "the pelvis rule still holds in a hold window");
 }

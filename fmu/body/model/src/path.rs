@@ -9,6 +9,7 @@ use crate::data::{ModelData, MuscleData, WrapData};
 use crate::kinematics::{foot, hip, rotate, shank, thigh, Geometry, Pose, NQ, PELVIS};
 use crate::spline::Spline;
 use crate::wrap::{wrap, Quadrant};
+use smallvec::SmallVec;
 
 #[derive(Debug, Clone, PartialEq)]
 enum Anchor {
@@ -123,6 +124,10 @@ struct Node {
     /// the next part (to the following node) is an arc of this length on this cylinder
     arc: Option<(f64, usize)>,
 }
+
+/// Nodes of one path: anchors plus two tangent points per active wrap (at most 8 + 2·2 here).
+const INLINE_NODES: usize = 16;
+type Nodes = SmallVec<[Node; INLINE_NODES]>;
 
 /// MTU length and its gradient.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -278,7 +283,8 @@ impl PathModel {
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
         let path = &self.paths[m];
-        let mut nodes: Vec<Node> = path
+        // on the stack: this runs 44 times per force evaluation
+        let mut nodes: Nodes = path
             .anchors
             .iter()
             .enumerate()
@@ -309,7 +315,7 @@ impl PathModel {
         // ∂L/∂q = Σ over straight parts a→b of ê·(J_b − J_a) = Σ_nodes J_nᵀ·(ê_in − ê_out)
         let mut length = 0.0;
         let mut gradient = [0.0; NQ];
-        let mut pull = vec![[0.0f64; 2]; nodes.len()];
+        let mut pull: SmallVec<[[f64; 2]; INLINE_NODES]> = smallvec::smallvec![[0.0f64; 2]; nodes.len()];
         for (i, w) in nodes.windows(2).enumerate() {
             let (a, b) = (&w[0], &w[1]);
             if let Some((arc, _)) = a.arc {
@@ -337,7 +343,7 @@ impl PathModel {
     /// With several wraps in a row, each wrap's tangent points were found for its neighbours'
     /// first guess; re-solve each against the current neighbours until the path stops moving, so
     /// that it is a geodesic and the envelope-theorem gradient holds.
-    fn settle_wraps(&self, pose: &Pose, nodes: &mut Vec<Node>) {
+    fn settle_wraps(&self, pose: &Pose, nodes: &mut Nodes) {
         // Gauss–Seidel sweeps over the wraps, accelerated with Anderson mixing of depth 1 on the
         // tangent points (plain sweeps converge linearly, ≈ 0.25 per sweep: 13–16 sweeps for the gastrocnemii, 5 with
         // the mixing)
