@@ -454,6 +454,7 @@
     <!-- 420 --><ScalarVariable name="muscle.tibant_l.normalized_force" valueReference="419" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 421 --><ScalarVariable name="muscle.soleus_l.normalized_force" valueReference="420" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 422 --><ScalarVariable name="muscle.bfsh_l.normalized_force" valueReference="421" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- 423 --><ScalarVariable name="muscles.passive_scale" valueReference="422" description="scale of every muscle passive fiber force (1 = Rajagopal with the De Groote curve)" causality="parameter" variability="fixed"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

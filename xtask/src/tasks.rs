@@ -31,7 +31,7 @@ pub fn main_job() -> Result<()> {
     package::package(&[])?;
     run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
     let gait = package::target_dir().join("release/gait");
-    for scenario in ["normal", "freezing"] {
+    for scenario in ["normal", "freezing", "seed-normal"] {
         // the main job may redo its own output folders
         run(Command::new(&gait)
             .args(["run", scenario, "--force"])

@@ -44,6 +44,8 @@ pub struct LimitParams {
 pub struct BodyParams {
     pub muscles: bool,
     pub all_rigid_tendons: bool,
+    /// Scale of every muscle's passive fiber force (1 = Rajagopal).
+    pub passive_scale: f64,
     pub contact_enabled: bool,
     pub contact: ContactParams,
     pub harness: HarnessParams,
@@ -55,6 +57,7 @@ impl Default for BodyParams {
         BodyParams {
             muscles: true,
             all_rigid_tendons: false,
+            passive_scale: 1.0,
             contact_enabled: true,
             contact: ContactParams::default(),
             harness: HarnessParams {
@@ -127,7 +130,10 @@ impl BodyModel {
         let muscles: Vec<Muscle> = data
             .muscles
             .iter()
-            .map(|m| Muscle::new(m, params.all_rigid_tendons))
+            .map(|m| Muscle {
+                passive_scale: params.passive_scale,
+                ..Muscle::new(m, params.all_rigid_tendons)
+            })
             .collect();
         let mut n = 0;
         let fiber_state = muscles

@@ -22,6 +22,8 @@ pub struct Muscle {
     pub damping: f64,
     pub rigid: bool,
     pub passive_strain: f64,
+    /// Scale of the passive fiber force (1 = Rajagopal's muscles with De Groote's curve).
+    pub passive_scale: f64,
 }
 
 /// A muscle's state of the moment.
@@ -46,7 +48,13 @@ impl Muscle {
             damping: d.damping,
             rigid: d.rigid_tendon || all_rigid,
             passive_strain: d.passive_strain,
+            passive_scale: 1.0,
         }
+    }
+
+    /// The passive fiber force multiplier at normalized length `l`.
+    fn passive(&self, l: f64) -> f64 {
+        self.passive_scale * passive_force_length(l, self.passive_strain)
     }
 
     fn cos_pennation(&self, fiber_length: f64) -> f64 {
@@ -56,9 +64,7 @@ impl Muscle {
 
     /// Fiber force multiplier (force along the fiber / Fmax) at normalized length and velocity.
     pub fn fiber_multiplier(&self, a: f64, l: f64, v: f64) -> f64 {
-        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0))
-            + passive_force_length(l, self.passive_strain)
-            + self.damping * v
+        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0)) + self.passive(l) + self.damping * v
     }
 
     /// Rigid tendon: state from the MTU length and lengthening speed.
@@ -82,7 +88,7 @@ impl Muscle {
         let cos = self.cos_pennation(lf);
         let tendon = (mtu_length - lf * cos) / self.slack_length;
         let ft = tendon_force_length(tendon);
-        let target = ft / cos - passive_force_length(l, self.passive_strain);
+        let target = ft / cos - self.passive(l);
         let fl = a * active_force_length(l);
         // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
