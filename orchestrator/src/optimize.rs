@@ -148,7 +148,8 @@ pub struct Evaluation {
 }
 
 impl Problem {
-    fn values(&self, x: &[f64]) -> Vec<f64> {
+    /// The parameter values at a point of the unit cube (clamped into the bounds).
+    pub fn values(&self, x: &[f64]) -> Vec<f64> {
         self.dims
             .iter()
             .zip(x)
@@ -394,6 +395,28 @@ pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &
     }
 }
 
+/// The components whose parameters the search varies: `cpg` always (its set is the search's
+/// product), then any other in the order of the dimensions.
+pub fn searched_components(problem: &Problem) -> Vec<String> {
+    let mut out = vec!["cpg".to_string()];
+    for d in &problem.dims {
+        let c = d.name.split_once('.').map(|x| x.0).unwrap_or(&d.name);
+        if !out.iter().any(|o| o == c) {
+            out.push(c.to_string());
+        }
+    }
+    out
+}
+
+/// Where the best values of a component go: `best.ssv` for the CPG, `best-<component>.ssv` else.
+pub fn best_set_file(component: &str) -> String {
+    if component == "cpg" {
+        "best.ssv".into()
+    } else {
+        format!("best-{component}.ssv")
+    }
+}
+
 /// The search's objective for CMA-ES (minimized): −score, plus the out-of-bounds penalty.
 pub fn objective(x: &[f64], r: &Result<Evaluation, String>) -> f64 {
     let outside: f64 = x.iter().map(|u| (u - u.clamp(0.0, 1.0)).powi(2)).sum();
@@ -479,8 +502,11 @@ pub fn search(
         ck.history.push((ck.es.generation, gen_best));
         ck.write(&ckpt_path)?;
         if let Some((x, _)) = &ck.best {
-            let set = best_parameter_set(problem, x, "cpg", &format!("optimized-{name}"));
-            std::fs::write(opts.out.join("best.ssv"), set.to_xml()).map_err(|e| format!("writing best.ssv: {e}"))?;
+            for component in searched_components(problem) {
+                let set = best_parameter_set(problem, x, &component, &format!("optimized-{name}"));
+                let file = best_set_file(&component);
+                std::fs::write(opts.out.join(&file), set.to_xml()).map_err(|e| format!("writing {file}: {e}"))?;
+            }
         }
         progress(&ck, &results);
     }

@@ -89,8 +89,9 @@ pub struct Scenario {
     /// component → .ssv file
     #[serde(default)]
     pub parameters: BTreeMap<String, PathBuf>,
-    /// `component.parameter` → value, applied after the parameter sets
-    #[serde(default)]
+    /// `component.parameter` → value, applied after the parameter sets (a Boolean parameter
+    /// takes `true`/`false` or 1/0)
+    #[serde(default, deserialize_with = "numbers_or_flags")]
     pub set: BTreeMap<String, f64>,
     #[serde(default, rename = "schedule")]
     pub schedules: Vec<Schedule>,
@@ -98,6 +99,25 @@ pub struct Scenario {
 
 fn default_step() -> f64 {
     1e-3
+}
+
+/// `[set]` values: numbers, or `true`/`false` for Boolean parameters (as 1/0, the value the
+/// master writes to an FMU's Boolean).
+fn numbers_or_flags<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<String, f64>, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Value {
+        Number(f64),
+        Flag(bool),
+    }
+    let raw = BTreeMap::<String, Value>::deserialize(d)?;
+    Ok(raw
+        .into_iter()
+        .map(|(k, v)| match v {
+            Value::Number(x) => (k, x),
+            Value::Flag(b) => (k, if b { 1.0 } else { 0.0 }),
+        })
+        .collect())
 }
 
 impl Scenario {
@@ -185,5 +205,17 @@ mod tests {
         assert!(Scenario::parse("name = 'x'\nduration = 1.0\nspeed = 3", base)
             .unwrap_err()
             .contains("speed"));
+        assert!(Scenario::parse("name = 'x'\nduration = 1.0\n[set]\n'cpg.a' = 'on'", base).is_err());
+    }
+
+    #[test]
+    fn set_takes_numbers_and_flags() {
+        let s = Scenario::parse(
+            "name = 'x'\nduration = 1.0\n[set]\n'cpg.a' = true\n'cpg.b' = false\n'cpg.c' = 2\n'cpg.d' = 0.5",
+            Path::new("."),
+        )
+        .unwrap();
+        let v: Vec<f64> = s.set.values().copied().collect();
+        assert_eq!(v, [1.0, 0.0, 2.0, 0.5]);
     }
 }

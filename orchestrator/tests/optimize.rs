@@ -90,6 +90,25 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
 }
 
 #[test]
+fn a_searched_body_parameter_lands_in_its_own_set() {
+    let names = vec!["cpg.knee.w_m".to_string(), "body.muscles.passive_scale".to_string()];
+    let p = short_problem(Some(names), &[]).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let ck = search(&p, &opts(dir.path(), 1, false), |_, _| ()).unwrap();
+    let x = &ck.best.as_ref().unwrap().0;
+    let read = |f: &str| std::fs::read_to_string(dir.path().join(f)).unwrap();
+    let (cpg, body) = (read("best.ssv"), read("best-body.ssv"));
+    assert!(cpg.contains("\"knee.w_m\"") && !cpg.contains("passive_scale"), "{cpg}");
+    assert!(
+        body.contains("\"muscles.passive_scale\"") && !body.contains("w_m"),
+        "{body}"
+    );
+    let set = best_parameter_set(&p, x, "body", "b");
+    assert_eq!(set.values.len(), 1);
+    assert_eq!(set.values[0].1, p.values(x)[1]);
+}
+
+#[test]
 fn bad_search_input_is_named() {
     let e = short_problem(Some(vec!["cpg.hip1.nonsense".into()]), &[])
         .err()

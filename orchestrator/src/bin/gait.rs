@@ -160,14 +160,20 @@ fn optimize(
             .expect("valid template")
             .progress_chars("=> "),
     );
+    // without a terminal (a log file, CI) the bar is hidden: one line per generation instead
+    let log_lines = !std::io::IsTerminal::is_terminal(&std::io::stderr());
     let start = std::time::Instant::now();
     let mut evaluations = 0u64;
     let ck = search(&problem, &opts, |ck, results| {
         if let Some((_, ev)) = &ck.best {
-            bar.set_message(format!(
+            let message = format!(
                 "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s)",
                 ck.es.generation, ev.score, ev.similarity, ev.survive, ev.speed, ev.steps, ev.slip, ev.limits, ev.mean_forward_speed
-            ));
+            );
+            if log_lines {
+                println!("{message} [{:.0} s]", start.elapsed().as_secs_f64());
+            }
+            bar.set_message(message);
         }
         let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
         if let Some(e) = failures.first() {

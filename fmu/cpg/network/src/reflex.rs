@@ -25,8 +25,8 @@
 //! The last row is the swing-leg placement of Song & Geyer 2015 ("A neural circuitry that
 //! emphasizes spinal feedback generates diverse behaviours of human locomotion", J Physiol
 //! 593(16)), in SIMBICON's form (Yin et al. 2007): a PD on the thigh's angle to the vertical
-//! α = hip flexion − trunk pitch towards α* = α₀ + c_v·v (v the pelvis' forward speed), so a
-//! faster body steps further ahead. Off at the default k_sp = k_sd = 0 (Geyer & Herr 2010 has
+//! α = hip flexion − forward trunk lean towards α* = α₀ + c_v·v (v the pelvis' forward speed),
+//! so a faster body steps further ahead. Off at the default k_sp = k_sd = 0 (Geyer & Herr 2010 has
 //! none).
 //!
 //! Every group also gets a constant prestimulation S0 (`prestim.<cpg>.<half>`; Geyer & Herr:
@@ -255,9 +255,9 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> [[f64; 2]; 4] {
         r[HIP1][EXT] += p.glu_force * f[HIP1][EXT];
         r[HIP2][EXT] += p.ham_force * f[HIP2][EXT];
         r[ANKLE][FLEX] += ta_stretch;
-        // thigh angle to the vertical: hip flexion plus the forward lean
-        let alpha = s.hip_angle + s.lean;
-        let alpha_rate = s.hip_speed + s.lean_rate;
+        // thigh angle to the vertical: hip flexion (thigh to pelvis) minus the forward lean
+        let alpha = s.hip_angle - s.lean;
+        let alpha_rate = s.hip_speed - s.lean_rate;
         let target = p.swing_angle + p.swing_speed_gain * s.forward_speed;
         let u = p.swing_kp * (target - alpha) - p.swing_kd * alpha_rate;
         r[HIP1][FLEX] += pos(u);
@@ -346,13 +346,14 @@ mod tests {
         };
         let off = leg_drive(&gh(), &quiet(false));
         let mut s = quiet(false);
-        // thigh behind its target (0.35 + 0.1·1 m/s): the hip flexors pull it forward
-        s.hip_angle = 0.1 - s.lean;
+        // trunk leaning forward 0.105 rad: a thigh 0.1 rad forward of the vertical is flexed
+        // 0.205 rad at the hip, behind its target (0.35 + 0.1·1 m/s): the hip flexors pull it
+        s.hip_angle = 0.1 + s.lean;
         let r = leg_drive(&p, &s);
         assert!((r[HIP1][FLEX] - off[HIP1][FLEX] - 2.0 * 0.35).abs() < 1e-12);
         assert_eq!(r[HIP1][EXT], off[HIP1][EXT]);
         // past it and still swinging forward: the glutei brake
-        s.hip_angle = 0.6 - s.lean;
+        s.hip_angle = 0.6 + s.lean;
         s.hip_speed = 1.0;
         let r = leg_drive(&p, &s);
         assert!((r[HIP1][EXT] - off[HIP1][EXT] - (2.0 * 0.15 + 0.5)).abs() < 1e-12);
