@@ -455,6 +455,7 @@
     <!-- 421 --><ScalarVariable name="muscle.soleus_l.normalized_force" valueReference="420" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 422 --><ScalarVariable name="muscle.bfsh_l.normalized_force" valueReference="421" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 423 --><ScalarVariable name="muscles.passive_scale" valueReference="422" description="scale of every muscle passive fiber force (1 = Rajagopal with the De Groote curve)" causality="parameter" variability="fixed"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 424 --><ScalarVariable name="muscles.walker_knee" valueReference="423" description="the paths of the muscles crossing the knee follow the Walker knee's tibial translation and rotation (false: the shank's pin alone)" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

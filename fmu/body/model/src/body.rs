@@ -46,6 +46,9 @@ pub struct BodyParams {
     pub all_rigid_tendons: bool,
     /// Scale of every muscle's passive fiber force (1 = Rajagopal).
     pub passive_scale: f64,
+    /// The knee-crossing muscles' paths follow the Walker knee's tibial motion (see
+    /// [`crate::path::WalkerKnee`]); off: the shank's pin alone.
+    pub walker_knee: bool,
     pub contact_enabled: bool,
     pub contact: ContactParams,
     pub harness: HarnessParams,
@@ -58,6 +61,7 @@ impl Default for BodyParams {
             muscles: true,
             all_rigid_tendons: false,
             passive_scale: 1.0,
+            walker_knee: true,
             contact_enabled: true,
             contact: ContactParams::default(),
             harness: HarnessParams {
@@ -126,7 +130,7 @@ fn limit_torque(p: &LimitParams, q: f64, qd: f64, (lo, hi): (f64, f64)) -> f64 {
 impl BodyModel {
     pub fn new(params: BodyParams) -> Result<BodyModel, String> {
         let data = ModelData::load();
-        let paths = PathModel::new(&data)?;
+        let paths = PathModel::new(&data, params.walker_knee)?;
         let muscles: Vec<Muscle> = data
             .muscles
             .iter()

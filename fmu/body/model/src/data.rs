@@ -98,6 +98,7 @@ struct SphereRow {
 struct AxisRow {
     joint: String,
     transform_axis: String,
+    axis: String,
     function_type: String,
     function_data: String,
 }
@@ -106,7 +107,9 @@ struct AxisRow {
 struct JointRow {
     joint: String,
     parent_offset_translation: String,
+    parent_offset_orientation_xyz_rad: String,
     child_offset_translation: String,
+    child_offset_orientation_xyz_rad: String,
 }
 
 /// One muscle's parameters.
@@ -178,6 +181,15 @@ pub struct ModelData {
     pub patella_tx: (Vec<f64>, Vec<f64>),
     pub patella_ty: (Vec<f64>, Vec<f64>),
     pub patella_tz: f64,
+    /// Orientation (body-fixed x-y-z angles) of the Walker knee's parent and child offset frames
+    /// (the same for both in Rajagopal's model).
+    pub knee_frame_rotation: [f64; 3],
+    /// Walker knee splines of the knee angle: rotation about the joint frame's z and y axes,
+    /// translation along its y and z axes (its x axis is the flexion axis).
+    pub knee_rotation_z: (Vec<f64>, Vec<f64>),
+    pub knee_rotation_y: (Vec<f64>, Vec<f64>),
+    pub knee_translation_y: (Vec<f64>, Vec<f64>),
+    pub knee_translation_z: (Vec<f64>, Vec<f64>),
 }
 
 fn spline_data(s: &str) -> (Vec<f64>, Vec<f64>) {
@@ -284,11 +296,27 @@ impl ModelData {
                 .unwrap_or_else(|| panic!("no joint {name}"))
         };
         let axes: Vec<AxisRow> = rows("custom_joint_axes.csv", JOINT_AXES);
-        let axis = |ax: &str| {
+        let axis_of = |joint: &str, ax: &str| {
             axes.iter()
-                .find(|a| a.joint == "patellofemoral_r" && a.transform_axis == ax)
-                .unwrap_or_else(|| panic!("no patellofemoral_r {ax}"))
+                .find(|a| a.joint == joint && a.transform_axis == ax)
+                .unwrap_or_else(|| panic!("no {joint} {ax}"))
         };
+        let axis = |ax: &str| axis_of("patellofemoral_r", ax);
+        // the Walker knee's coupled motions, checked against the axes they are read as
+        let knee = |ax: &str, direction: &str| {
+            let a = axis_of("walker_knee_r", ax);
+            assert!(
+                a.axis.split_whitespace().eq(direction.split_whitespace()),
+                "walker_knee_r {ax} about {}",
+                a.axis
+            );
+            spline_data(&a.function_data)
+        };
+        let walker = joint("walker_knee_r");
+        assert_eq!(
+            walker.parent_offset_orientation_xyz_rad, walker.child_offset_orientation_xyz_rad,
+            "the Walker knee's frames share an orientation"
+        );
         let tz = axis("translation3");
         assert_eq!(tz.function_type, "Constant");
         ModelData {
@@ -310,6 +338,11 @@ impl ModelData {
             patella_tx: spline_data(&axis("translation1").function_data),
             patella_ty: spline_data(&axis("translation2").function_data),
             patella_tz: tz.function_data.trim().parse().expect("constant"),
+            knee_frame_rotation: vec3(&walker.parent_offset_orientation_xyz_rad),
+            knee_rotation_z: knee("rotation2", "0 0 1"),
+            knee_rotation_y: knee("rotation3", "0 1 0"),
+            knee_translation_y: knee("translation1", "0 1 0"),
+            knee_translation_z: knee("translation2", "0 0 1"),
         }
     }
 }

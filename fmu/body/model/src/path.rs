@@ -17,6 +17,9 @@ enum Anchor {
     Fixed { seg: usize, local: [f64; 3] },
     /// on a patella: moves in the femur frame with the knee angle
     Patella { side: usize, local: [f64; 3] },
+    /// on the shank or foot of a muscle that crosses the knee, with the Walker knee on: moves in
+    /// the shank frame with the knee angle (see [`WalkerKnee`])
+    BelowKnee { side: usize, seg: usize, local: [f64; 3] },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +37,8 @@ pub struct Cylinder {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MusclePath {
     anchors: Vec<Anchor>,
+    /// the side whose knee it crosses, when the Walker knee moves its distal points
+    below_knee: Option<usize>,
     /// (cylinder, range of path points 0-based inclusive)
     wraps: Vec<(usize, Option<(usize, usize)>)>,
 }
@@ -59,6 +64,167 @@ impl Patella {
         // d/dθ of R(r)·l = r'·ẑ × (R·l)
         let dp = [dtx - dr * rl[1], dty + dr * rl[0]];
         (p, dp)
+    }
+}
+
+type M3 = [[f64; 3]; 3];
+
+fn mul(a: &M3, b: &M3) -> M3 {
+    let mut r = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            r[i][j] = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    r
+}
+
+fn apply(a: &M3, v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2])
+}
+
+fn transpose(a: &M3) -> M3 {
+    [0, 1, 2].map(|i| [a[0][i], a[1][i], a[2][i]])
+}
+
+fn add3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+/// Rotation by `a` about the coordinate axis `k` (row-major) and its derivative by `a`.
+fn axis_rotation(k: usize, a: f64) -> (M3, M3) {
+    let (s, c) = a.sin_cos();
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let mut r = [[0.0; 3]; 3];
+    let mut d = [[0.0; 3]; 3];
+    r[k][k] = 1.0;
+    (r[i][i], r[i][j], r[j][i], r[j][j]) = (c, -s, s, c);
+    (d[i][i], d[i][j], d[j][i], d[j][j]) = (-s, -c, c, -s);
+    (r, d)
+}
+
+/// Rajagopal's Walker knee, as it moves the points below the knee for the muscle paths.
+///
+/// The planar skeleton turns the shank about a pin at the knee centre. OpenSim's Walker knee
+/// (Walker et al. 1988, in Rajagopal et al. 2016) also translates the tibia (≤ 7 mm) and turns
+/// it about the other two axes (≤ 0.26 rad of axial rotation), as splines of the knee angle θ;
+/// a tibia point 3 cm off the long axis thus moves up to 8 mm. For the paths of the muscles
+/// that cross the knee, each shank or foot point is replaced by the shank-frame point that the
+/// pin carries to where the Walker knee puts the real one (OpenSim's point in the femur frame,
+/// exactly): an affine map p ↦ m(θ)·p + b(θ) of the tibia frame. The skeleton itself stays on
+/// the pin (the segments' positions differ by at most 7 mm).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WalkerKnee {
+    /// the joint frame's orientation in the femur and the tibia (row-major, right side)
+    frame: M3,
+    knee_in_femur: [f64; 3],
+    knee_in_tibia: [f64; 3],
+    rotation_z: Spline,
+    rotation_y: Spline,
+    translation_y: Spline,
+    translation_z: Spline,
+}
+
+/// The affine map of [`WalkerKnee`] at one knee angle and its derivative by the angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct KneeMap {
+    m: M3,
+    b: [f64; 3],
+    dm: M3,
+    db: [f64; 3],
+}
+
+impl KneeMap {
+    fn apply(&self, p: [f64; 3]) -> [f64; 3] {
+        add3(apply(&self.m, p), self.b)
+    }
+    fn derivative(&self, p: [f64; 3]) -> [f64; 3] {
+        add3(apply(&self.dm, p), self.db)
+    }
+    fn inverse(&self, l: [f64; 3]) -> [f64; 3] {
+        let v = [l[0] - self.b[0], l[1] - self.b[1], l[2] - self.b[2]];
+        apply(&transpose(&self.m), v)
+    }
+}
+
+impl WalkerKnee {
+    fn new(d: &ModelData) -> Result<WalkerKnee, String> {
+        let s = |(x, y): &(Vec<f64>, Vec<f64>)| Spline::new(x.clone(), y.clone());
+        Ok(WalkerKnee {
+            frame: transpose(&rotation_xyz(d.knee_frame_rotation)),
+            knee_in_femur: d.knee_in_femur,
+            knee_in_tibia: d.knee_in_tibia,
+            rotation_z: s(&d.knee_rotation_z)?,
+            rotation_y: s(&d.knee_rotation_y)?,
+            translation_y: s(&d.knee_translation_y)?,
+            translation_z: s(&d.knee_translation_z)?,
+        })
+    }
+
+    /// The map at knee angle θ for a side (the left mirrors z: m ↦ S·m·S, b ↦ S·b).
+    ///
+    /// Real point in the femur frame: o_f + F·(t(θ) + Rx(θ)·Rz(f_z(θ))·Ry(f_y(θ))·Fᵀ·(p − o_t));
+    /// the pin puts a shank point p' at o_f + Rz(−θ)·(p' − o_t); equal for
+    /// p' = o_t + Rz(θ)·F·(t + R·Fᵀ·(p − o_t)).
+    fn map(&self, side: usize, theta: f64) -> KneeMap {
+        let (fz, dfz) = self.rotation_z.eval(theta);
+        let (fy, dfy) = self.rotation_y.eval(theta);
+        let (ty, dty) = self.translation_y.eval(theta);
+        let (tz, dtz) = self.translation_z.eval(theta);
+        let (r1, d1) = axis_rotation(0, theta);
+        let (r2, d2) = axis_rotation(2, fz);
+        let (r3, d3) = axis_rotation(1, fy);
+        let (pin, dpin) = axis_rotation(2, theta);
+        let f = &self.frame;
+        let ft = transpose(f);
+        let r = mul(&mul(&r1, &r2), &r3);
+        let dr = {
+            let a = mul(&mul(&d1, &r2), &r3);
+            let b = mul(&mul(&r1, &d2), &r3);
+            let c = mul(&mul(&r1, &r2), &d3);
+            let mut s = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    s[i][j] = a[i][j] + dfz * b[i][j] + dfy * c[i][j];
+                }
+            }
+            s
+        };
+        let t = [0.0, ty, tz];
+        let dt = [0.0, dty, dtz];
+        // p' = pin·F·R·Fᵀ·p + [o_t + pin·F·(t − R·Fᵀ·o_t)]
+        let core = mul(&mul(f, &r), &ft);
+        let dcore = mul(&mul(f, &dr), &ft);
+        let m = mul(&pin, &core);
+        let dm = {
+            let a = mul(&dpin, &core);
+            let b = mul(&pin, &dcore);
+            [0, 1, 2].map(|i| [0, 1, 2].map(|j| a[i][j] + b[i][j]))
+        };
+        let o = self.knee_in_tibia;
+        let u = {
+            let ro = apply(&core, o);
+            add3(apply(f, t), [-ro[0], -ro[1], -ro[2]])
+        };
+        let du = {
+            let ro = apply(&dcore, o);
+            add3(apply(f, dt), [-ro[0], -ro[1], -ro[2]])
+        };
+        let b = add3(o, apply(&pin, u));
+        let db = add3(apply(&dpin, u), apply(&pin, du));
+        let map = KneeMap { m, b, dm, db };
+        if side == 0 {
+            return map;
+        }
+        let flip_m =
+            |a: M3| [0, 1, 2].map(|i| [0, 1, 2].map(|j| if (i == 2) != (j == 2) { -a[i][j] } else { a[i][j] }));
+        let flip_v = |v: [f64; 3]| [v[0], v[1], -v[2]];
+        KneeMap {
+            m: flip_m(map.m),
+            b: flip_v(map.b),
+            dm: flip_m(map.dm),
+            db: flip_v(map.db),
+        }
     }
 }
 
@@ -107,6 +273,8 @@ impl BodyMap<'_> {
 pub struct PathModel {
     pub geometry: Geometry,
     pub patella: Patella,
+    /// the Walker knee's motion of the points below the knee (`None`: the pin alone)
+    pub walker: Option<WalkerKnee>,
     pub cylinders: Vec<Cylinder>,
     pub paths: Vec<MusclePath>,
 }
@@ -117,8 +285,12 @@ struct Node {
     p: [f64; 3],
     /// the segment it moves with
     seg: usize,
-    /// a patella point also moves with the knee angle: (knee coordinate, ∂p/∂θ in ground)
-    knee: Option<(usize, [f64; 2])>,
+    /// a patella point (or, with the Walker knee, a point below it) also moves with the knee
+    /// angle: (knee coordinate, ∂p/∂θ in ground)
+    knee: Option<(usize, [f64; 3])>,
+    /// a foot point carried by the Walker knee map moves with the ankle angle through it:
+    /// (ankle coordinate, ∂p/∂φ in ground)
+    ankle: Option<(usize, [f64; 3])>,
     /// position along the original path (anchor k = k; tangent points in between)
     rank: f64,
     /// the next part (to the following node) is an arc of this length on this cylinder
@@ -137,7 +309,9 @@ pub struct PathState {
 }
 
 impl PathModel {
-    pub fn new(d: &ModelData) -> Result<PathModel, String> {
+    /// The paths, with the shank on a pin (`walker_knee` false) or with the Walker knee's
+    /// motion of the points below the knee (see [`WalkerKnee`]).
+    pub fn new(d: &ModelData, walker_knee: bool) -> Result<PathModel, String> {
         let geometry = Geometry::new(d);
         let s = |(x, y): &(Vec<f64>, Vec<f64>)| Spline::new(x.clone(), y.clone());
         let o = d.patella_in_femur;
@@ -163,14 +337,55 @@ impl PathModel {
         let mut cylinders: Vec<Cylinder> = Vec::new();
         let mut paths = Vec::new();
         for m in &d.muscles {
-            paths.push(Self::path(&map, m, d, &mut cylinders, &cylinder).map_err(|e| format!("{}: {e}", m.name))?);
+            let mut path = Self::path(&map, m, d, &mut cylinders, &cylinder).map_err(|e| format!("{}: {e}", m.name))?;
+            if walker_knee {
+                Self::move_below_knee(&mut path, &cylinders).map_err(|e| format!("{}: {e}", m.name))?;
+            }
+            paths.push(path);
         }
+        let walker = if walker_knee { Some(WalkerKnee::new(d)?) } else { None };
         Ok(PathModel {
             geometry,
             patella,
+            walker,
             cylinders,
             paths,
         })
+    }
+
+    /// For a muscle that crosses a knee (points above and below it), its shank and foot points
+    /// follow the Walker knee.
+    fn move_below_knee(path: &mut MusclePath, cylinders: &[Cylinder]) -> Result<(), String> {
+        for side in 0..2 {
+            let below = |seg: usize| seg == shank(side) || seg == foot(side);
+            let above = path.anchors.iter().any(|a| match a {
+                Anchor::Fixed { seg, .. } => *seg == PELVIS || *seg == thigh(side),
+                Anchor::Patella { side: s, .. } => *s == side,
+                Anchor::BelowKnee { .. } => false,
+            });
+            let distal = path
+                .anchors
+                .iter()
+                .any(|a| matches!(a, Anchor::Fixed { seg, .. } if below(*seg)));
+            if !(above && distal) {
+                continue;
+            }
+            if let Some((ci, _)) = path.wraps.iter().find(|(ci, _)| cylinders[*ci].seg == foot(side)) {
+                return Err(format!(
+                    "wraps over {} on the foot: the Walker knee map covers shank wraps only",
+                    cylinders[*ci].name
+                ));
+            }
+            for a in path.anchors.iter_mut() {
+                if let Anchor::Fixed { seg, local } = *a {
+                    if below(seg) {
+                        *a = Anchor::BelowKnee { side, seg, local };
+                    }
+                }
+            }
+            path.below_knee = Some(side);
+        }
+        Ok(())
     }
 
     fn path(
@@ -212,10 +427,21 @@ impl PathModel {
             };
             wraps.push((idx, range.map(|(a, b)| (a - 1, b - 1))));
         }
-        Ok(MusclePath { anchors, wraps })
+        Ok(MusclePath {
+            anchors,
+            below_knee: None,
+            wraps,
+        })
     }
 
-    fn node(&self, pose: &Pose, q: &[f64; NQ], anchor: &Anchor, rank: f64) -> Node {
+    fn node(
+        &self,
+        pose: &Pose,
+        q: &[f64; NQ],
+        anchor: &Anchor,
+        rank: f64,
+        knee_map: Option<&(usize, KneeMap)>,
+    ) -> Node {
         let g = &self.geometry;
         match anchor {
             Anchor::Fixed { seg, local } => {
@@ -224,6 +450,7 @@ impl PathModel {
                     p: [xy[0], xy[1], g.segment_z[*seg] + local[2]],
                     seg: *seg,
                     knee: None,
+                    ankle: None,
                     rank,
                     arc: None,
                 }
@@ -238,7 +465,38 @@ impl PathModel {
                 Node {
                     p: [xy[0], xy[1], z],
                     seg,
-                    knee: Some((knee, d)),
+                    knee: Some((knee, [d[0], d[1], 0.0])),
+                    ankle: None,
+                    rank,
+                    arc: None,
+                }
+            }
+            Anchor::BelowKnee { side, seg, local } => {
+                let (_, map) = knee_map.expect("a path with points below the knee comes with its knee map");
+                let sh = shank(*side);
+                // the point in the shank frame (a foot point at the current ankle angle)
+                let (pt, dpt) = if *seg == sh {
+                    (*local, None)
+                } else {
+                    let ankle = hip(*side) + 2;
+                    let at = g.ankle_in_tibia[*side];
+                    let r = rotate(q[ankle], [local[0], local[1]]);
+                    (
+                        [at[0] + r[0], at[1] + r[1], at[2] + local[2]],
+                        Some((ankle, [-r[1], r[0], 0.0])),
+                    )
+                };
+                let to_ground = |v: [f64; 3]| {
+                    let r = pose.rotate(sh, [v[0], v[1]]);
+                    [r[0], r[1], v[2]]
+                };
+                let pe = map.apply(pt);
+                let xy = pose.point(sh, [pe[0], pe[1]]);
+                Node {
+                    p: [xy[0], xy[1], g.segment_z[sh] + pe[2]],
+                    seg: sh,
+                    knee: Some((hip(*side) + 1, to_ground(map.derivative(pt)))),
+                    ankle: dpt.map(|(k, v)| (k, to_ground(apply(&map.m, v)))),
                     rank,
                     arc: None,
                 }
@@ -247,28 +505,48 @@ impl PathModel {
     }
 
     /// Try the cylinder on the segment nodes[i] → nodes[i+1]; the two tangent nodes if it wraps.
-    fn try_wrap(&self, pose: &Pose, c: &Cylinder, a: &Node, b: &Node) -> Option<(Node, Node, f64)> {
+    /// A cylinder on the shank of a path below the knee moves with the Walker knee map.
+    fn try_wrap(
+        &self,
+        pose: &Pose,
+        c: &Cylinder,
+        a: &Node,
+        b: &Node,
+        knee_map: Option<&(usize, KneeMap)>,
+    ) -> Option<(Node, Node, f64)> {
+        let moved = knee_map.filter(|(side, _)| c.seg == shank(*side));
         let to_cyl = |p: [f64; 3]| {
             let o = pose.origin[c.seg];
             let l = pose.unrotate(c.seg, [p[0] - o[0], p[1] - o[1]]);
-            let v = [
-                l[0] - c.origin[0],
-                l[1] - c.origin[1],
-                p[2] - self.geometry.segment_z[c.seg] - c.origin[2],
-            ];
+            let l = [l[0], l[1], p[2] - self.geometry.segment_z[c.seg]];
+            let l = match moved {
+                Some((_, map)) => map.inverse(l),
+                None => l,
+            };
+            let v = [l[0] - c.origin[0], l[1] - c.origin[1], l[2] - c.origin[2]];
             // axes are columns: coordinates along each axis
             [0, 1, 2].map(|k| c.axes[k][0] * v[0] + c.axes[k][1] * v[1] + c.axes[k][2] * v[2])
         };
         let w = wrap(to_cyl(a.p), to_cyl(b.p), c.radius, c.quadrant)?;
         let to_ground = |t: [f64; 3], rank: f64| {
             let v = [0, 1, 2].map(|r| c.axes[0][r] * t[0] + c.axes[1][r] * t[1] + c.axes[2][r] * t[2]);
-            let local = [v[0] + c.origin[0], v[1] + c.origin[1]];
-            let xy = pose.point(c.seg, local);
-            let z = self.geometry.segment_z[c.seg] + c.origin[2] + v[2];
+            let local = add3(v, c.origin);
+            // a tangent point stays fixed to its cylinder (envelope theorem): with the knee map
+            // it moves in the shank frame as the map moves the cylinder
+            let (local, knee) = match moved {
+                Some((side, map)) => {
+                    let d = map.derivative(local);
+                    let r = pose.rotate(c.seg, [d[0], d[1]]);
+                    (map.apply(local), Some((hip(*side) + 1, [r[0], r[1], d[2]])))
+                }
+                None => (local, None),
+            };
+            let xy = pose.point(c.seg, [local[0], local[1]]);
             Node {
-                p: [xy[0], xy[1], z],
+                p: [xy[0], xy[1], self.geometry.segment_z[c.seg] + local[2]],
                 seg: c.seg,
-                knee: None,
+                knee,
+                ankle: None,
                 rank,
                 arc: None,
             }
@@ -283,12 +561,17 @@ impl PathModel {
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
         let path = &self.paths[m];
+        let knee_map = path
+            .below_knee
+            .zip(self.walker.as_ref())
+            .map(|(side, w)| (side, w.map(side, q[hip(side) + 1])));
+        let knee_map = knee_map.as_ref();
         // on the stack: this runs 44 times per force evaluation
         let mut nodes: Nodes = path
             .anchors
             .iter()
             .enumerate()
-            .map(|(k, a)| self.node(pose, q, a, k as f64))
+            .map(|(k, a)| self.node(pose, q, a, k as f64, knee_map))
             .collect();
         for (ci, range) in &path.wraps {
             let c = &self.cylinders[*ci];
@@ -301,7 +584,7 @@ impl PathModel {
                         continue;
                     }
                 }
-                if let Some((mut t1, t2, arc)) = self.try_wrap(pose, c, &nodes[i], &nodes[i + 1]) {
+                if let Some((mut t1, t2, arc)) = self.try_wrap(pose, c, &nodes[i], &nodes[i + 1], knee_map) {
                     t1.arc = Some((arc, *ci));
                     nodes.insert(i + 1, t1);
                     nodes.insert(i + 2, t2);
@@ -310,12 +593,12 @@ impl PathModel {
             }
         }
         if path.wraps.len() > 1 {
-            self.settle_wraps(pose, &mut nodes);
+            self.settle_wraps(pose, &mut nodes, knee_map);
         }
         // ∂L/∂q = Σ over straight parts a→b of ê·(J_b − J_a) = Σ_nodes J_nᵀ·(ê_in − ê_out)
         let mut length = 0.0;
         let mut gradient = [0.0; NQ];
-        let mut pull: SmallVec<[[f64; 2]; INLINE_NODES]> = smallvec::smallvec![[0.0f64; 2]; nodes.len()];
+        let mut pull: SmallVec<[[f64; 3]; INLINE_NODES]> = smallvec::smallvec![[0.0f64; 3]; nodes.len()];
         for (i, w) in nodes.windows(2).enumerate() {
             let (a, b) = (&w[0], &w[1]);
             if let Some((arc, _)) = a.arc {
@@ -326,15 +609,17 @@ impl PathModel {
             let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             length += l;
             if l > 0.0 {
-                let e = [d[0] / l, d[1] / l];
-                pull[i] = [pull[i][0] - e[0], pull[i][1] - e[1]];
-                pull[i + 1] = [pull[i + 1][0] + e[0], pull[i + 1][1] + e[1]];
+                for c in 0..3 {
+                    pull[i][c] -= d[c] / l;
+                    pull[i + 1][c] += d[c] / l;
+                }
             }
         }
+        let dot = |a: [f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
         for (n, f) in nodes.iter().zip(&pull) {
-            pose.add_point_force(n.seg, [n.p[0], n.p[1]], *f, &mut gradient);
-            if let Some((k, d)) = n.knee {
-                gradient[k] += d[0] * f[0] + d[1] * f[1];
+            pose.add_point_force(n.seg, [n.p[0], n.p[1]], [f[0], f[1]], &mut gradient);
+            for (k, d) in n.knee.iter().chain(&n.ankle) {
+                gradient[*k] += dot(*d, f);
             }
         }
         PathState { length, gradient }
@@ -343,7 +628,7 @@ impl PathModel {
     /// With several wraps in a row, each wrap's tangent points were found for its neighbours'
     /// first guess; re-solve each against the current neighbours until the path stops moving, so
     /// that it is a geodesic and the envelope-theorem gradient holds.
-    fn settle_wraps(&self, pose: &Pose, nodes: &mut Nodes) {
+    fn settle_wraps(&self, pose: &Pose, nodes: &mut Nodes, knee_map: Option<&(usize, KneeMap)>) {
         // Gauss–Seidel sweeps over the wraps, accelerated with Anderson mixing of depth 1 on the
         // tangent points (plain sweeps converge linearly, ≈ 0.25 per sweep: 13–16 sweeps for the gastrocnemii, 5 with
         // the mixing)
@@ -368,7 +653,7 @@ impl PathModel {
                     continue;
                 };
                 let (before, after) = (nodes[i - 1], nodes[i + 2]);
-                match self.try_wrap(pose, &self.cylinders[ci], &before, &after) {
+                match self.try_wrap(pose, &self.cylinders[ci], &before, &after, knee_map) {
                     Some((mut t1, mut t2, arc)) => {
                         moved = moved.max(dist(t1.p, nodes[i].p)).max(dist(t2.p, nodes[i + 1].p));
                         (t1.rank, t2.rank) = (nodes[i].rank, nodes[i + 1].rank);

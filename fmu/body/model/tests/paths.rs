@@ -5,10 +5,14 @@ use body_model::data::{ModelData, OPENSIM_GEOMETRY};
 use body_model::kinematics::{hip, NQ};
 use body_model::path::PathModel;
 
-fn model() -> (ModelData, PathModel) {
+fn model_with(walker_knee: bool) -> (ModelData, PathModel) {
     let d = ModelData::load();
-    let p = PathModel::new(&d).unwrap();
+    let p = PathModel::new(&d, walker_knee).unwrap();
     (d, p)
+}
+
+fn model() -> (ModelData, PathModel) {
+    model_with(true)
 }
 
 fn length(p: &PathModel, m: usize, q: &[f64; NQ]) -> f64 {
@@ -17,7 +21,15 @@ fn length(p: &PathModel, m: usize, q: &[f64; NQ]) -> f64 {
 
 #[test]
 fn gradient_equals_central_differences_for_all_muscles_and_coordinates() {
-    let (d, p) = model();
+    gradient_check(model());
+}
+
+#[test]
+fn gradient_equals_central_differences_on_the_pin_knee_too() {
+    gradient_check(model_with(false));
+}
+
+fn gradient_check((d, p): (ModelData, PathModel)) {
     let poses = [
         [0.0, 0.0, 0.94, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
         [0.1, 0.2, 0.9, 0.5, 1.0, 0.3, -0.3, 0.2, -0.4],
@@ -57,12 +69,16 @@ struct OracleRow {
     moment_arm_ankle_m: f64,
 }
 
-/// Muscles whose OpenSim geometry the planar model does not reproduce within 2 mm / 3 mm, with
-/// the reason (see fmu/body/README.md).
-/// All of them cross the knee: OpenSim's Walker knee translates the tibia up to 6.8 mm and rotates
-/// it up to 15° about its long axis as the knee flexes (instant centre ≈ 5 mm off a fixed pin),
-/// which the design's pin knee cannot do; the gastrocnemii also differ in their two wraps.
-const KNOWN_MISSES: &[&str] = &[
+/// Muscles whose OpenSim geometry the model does not reproduce within 2 mm / 3 mm, with the
+/// reason (see fmu/body/README.md). With the Walker knee's motion in the paths (the default),
+/// only the gastrocnemii: their lengths are 2.6 mm (lateral) and 6.2 mm (medial) long already at
+/// the neutral pose, where the knee adds nothing: their two wraps (Gastroc_at_condyles, and
+/// GasMed_at_shank for the medial head) are not reproduced exactly.
+const KNOWN_MISSES: &[&str] = &["gaslat_r", "gasmed_r"];
+/// On the pin alone (`walker_knee` off) every muscle that crosses the knee at the back or over
+/// the patella misses: OpenSim's Walker knee translates the tibia up to 6.8 mm and rotates it up
+/// to 15° about its long axis as the knee flexes.
+const KNOWN_MISSES_PIN: &[&str] = &[
     "bflh_r",
     "bfsh_r",
     "gaslat_r",
@@ -74,12 +90,19 @@ const KNOWN_MISSES: &[&str] = &[
     "vaslat_r",
     "vasmed_r",
 ];
-/// How far a known miss may be off (so it cannot silently get worse).
 const MISS_BOUNDS: (f64, f64) = (7e-3, 11e-3);
 
 #[test]
 fn lengths_and_moment_arms_match_opensim() {
-    let (d, p) = model();
+    check_against_opensim(model(), KNOWN_MISSES);
+}
+
+#[test]
+fn on_the_pin_knee_the_knee_muscles_miss_opensim() {
+    check_against_opensim(model_with(false), KNOWN_MISSES_PIN);
+}
+
+fn check_against_opensim((d, p): (ModelData, PathModel), known_misses: &[&str]) {
     let rows: Vec<OracleRow> = csv::Reader::from_reader(OPENSIM_GEOMETRY.as_bytes())
         .deserialize()
         .collect::<Result<_, _>>()
@@ -127,15 +150,50 @@ fn lengths_and_moment_arms_match_opensim() {
             report.last().unwrap()
         );
     }
-    let unexpected: Vec<&String> = misses.iter().filter(|m| !KNOWN_MISSES.contains(&m.as_str())).collect();
+    let unexpected: Vec<&String> = misses.iter().filter(|m| !known_misses.contains(&m.as_str())).collect();
     assert!(
         unexpected.is_empty(),
         "outside 2 mm / 3 mm: {unexpected:?}\n{}",
         report.join("\n")
     );
-    let fixed: Vec<&&str> = KNOWN_MISSES.iter().filter(|m| !misses.contains(**m)).collect();
+    let fixed: Vec<&&str> = known_misses.iter().filter(|m| !misses.contains(**m)).collect();
     assert!(
         fixed.is_empty(),
         "now within tolerance, remove from KNOWN_MISSES: {fixed:?}"
     );
+}
+
+#[test]
+fn the_left_leg_mirrors_the_right() {
+    let (d, p) = model();
+    // the same joint angles on both sides, then swapped: each left muscle matches its right twin
+    let q = [0.1, 0.0, 0.94, 0.6, 1.3, -0.3, -0.2, 0.4, 0.25];
+    let mut swapped = q;
+    swapped[3..6].copy_from_slice(&q[6..9]);
+    swapped[6..9].copy_from_slice(&q[3..6]);
+    for m in 0..22 {
+        let twin = d
+            .muscles
+            .iter()
+            .position(|x| x.name == d.muscles[m].name.replace("_r", "_l"))
+            .unwrap();
+        let (r, l) = (
+            p.evaluate(m, &p.geometry.pose(&q), &q),
+            p.evaluate(twin, &p.geometry.pose(&swapped), &swapped),
+        );
+        assert!(
+            (r.length - l.length).abs() < 1e-12,
+            "{}: {} vs {}",
+            d.muscles[m].name,
+            r.length,
+            l.length
+        );
+        for j in 0..3 {
+            assert!(
+                (r.gradient[3 + j] - l.gradient[6 + j]).abs() < 1e-12,
+                "{} q{j}",
+                d.muscles[m].name
+            );
+        }
+    }
 }
