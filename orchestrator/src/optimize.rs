@@ -408,6 +408,18 @@ pub fn searched_components(problem: &Problem) -> Vec<String> {
     out
 }
 
+/// The best values so far as parameter sets in `out` (see [`best_set_file`]).
+fn write_best_sets(problem: &Problem, ck: &Checkpoint, out: &Path) -> Result<(), String> {
+    if let Some((x, _)) = &ck.best {
+        for component in searched_components(problem) {
+            let set = best_parameter_set(problem, x, &component, &format!("optimized-{}", problem.scenario.name));
+            let file = best_set_file(&component);
+            std::fs::write(out.join(&file), set.to_xml()).map_err(|e| format!("writing {file}: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
 /// Where the best values of a component go: `best.ssv` for the CPG, `best-<component>.ssv` else.
 pub fn best_set_file(component: &str) -> String {
     if component == "cpg" {
@@ -482,6 +494,16 @@ pub fn search(
     let mut systems = (0..opts.workers.max(1))
         .map(|_| load_system(problem))
         .collect::<Result<Vec<_>, _>>()?;
+    if ck.es.generation == 0 && ck.best.is_none() {
+        // the start itself competes, so that a search never hands back worse than it was given
+        // (it does not enter CMA-ES: the sampled generations are the same with or without it)
+        let start = unit_start(&problem.dims);
+        if let Some(Ok(ev)) = evaluate_all(problem, &mut systems, std::slice::from_ref(&start)).pop() {
+            ck.best = Some((start, ev));
+            ck.write(&ckpt_path)?;
+            write_best_sets(problem, &ck, &opts.out)?;
+        }
+    }
     while ck.es.generation < opts.generations {
         let xs = ck.es.ask();
         let results = evaluate_all(problem, &mut systems, &xs);
@@ -501,13 +523,7 @@ pub fn search(
         ck.es.tell(&fitness);
         ck.history.push((ck.es.generation, gen_best));
         ck.write(&ckpt_path)?;
-        if let Some((x, _)) = &ck.best {
-            for component in searched_components(problem) {
-                let set = best_parameter_set(problem, x, &component, &format!("optimized-{name}"));
-                let file = best_set_file(&component);
-                std::fs::write(opts.out.join(&file), set.to_xml()).map_err(|e| format!("writing {file}: {e}"))?;
-            }
-        }
+        write_best_sets(problem, &ck, &opts.out)?;
         progress(&ck, &results);
     }
     let history: Vec<String> = std::iter::once("generation,best_score".to_string())

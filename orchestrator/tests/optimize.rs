@@ -109,6 +109,18 @@ fn a_searched_body_parameter_lands_in_its_own_set() {
 }
 
 #[test]
+fn the_start_competes_so_a_search_never_returns_worse() {
+    let p = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    // no generation at all: the best is the start, and its set is written
+    let ck = search(&p, &opts(dir.path(), 0, false), |_, _| ()).unwrap();
+    let (x, ev) = ck.best.unwrap();
+    assert_eq!(x, orchestrator::optimize::unit_start(&p.dims));
+    assert!(ev.score > 0.0);
+    assert!(dir.path().join("best.ssv").exists());
+}
+
+#[test]
 fn bad_search_input_is_named() {
     let e = short_problem(Some(vec!["cpg.hip1.nonsense".into()]), &[])
         .err()
