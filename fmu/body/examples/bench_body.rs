@@ -27,7 +27,7 @@ fn main() {
     let seconds = 2.0;
     let h = 1e-3;
     let steps = (seconds / h) as usize;
-    let cases: [(&str, Vec<(u32, f64)>); 9] = [
+    let cases: [(&str, Vec<(u32, f64)>); 10] = [
         ("SemiExplicitEuler2 (default), accuracy 1e-3", vec![]),
         (
             "default integrator, regularized friction",
@@ -39,6 +39,10 @@ fn main() {
         ("Verlet, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 4.0)]),
         ("RungeKutta2, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 5.0)]),
         ("default integrator, muscles off", vec![(vr::MUSCLES_ENABLED, 0.0)]),
+        (
+            "default integrator, knee paths on the pin (no Walker knee)",
+            vec![(vr::MUSCLES_WALKER_KNEE, 0.0)],
+        ),
         ("default integrator, contact off", vec![(vr::CONTACT_ENABLED, 0.0)]),
     ];
     for (label, settings) in cases {

@@ -225,8 +225,9 @@ impl BodyModel {
             r.clear();
         }
         if self.params.muscles {
+            let maps = self.paths.knee_maps(q);
             for m in 0..NMUSCLES {
-                let path = self.paths.evaluate(m, &pose, q);
+                let path = self.paths.evaluate_with(m, &pose, q, &maps);
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
                 let s = self.muscle_state(m, z[m], path.length, speed, z);
                 if let Some(r) = record.as_deref_mut() {

@@ -127,7 +127,7 @@ pub struct WalkerKnee {
 
 /// The affine map of [`WalkerKnee`] at one knee angle and its derivative by the angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct KneeMap {
+pub struct KneeMap {
     m: M3,
     b: [f64; 3],
     dm: M3,
@@ -558,13 +558,21 @@ impl PathModel {
         Some((t1, t2, (w.length - straight).max(0.0)))
     }
 
+    /// The Walker knee maps of both sides at `q` (none on the pin alone): shared by all the
+    /// paths of one evaluation.
+    pub fn knee_maps(&self, q: &[f64; NQ]) -> [Option<KneeMap>; 2] {
+        [0, 1].map(|side| self.walker.as_ref().map(|w| w.map(side, q[hip(side) + 1])))
+    }
+
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
+        self.evaluate_with(m, pose, q, &self.knee_maps(q))
+    }
+
+    /// [`PathModel::evaluate`] with the knee maps of [`PathModel::knee_maps`] at this `q`.
+    pub fn evaluate_with(&self, m: usize, pose: &Pose, q: &[f64; NQ], maps: &[Option<KneeMap>; 2]) -> PathState {
         let path = &self.paths[m];
-        let knee_map = path
-            .below_knee
-            .zip(self.walker.as_ref())
-            .map(|(side, w)| (side, w.map(side, q[hip(side) + 1])));
+        let knee_map = path.below_knee.and_then(|side| maps[side].map(|map| (side, map)));
         let knee_map = knee_map.as_ref();
         // on the stack: this runs 44 times per force evaluation
         let mut nodes: Nodes = path
