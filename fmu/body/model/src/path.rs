@@ -67,6 +67,8 @@ impl Patella {
     }
 }
 
+/// Row-major 3×3 matrix. The few products the knee map needs are written out here rather than
+/// pulling a linear-algebra crate into the force model for them.
 type M3 = [[f64; 3]; 3];
 
 fn mul(a: &M3, b: &M3) -> M3 {
@@ -117,7 +119,7 @@ fn axis_rotation(k: usize, a: f64) -> (M3, M3) {
 pub struct WalkerKnee {
     /// the joint frame's orientation in the femur and the tibia (row-major, right side)
     frame: M3,
-    knee_in_femur: [f64; 3],
+    /// the knee centre in the tibia frame (its place in the femur cancels out of the map)
     knee_in_tibia: [f64; 3],
     rotation_z: Spline,
     rotation_y: Spline,
@@ -152,7 +154,6 @@ impl WalkerKnee {
         let s = |(x, y): &(Vec<f64>, Vec<f64>)| Spline::new(x.clone(), y.clone());
         Ok(WalkerKnee {
             frame: transpose(&rotation_xyz(d.knee_frame_rotation)),
-            knee_in_femur: d.knee_in_femur,
             knee_in_tibia: d.knee_in_tibia,
             rotation_z: s(&d.knee_rotation_z)?,
             rotation_y: s(&d.knee_rotation_y)?,
