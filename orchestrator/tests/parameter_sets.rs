@@ -1,5 +1,6 @@
-//! The committed parameter sets are valid and name only real parameters; `default.ssv` holds
-//! exactly the XML start values (rewrite it with `cargo xtask default-params`).
+//! The committed parameter sets (`params/cpg`, `params/body`) are valid and name only real
+//! parameters within their bounds; `default.ssv` holds exactly the XML start values (rewrite it
+//! with `cargo xtask default-params`).
 
 use fmi2_model_description::Causality;
 use orchestrator::ssv::ParameterSet;
@@ -18,10 +19,22 @@ fn cpg_parameter_sets_match_the_model_description() {
         ParameterSet::defaults_of(&md, "default"),
         "params/cpg/default.ssv is stale"
     );
-    for entry in std::fs::read_dir(root().join("params/cpg")).unwrap() {
+    sets_name_real_parameters_in_bounds(&md, "params/cpg");
+}
+
+#[test]
+fn body_parameter_sets_match_the_model_description() {
+    let md = fmi2_model_description::read(&root().join("modelDescription/body.xml")).unwrap();
+    sets_name_real_parameters_in_bounds(&md, "params/body");
+}
+
+fn sets_name_real_parameters_in_bounds(md: &fmi2_model_description::ModelDescription, dir: &str) {
+    let mut checked = 0;
+    for entry in std::fs::read_dir(root().join(dir)).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "ssv") {
             let set = ParameterSet::read(&path).unwrap();
+            checked += 1;
             for (name, value) in &set.values {
                 let v = md
                     .variable(name)
@@ -41,4 +54,5 @@ fn cpg_parameter_sets_match_the_model_description() {
             }
         }
     }
+    assert!(checked > 0, "no parameter sets in {dir}");
 }
