@@ -85,12 +85,21 @@ fn apply(a: &M3, v: [f64; 3]) -> [f64; 3] {
     [0, 1, 2].map(|i| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2])
 }
 
+/// aᵀ·v without forming aᵀ.
+fn apply_transposed(a: &M3, v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| a[0][i] * v[0] + a[1][i] * v[1] + a[2][i] * v[2])
+}
+
 fn transpose(a: &M3) -> M3 {
     [0, 1, 2].map(|i| [a[0][i], a[1][i], a[2][i]])
 }
 
 fn add3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn sub3(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// Rotation by `a` about the coordinate axis `k` (row-major) and its derivative by `a`.
@@ -144,8 +153,7 @@ impl KneeMap {
         add3(apply(&self.dm, p), self.db)
     }
     fn inverse(&self, l: [f64; 3]) -> [f64; 3] {
-        let v = [l[0] - self.b[0], l[1] - self.b[1], l[2] - self.b[2]];
-        apply(&transpose(&self.m), v)
+        apply_transposed(&self.m, sub3(l, self.b))
     }
 }
 
@@ -203,14 +211,8 @@ impl WalkerKnee {
             [0, 1, 2].map(|i| [0, 1, 2].map(|j| a[i][j] + b[i][j]))
         };
         let o = self.knee_in_tibia;
-        let u = {
-            let ro = apply(&core, o);
-            add3(apply(f, t), [-ro[0], -ro[1], -ro[2]])
-        };
-        let du = {
-            let ro = apply(&dcore, o);
-            add3(apply(f, dt), [-ro[0], -ro[1], -ro[2]])
-        };
+        let u = sub3(apply(f, t), apply(&core, o));
+        let du = sub3(apply(f, dt), apply(&dcore, o));
         let b = add3(o, apply(&pin, u));
         let db = add3(apply(&dpin, u), apply(&pin, du));
         let map = KneeMap { m, b, dm, db };
@@ -435,6 +437,12 @@ impl PathModel {
         })
     }
 
+    /// A point given in a segment's frame (z relative to the segment's frame z), in ground.
+    fn in_ground(&self, pose: &Pose, seg: usize, local: [f64; 3]) -> [f64; 3] {
+        let xy = pose.point(seg, [local[0], local[1]]);
+        [xy[0], xy[1], self.geometry.segment_z[seg] + local[2]]
+    }
+
     fn node(
         &self,
         pose: &Pose,
@@ -445,17 +453,14 @@ impl PathModel {
     ) -> Node {
         let g = &self.geometry;
         match anchor {
-            Anchor::Fixed { seg, local } => {
-                let xy = pose.point(*seg, [local[0], local[1]]);
-                Node {
-                    p: [xy[0], xy[1], g.segment_z[*seg] + local[2]],
-                    seg: *seg,
-                    knee: None,
-                    ankle: None,
-                    rank,
-                    arc: None,
-                }
-            }
+            Anchor::Fixed { seg, local } => Node {
+                p: self.in_ground(pose, *seg, *local),
+                seg: *seg,
+                knee: None,
+                ankle: None,
+                rank,
+                arc: None,
+            },
             Anchor::Patella { side, local } => {
                 let knee = hip(*side) + 1;
                 let seg = thigh(*side);
@@ -487,17 +492,11 @@ impl PathModel {
                         Some((ankle, [-r[1], r[0], 0.0])),
                     )
                 };
-                let to_ground = |v: [f64; 3]| {
-                    let r = pose.rotate(sh, [v[0], v[1]]);
-                    [r[0], r[1], v[2]]
-                };
-                let pe = map.apply(pt);
-                let xy = pose.point(sh, [pe[0], pe[1]]);
                 Node {
-                    p: [xy[0], xy[1], g.segment_z[sh] + pe[2]],
+                    p: self.in_ground(pose, sh, map.apply(pt)),
                     seg: sh,
-                    knee: Some((hip(*side) + 1, to_ground(map.derivative(pt)))),
-                    ankle: dpt.map(|(k, v)| (k, to_ground(apply(&map.m, v)))),
+                    knee: Some((hip(*side) + 1, rotate3(pose, sh, map.derivative(pt)))),
+                    ankle: dpt.map(|(k, v)| (k, rotate3(pose, sh, apply(&map.m, v)))),
                     rank,
                     arc: None,
                 }
@@ -535,16 +534,14 @@ impl PathModel {
             // a tangent point stays fixed to its cylinder (envelope theorem): with the knee map
             // it moves in the shank frame as the map moves the cylinder
             let (local, knee) = match moved {
-                Some((side, map)) => {
-                    let d = map.derivative(local);
-                    let r = pose.rotate(c.seg, [d[0], d[1]]);
-                    (map.apply(local), Some((hip(*side) + 1, [r[0], r[1], d[2]])))
-                }
+                Some((side, map)) => (
+                    map.apply(local),
+                    Some((hip(*side) + 1, rotate3(pose, c.seg, map.derivative(local)))),
+                ),
                 None => (local, None),
             };
-            let xy = pose.point(c.seg, [local[0], local[1]]);
             Node {
-                p: [xy[0], xy[1], self.geometry.segment_z[c.seg] + local[2]],
+                p: self.in_ground(pose, c.seg, local),
                 seg: c.seg,
                 knee,
                 ankle: None,
@@ -713,6 +710,12 @@ impl PathModel {
 /// envelope-theorem gradient is then exact to ~1e-8 (the tests ask 1e-7).
 const SETTLE_TOLERANCE: f64 = 1e-9;
 const SETTLE_PASSES: usize = 100;
+
+/// A vector in a segment's frame, in ground (z is common to all frames).
+fn rotate3(pose: &Pose, seg: usize, v: [f64; 3]) -> [f64; 3] {
+    let r = pose.rotate(seg, [v[0], v[1]]);
+    [r[0], r[1], v[2]]
+}
 
 fn dist(a: [f64; 3], b: [f64; 3]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
