@@ -1,6 +1,6 @@
 //! Benchmark: real-time factor of body.fmu alone (through the FMI layer, in process) with all 44
 //! excitations changed every 1 ms by a prescribed pattern, for each integrator, and where the
-//! time goes. Prints numbers only: `cargo run --release -p body-fmu --example bench_body`.
+//! time goes. Prints numbers only: `cargo run --release -p body-fmu --example bench_body [label filter]`.
 
 use body::{tables, vr, BodyFmu, MODEL};
 use fmi2_export::{BaseType, Context, Instance, Logger};
@@ -27,25 +27,39 @@ fn main() {
     let seconds = 2.0;
     let h = 1e-3;
     let steps = (seconds / h) as usize;
-    let cases: [(&str, Vec<(u32, f64)>); 10] = [
-        ("SemiExplicitEuler2 (default), accuracy 1e-3", vec![]),
+    let cases: [(&str, Vec<(u32, f64)>); 13] = [
+        ("linearly implicit Euler, fixed 1 ms (default)", vec![]),
+        (
+            "linearly implicit Euler, fixed 0.5 ms",
+            vec![(vr::INTEGRATOR_FIXED_STEP, 5e-4)],
+        ),
         (
             "default integrator, regularized friction",
             vec![(vr::CONTACT_FRICTION_MODEL, 0.0)],
         ),
-        ("RungeKuttaMerson, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
-        ("SemiExplicitEuler, fixed 0.1 ms", vec![(vr::INTEGRATOR_METHOD, 2.0)]),
-        ("RungeKutta3, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 3.0)]),
-        ("Verlet, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 4.0)]),
-        ("RungeKutta2, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 5.0)]),
         ("default integrator, muscles off", vec![(vr::MUSCLES_ENABLED, 0.0)]),
         (
             "default integrator, knee paths on the pin (no Walker knee)",
             vec![(vr::MUSCLES_WALKER_KNEE, 0.0)],
         ),
         ("default integrator, contact off", vec![(vr::CONTACT_ENABLED, 0.0)]),
+        ("SemiExplicitEuler2, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 0.0)]),
+        ("RungeKuttaMerson, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 1.0)]),
+        (
+            "SemiExplicitEuler, fixed 0.1 ms",
+            vec![(vr::INTEGRATOR_METHOD, 2.0), (vr::INTEGRATOR_FIXED_STEP, 1e-4)],
+        ),
+        (
+            "SemiExplicitEuler, fixed 1 ms",
+            vec![(vr::INTEGRATOR_METHOD, 2.0), (vr::INTEGRATOR_FIXED_STEP, 1e-3)],
+        ),
+        ("RungeKutta3, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 3.0)]),
+        ("Verlet, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 4.0)]),
+        ("RungeKutta2, accuracy 1e-3", vec![(vr::INTEGRATOR_METHOD, 5.0)]),
     ];
-    for (label, settings) in cases {
+    // an optional argument runs only the cases whose label contains it
+    let only = std::env::args().nth(1).unwrap_or_default();
+    for (label, settings) in cases.into_iter().filter(|(l, _)| l.contains(&only)) {
         let mut i = instance(&settings);
         let start = Instant::now();
         let mut outputs = 0.0;
@@ -67,13 +81,16 @@ fn main() {
         let model = i.model();
         let forces = model.force_model_seconds();
         let evals = model.force_evaluations();
+        let full = model.full_force_evaluations();
         println!(
             "body.fmu, {label}: real-time factor {:.2} ({:.0} µs per 1 ms step; {:.2} force evaluations per step, \
-             {:.1} µs each in the Rust force model = {:.0} % of the time; Simbody core, integrator and outputs {:.0} %)",
+             {:.2} of them full, {:.1} µs per full one in the Rust force model = {:.0} % of the time; \
+             Simbody core, integrator and outputs {:.0} %)",
             seconds / wall,
             wall / steps as f64 * 1e6,
             evals as f64 / steps as f64,
-            forces / evals.max(1) as f64 * 1e6,
+            full as f64 / steps as f64,
+            forces / full.max(1) as f64 * 1e6,
             100.0 * forces / wall,
             100.0 * (wall - forces - outputs) / wall,
         );

@@ -43,10 +43,18 @@ public:
         zdot.resize(nz);
         for (int i = 0; i < nz; ++i) z[i] = zAll[zStart + i];
         ++evaluations;
+        damping.resize(linearize ? NQ * NQ : 0);
+        rateSlope.resize(linearize ? nz : 0);
+        rateSpeed.resize(linearize ? nz * NQ : 0);
+        ratePosition.resize(linearize ? nz * NQ : 0);
         bool ok = model.compute(rust::Slice<const double>(qa, NQ), rust::Slice<const double>(ua, NQ),
                                 rust::Slice<const double>(z.data(), z.size()),
                                 rust::Slice<const double>(excitation.data(), excitation.size()),
-                                rust::Slice<double>(gen, NQ), rust::Slice<double>(zdot.data(), zdot.size()));
+                                rust::Slice<double>(gen, NQ), rust::Slice<double>(zdot.data(), zdot.size()),
+                                rust::Slice<double>(damping.data(), damping.size()),
+                                rust::Slice<double>(rateSlope.data(), rateSlope.size()),
+                                rust::Slice<double>(rateSpeed.data(), rateSpeed.size()),
+                                rust::Slice<double>(ratePosition.data(), ratePosition.size()));
         if (!ok) throw std::runtime_error("the force model produced a non-finite value");
         for (int i = 0; i < NQ; ++i) mobilityForces[i] += gen[i];
     }
@@ -60,6 +68,12 @@ public:
     Real calcPotentialEnergy(const State&) const override { return 0; }
 
     int zOffset() const { return int(zStart); }
+
+    // also ask for the force model's linearization (for the linearly implicit step)
+    bool linearize = false;
+    // ∂gen/∂u, ∂żᵢ/∂zᵢ, ∂ż/∂u and ∂ż/∂q (matrices row-major) of the last evaluation, when
+    // `linearize`
+    mutable std::vector<double> damping, rateSlope, rateSpeed, ratePosition;
 
 private:
     const ForceModel& model;
@@ -106,18 +120,25 @@ public:
             case 3: integ.reset(new RungeKutta3Integrator(system)); break;
             case 4: integ.reset(new VerletIntegrator(system)); break;
             case 5: integ.reset(new RungeKutta2Integrator(system)); break;
-            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0 to 5");
+            case 6: break;
+            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0 to 6");
         }
-        if (spec.integrator != 2) {
+        if (spec.integrator == 6) {
+            fixedStep = spec.fixed_step;
+            lean = true;
+            custom->linearize = true;
+        } else if (spec.integrator != 2) {
             integ->setAccuracy(spec.accuracy);
             integ->setMaximumStepSize(spec.max_step);
             maxStep = spec.max_step;
         } else {
             fixedStep = spec.fixed_step;
         }
-        integ->setAllowInterpolation(false);
-        integ->setProjectEveryStep(false);
-        integ->setReturnEveryInternalStep(false);
+        if (integ) {
+            integ->setAllowInterpolation(false);
+            integ->setProjectEveryStep(false);
+            integ->setReturnEveryInternalStep(false);
+        }
         system.realize(state, Stage::Acceleration);
     }
 
@@ -135,9 +156,61 @@ public:
     double stepHint = 1e-4;
     double maxStep = 0;    // error-controlled methods
     double fixedStep = 0;  // > 0 for the fixed-step method
-    std::unique_ptr<Integrator> integ;
+    std::unique_ptr<Integrator> integ;  // null for the lean fixed-step method
+    bool lean = false;
 
     const State& current() const { return fresh ? state : integ->getState(); }
+
+    // Linearly implicit Euler on Simbody's operators, without Simbody's integrator, one force
+    // evaluation per step: (M − h·D)·Δu = h·M·u̇ with D = ∂f/∂u from the force model (contact,
+    // friction, muscle and limit damping: the terms that make an explicit 1 ms step unstable),
+    // q += h·N(q)·u_new, and each state rate implicit in its own state and in the new speeds
+    // and coordinates: Δz = h·(ż + ∂ż/∂u·Δu + ∂ż/∂q·Δq)/(1 − h·∂ż/∂z) (the bristles move with
+    // the new speeds, as q; the fibers follow their MTU lengths).
+    // Simbody's SemiExplicitEulerIntegrator needs 0.1 ms steps and spends more in its stepping
+    // machinery than in the dynamics; this is the scheme of MuJoCo's "implicitfast".
+    int64_t leanAdvance(double t_end) {
+        State& s = state;
+        const SubsystemIndex sub = general.getMySubsystemIndex();
+        const int zOff = custom->zOffset();
+        const double t0 = s.getTime();
+        const int n = std::max(1, int(std::ceil((t_end - t0) / fixedStep - 1e-9)));
+        const double h = (t_end - t0) / n;
+        Matrix M(NQ, NQ), A(NQ, NQ);
+        Vector qdot(NQ), du(NQ), dz(nz);
+        for (int k = 0; k < n; ++k) {
+            system.realize(s, Stage::Acceleration);
+            const std::vector<double>& D = custom->damping;
+            const std::vector<double>& slope = custom->rateSlope;
+            matter.calcM(s, M);
+            for (int i = 0; i < NQ; ++i)
+                for (int j = 0; j < NQ; ++j) A(i, j) = M(i, j) - h * D[NQ * i + j];
+            FactorLU lu(A);
+            lu.solve(Vector(h * (M * s.getUDot())), du);
+            const Vector& zdot = s.getZDot(sub);
+            Vector u = s.getU() + du;
+            matter.multiplyByN(s, false, u, qdot);
+            const std::vector<double>& Ru = custom->rateSpeed;
+            const std::vector<double>& Rq = custom->ratePosition;
+            for (int i = 0; i < nz; ++i) {
+                double rate = zdot[zOff + i];
+                for (int j = 0; j < NQ; ++j) rate += Ru[NQ * i + j] * du[j] + Rq[NQ * i + j] * h * qdot[j];
+                const double sl = std::min(slope[i], 0.0);  // only relaxing modes are made implicit
+                dz[i] = h * rate / (1.0 - h * sl);
+            }
+            s.updU() = u;
+            s.updQ() += h * qdot;
+            Vector& z = s.updZ(sub);
+            for (int i = 0; i < nz; ++i) z[zOff + i] += dz[i];
+            s.setTime(k + 1 == n ? t_end : t0 + (k + 1) * h);
+            for (int i = 0; i < NQ; ++i)
+                if (!std::isfinite(s.getQ()[i]) || !std::isfinite(s.getU()[i]))
+                    throw std::runtime_error("the state became non-finite");
+        }
+        // evaluate at the end state: its results serve the outputs and the next step
+        system.realize(s, Stage::Acceleration);
+        return n;
+    }
 };
 
 BodySystem::BodySystem(const SystemSpec& spec, rust::Box<ForceModel> forces)
@@ -149,12 +222,12 @@ void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<co
     if (!(step_hint > 0)) throw std::invalid_argument("set_state: the step hint must be > 0");
     // Simbody asserts (aborts the host) on an initial step outside [min, max]: the fixed-step
     // method has no hint, the others are clamped to their maximum step
-    if (impl->fixedStep <= 0) {
+    if (impl->fixedStep <= 0 && impl->integ) {
         step_hint = std::min(step_hint, impl->maxStep);
         impl->integ->setInitialStepSize(step_hint);
     }
     impl->stepHint = step_hint;
-    if (!impl->fresh) impl->state = impl->integ->getState();
+    if (!impl->fresh && impl->integ) impl->state = impl->integ->getState();
     impl->fresh = true;
     auto& s = impl->state;
     if (q.size() != NQ || u.size() != NQ || z.size() != size_t(impl->nz))
@@ -188,6 +261,11 @@ double BodySystem::predicted_step() const {
 int64_t BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
     if (excitation.size() != impl->excitation.size()) throw std::invalid_argument("advance: wrong number of excitations");
     std::copy(excitation.begin(), excitation.end(), impl->excitation.begin());
+    if (impl->lean) {
+        // the excitations changed: the cached dynamics are stale
+        impl->state.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+        return impl->leanAdvance(t_end);
+    }
     Integrator& integ = *impl->integ;
     if (impl->fresh) {
         integ.initialize(impl->state);

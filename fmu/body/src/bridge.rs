@@ -1,9 +1,11 @@
 //! The cxx bridge between the Rust FMU and the Simbody system (`src/body_system.cpp`).
 
-use body_model::body::BodyModel;
+use body_model::body::{BodyModel, Linearization};
 use body_model::kinematics::NQ;
 use std::sync::Arc;
 
+// the force callback passes each of its arrays as one slice
+#[allow(clippy::too_many_arguments)]
 #[cxx::bridge(namespace = "gait")]
 pub mod ffi {
     /// What the C++ side builds: segments (mass, com x, com y, izz) × 7, per side the joint
@@ -14,7 +16,8 @@ pub mod ffi {
         gravity: f64,
         nz: usize,
         nmuscles: usize,
-        /// 0 SemiExplicitEuler2, 1 RungeKuttaMerson, 2 fixed-step SemiExplicitEuler
+        /// 0 SemiExplicitEuler2, 1 RungeKuttaMerson, 2 fixed-step SemiExplicitEuler,
+        /// 3 RungeKutta3, 4 Verlet, 5 RungeKutta2, 6 this crate's linearly implicit Euler
         integrator: i32,
         accuracy: f64,
         max_step: f64,
@@ -31,6 +34,10 @@ pub mod ffi {
             excitation: &[f64],
             gen: &mut [f64],
             zdot: &mut [f64],
+            damping: &mut [f64],
+            rate_slope: &mut [f64],
+            rate_speed: &mut [f64],
+            rate_position: &mut [f64],
         ) -> bool;
     }
 
@@ -49,14 +56,19 @@ pub mod ffi {
     }
 }
 
-/// The last evaluation's state and muscle results: the integrator's last evaluation is usually
-/// at the state it ends on, whose outputs then need no second path evaluation.
+/// The last evaluation's state, results and muscle states. A step ends with an evaluation at
+/// the state it ends on, so the outputs need no second path evaluation, and the next step's
+/// first evaluation (same state, new excitations) redoes only the activation rates.
 #[derive(Default)]
 pub struct LastEvaluation {
     pub q: Vec<f64>,
     pub u: Vec<f64>,
     pub z: Vec<f64>,
+    pub gen: Vec<f64>,
+    pub zdot: Vec<f64>,
     pub muscles: Vec<(body_model::muscle::MuscleState, f64)>,
+    /// when the evaluation was asked for it
+    pub linearization: Option<Linearization>,
 }
 
 /// The Rust force model, called by Simbody for every force evaluation.
@@ -65,18 +77,65 @@ pub struct ForceModel {
     pub last: Arc<std::sync::Mutex<LastEvaluation>>,
     /// wall time spent in `ForceModel::compute` (ns), for the benchmark's breakdown
     pub nanos: Arc<std::sync::atomic::AtomicU64>,
+    /// evaluations that were not answered from the last one, for the benchmark
+    pub full_evaluations: Arc<std::sync::atomic::AtomicU64>,
+}
+
+/// Equal bit for bit (so −0 ≠ +0 and NaN = NaN): the test for reusing an evaluation's results.
+pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 impl ForceModel {
-    fn compute(&self, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool {
+    /// Generalized forces and state rates at (q, u, z); with non-empty `damping` (NQ² entries,
+    /// row-major), `rate_slope` (nz), `rate_speed` and `rate_position` (nz × NQ, row-major),
+    /// also the [`Linearization`].
+    #[allow(clippy::too_many_arguments)]
+    fn compute(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        z: &[f64],
+        excitation: &[f64],
+        gen: &mut [f64],
+        zdot: &mut [f64],
+        damping: &mut [f64],
+        rate_slope: &mut [f64],
+        rate_speed: &mut [f64],
+        rate_position: &mut [f64],
+    ) -> bool {
         let start = std::time::Instant::now();
-        let ok = self.evaluate(q, u, z, excitation, gen, zdot);
+        let linearize = !damping.is_empty();
+        let sizes = damping.len() == NQ * NQ
+            && rate_slope.len() == z.len()
+            && rate_speed.len() == z.len() * NQ
+            && rate_position.len() == z.len() * NQ;
+        let ok = (!linearize || sizes)
+            && self.evaluate(
+                q,
+                u,
+                z,
+                excitation,
+                gen,
+                zdot,
+                linearize.then_some([damping, rate_slope, rate_speed, rate_position]),
+            );
         self.nanos
             .fetch_add(start.elapsed().as_nanos() as u64, std::sync::atomic::Ordering::Relaxed);
         ok
     }
 
-    fn evaluate(&self, q: &[f64], u: &[f64], z: &[f64], excitation: &[f64], gen: &mut [f64], zdot: &mut [f64]) -> bool {
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        z: &[f64],
+        excitation: &[f64],
+        gen: &mut [f64],
+        zdot: &mut [f64],
+        lin_out: Option<[&mut [f64]; 4]>,
+    ) -> bool {
         let (Ok(q), Ok(u), Ok(g)) = (
             <&[f64; NQ]>::try_from(q),
             <&[f64; NQ]>::try_from(u),
@@ -84,19 +143,61 @@ impl ForceModel {
         ) else {
             return false;
         };
-        g.fill(0.0);
         let mut last = self.last.lock().unwrap_or_else(|e| e.into_inner());
         let LastEvaluation {
             q: lq,
             u: lu,
             z: lz,
+            gen: lg,
+            zdot: lzd,
             muscles,
+            linearization,
         } = &mut *last;
-        self.model
-            .dynamics_recorded(q, u, z, excitation, g, zdot, Some(muscles));
-        for (dst, src) in [(lq, &q[..]), (lu, &u[..]), (lz, z)] {
-            dst.clear();
-            dst.extend_from_slice(src);
+        let wanted = lin_out.is_some();
+        // bit-equal state: everything but the activation rates (and slopes) is what it was
+        let reuse = bit_equal(lq, q)
+            && bit_equal(lu, u)
+            && bit_equal(lz, z)
+            && lzd.len() == zdot.len()
+            && (!wanted || linearization.is_some());
+        if reuse {
+            g.copy_from_slice(lg);
+            zdot.copy_from_slice(lzd);
+            BodyModel::activation_rates(excitation, z, zdot);
+        } else {
+            g.fill(0.0);
+            self.full_evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let mut lin = wanted.then(Linearization::default);
+            self.model
+                .dynamics_recorded(q, u, z, excitation, g, zdot, Some(muscles), lin.as_mut());
+            *linearization = lin;
+            for (dst, src) in [(lq, &q[..]), (lu, &u[..]), (lz, z), (lg, &g[..]), (lzd, &zdot[..])] {
+                dst.clear();
+                dst.extend_from_slice(src);
+            }
+        }
+        if let (Some([damping, slope, speed, position]), Some(lin)) = (lin_out, linearization.as_ref()) {
+            for (rows, out) in [
+                (&lin.damping[..], &mut *damping),
+                (&lin.rate_speed[..], &mut *speed),
+                (&lin.rate_position[..], &mut *position),
+            ] {
+                for (row, o) in rows.iter().zip(out.chunks_mut(NQ)) {
+                    o.copy_from_slice(row);
+                }
+            }
+            slope.copy_from_slice(&lin.rate_slope);
+            // the activation slopes depend on the excitations
+            BodyModel::activation_slopes(excitation, z, slope);
+            if !damping
+                .iter()
+                .chain(&*slope)
+                .chain(&*speed)
+                .chain(&*position)
+                .all(|x| x.is_finite())
+            {
+                return false;
+            }
         }
         g.iter().chain(zdot.iter()).all(|x| x.is_finite())
     }

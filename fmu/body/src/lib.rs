@@ -101,6 +101,7 @@ struct Simulation {
     steps: i64,
     /// time in the force model (ns)
     force_nanos: Arc<std::sync::atomic::AtomicU64>,
+    full_evaluations: Arc<std::sync::atomic::AtomicU64>,
     last: Arc<std::sync::Mutex<bridge::LastEvaluation>>,
 }
 
@@ -154,11 +155,13 @@ impl Simulation {
             fixed_step: values.get(vr::INTEGRATOR_FIXED_STEP),
         };
         let force_nanos = Arc::new(std::sync::atomic::AtomicU64::new(0));
+        let full_evaluations = Arc::new(std::sync::atomic::AtomicU64::new(0));
         let last = Arc::new(std::sync::Mutex::new(bridge::LastEvaluation::default()));
         let forces = bridge::ForceModel {
             model: model.clone(),
             last: last.clone(),
             nanos: force_nanos.clone(),
+            full_evaluations: full_evaluations.clone(),
         };
         let system =
             ffi::new_body_system(&spec, Box::new(forces)).map_err(|e| format!("building the Simbody system: {e}"))?;
@@ -168,6 +171,7 @@ impl Simulation {
             built_from: parameter_values(values),
             steps: 0,
             force_nanos,
+            full_evaluations,
             last,
         })
     }
@@ -193,7 +197,9 @@ impl Simulation {
         let rep = {
             let last = self.last.lock().unwrap_or_else(|e| e.into_inner());
             // bit-equal state: the recorded muscle results are exactly what a report computes
-            let same = last.q == s.q && last.u == s.u && last.z == s.z;
+            let same = bridge::bit_equal(&last.q, &s.q)
+                && bridge::bit_equal(&last.u, &s.u)
+                && bridge::bit_equal(&last.z, &s.z);
             self.model.report_with(&q, &u, &s.z, same.then_some(&last.muscles[..]))
         };
         for j in 0..6 {
@@ -258,6 +264,14 @@ impl BodyFmu {
     /// Force evaluations so far, for benchmarks.
     pub fn force_evaluations(&self) -> i64 {
         self.sim.as_ref().map_or(0, |s| s.system.force_evaluations())
+    }
+
+    /// Force evaluations so far that were not answered from the previous one (same state, only
+    /// the activation rates redone), for benchmarks.
+    pub fn full_force_evaluations(&self) -> u64 {
+        self.sim
+            .as_ref()
+            .map_or(0, |s| s.full_evaluations.load(std::sync::atomic::Ordering::Relaxed))
     }
 
     /// Wall time spent in the Rust force model so far (s), for benchmarks.

@@ -115,7 +115,13 @@ fn standing_ground_forces_carry_body_weight_minus_the_harness() {
 
 #[test]
 fn restored_state_continues_bit_exactly_in_a_fresh_instance() {
-    let mut a = instance(&[]);
+    // the default fixed step and an error-controlled method (whose step size is part of the state)
+    restore_continues_bit_exactly(&[]);
+    restore_continues_bit_exactly(&[(vr::INTEGRATOR_METHOD, 0.0)]);
+}
+
+fn restore_continues_bit_exactly(settings: &[(u32, f64)]) {
+    let mut a = instance(settings);
     let drive = |i: &mut Instance<BodyFmu>, n: usize| {
         for _ in 0..n {
             let t = i.time();
@@ -222,4 +228,77 @@ fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_ba
         outs.iter().all(|&r| i.values().get(r).is_finite()),
         "outputs keep the last good values"
     );
+}
+
+/// Drive all excitations with a prescribed pattern (as the benchmark) for `seconds`; the first
+/// failed step's message, if any.
+fn drive_pattern(i: &mut Instance<BodyFmu>, seconds: f64) -> Result<(), String> {
+    for _ in 0..(seconds / 1e-3).round() as usize {
+        let t = i.time();
+        let e: Vec<f64> = (0..NMUSCLES)
+            .map(|m| 0.1 + 0.3 * (6.0 * t + 0.7 * m as f64).sin().max(0.0))
+            .collect();
+        i.set("s", BaseType::Real, &tables::MUSCLE_EXCITATION, &e).unwrap();
+        i.do_step(t, 1e-3).map_err(|e| format!("at t = {t}: {}", e.message))?;
+    }
+    Ok(())
+}
+
+/// Worst joint-angle difference (rad) between two instances.
+fn worst_joint_difference(a: &mut Instance<BodyFmu>, b: &mut Instance<BodyFmu>) -> f64 {
+    (0..6)
+        .map(|j| (get(a, tables::JOINT_ANGLE[j]) - get(b, tables::JOINT_ANGLE[j])).abs())
+        .fold(0.0, f64::max)
+}
+
+/// The default linearly implicit 1 ms step against a tight RungeKuttaMerson run over 1 s of
+/// driven standing: as close as Simbody's error-controlled SemiExplicitEuler2 at its 1e-3
+/// accuracy, closer than Simbody's explicit fixed-step SemiExplicitEuler at the same 1 ms; and
+/// stable at a mid-stride touchdown at 1 m/s, where that explicit 1 ms step blows up.
+#[test]
+fn the_linearly_implicit_step_is_accurate_and_stable_at_1_ms() {
+    let tight = [(vr::INTEGRATOR_METHOD, 1.0), (vr::INTEGRATOR_ACCURACY, 1e-5)];
+    let mut reference = instance(&tight);
+    drive_pattern(&mut reference, 1.0).unwrap();
+    let mut default = instance(&[]);
+    drive_pattern(&mut default, 1.0).unwrap();
+    let mut explicit = instance(&[(vr::INTEGRATOR_METHOD, 2.0), (vr::INTEGRATOR_FIXED_STEP, 1e-3)]);
+    drive_pattern(&mut explicit, 1.0).unwrap();
+    let (d, e) = (
+        worst_joint_difference(&mut default, &mut reference),
+        worst_joint_difference(&mut explicit, &mut reference),
+    );
+    assert!(d < 1e-3, "linearly implicit 1 ms: {d} rad off");
+    assert!(d < e, "linearly implicit {d} rad, explicit {e} rad off");
+    // the mid-stride start of the scenarios (params/body/mid-stride-30-80.ssv), 1 m/s
+    let mid_stride = [
+        (vr::INIT_PELVIS_VX, 1.0),
+        (tables::INIT_JOINT_ANGLE[0], -0.002),
+        (tables::INIT_JOINT_ANGLE[1], 0.194),
+        (tables::INIT_JOINT_ANGLE[2], 0.214),
+        (tables::INIT_JOINT_ANGLE[3], 0.339),
+        (tables::INIT_JOINT_ANGLE[4], 0.93),
+        (tables::INIT_JOINT_ANGLE[5], 0.06),
+        (tables::INIT_JOINT_SPEED[0], -1.17),
+        (tables::INIT_JOINT_SPEED[1], -1.03),
+        (tables::INIT_JOINT_SPEED[2], 0.31),
+        (tables::INIT_JOINT_SPEED[3], 0.96),
+        (tables::INIT_JOINT_SPEED[4], -4.12),
+        (tables::INIT_JOINT_SPEED[5], 1.19),
+    ];
+    let with = |extra: &[(u32, f64)]| mid_stride.iter().chain(extra).copied().collect::<Vec<_>>();
+    let mut explicit = instance(&with(&[
+        (vr::INTEGRATOR_METHOD, 2.0),
+        (vr::INTEGRATOR_FIXED_STEP, 1e-3),
+    ]));
+    let mut default = instance(&with(&[]));
+    let mut reference = instance(&with(&tight));
+    assert!(
+        drive_pattern(&mut explicit, 0.3).is_err(),
+        "the explicit 1 ms step survived the touchdown"
+    );
+    drive_pattern(&mut default, 0.3).unwrap();
+    drive_pattern(&mut reference, 0.3).unwrap();
+    let d = worst_joint_difference(&mut default, &mut reference);
+    assert!(d < 0.02, "after the touchdown: {d} rad off");
 }

@@ -79,6 +79,71 @@ impl Default for BodyParams {
     }
 }
 
+/// Forward-difference steps of the [`Linearization`]: speeds (m/s or rad/s), states, MTU
+/// lengths (m).
+const FD_SPEED: f64 = 1e-7;
+const FD_STATE: f64 = 1e-7;
+const FD_LENGTH: f64 = 1e-8;
+
+/// The stiff parts of the dynamics' Jacobian at one state, for a linearly implicit step: the
+/// dissipative part of the generalized forces' slopes in the speeds, each state rate's slope in
+/// its own state (activation, fiber length, bristle deflection) and the bristle rates' slopes
+/// in the speeds. Position stiffness and the couplings between states are left out: at a 1 ms
+/// step the damping terms limit stability, not those.
+///
+/// `damping` holds each force's slope along its own direction (contact normal, friction along
+/// the floor, muscle along its path, harness, limit at its joint), kept only where it damps:
+/// it is symmetric and negative semidefinite, so M − h·D is positive definite. The cross slopes
+/// (friction ∝ normal force, whose damping depends on the vertical speed) are left out: they
+/// are not damping and made the step matrix indefinite at a sliding touchdown. Where a force
+/// has no cross slope and damps (a contact at rest, muscles lengthening), `damping` is ∂gen/∂u.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Linearization {
+    /// The dissipative part of ∂gen_i/∂u_j, row i (see above).
+    pub damping: [[f64; NQ]; NQ],
+    /// ∂ż_i/∂z_i.
+    pub rate_slope: Vec<f64>,
+    /// ∂ż_i/∂u: the bristle deflections move with the contact points like coordinates, so a
+    /// stable step updates them with the new speeds (as q), not the old ones.
+    pub rate_speed: Vec<[f64; NQ]>,
+    /// ∂ż_i/∂q: a fiber follows its MTU length; an implicit fiber step without this term lags
+    /// behind the joints' motion.
+    pub rate_position: Vec<[f64; NQ]>,
+}
+
+impl Linearization {
+    fn reset(&mut self, nz: usize) {
+        self.damping = [[0.0; NQ]; NQ];
+        self.rate_slope.clear();
+        self.rate_slope.resize(nz, 0.0);
+        self.rate_speed.clear();
+        self.rate_speed.resize(nz, [0.0; NQ]);
+        self.rate_position.clear();
+        self.rate_position.resize(nz, [0.0; NQ]);
+    }
+
+    /// A force `c·(g·u)` along the generalized direction `g`.
+    fn add_damping(&mut self, g: &[f64; NQ], c: f64) {
+        for (row, gi) in self.damping.iter_mut().zip(g) {
+            for (d, gj) in row.iter_mut().zip(g) {
+                *d += c * gi * gj;
+            }
+        }
+    }
+
+    /// A point force whose slope in the point's velocity is `slope` (∂f_a/∂v_b), at a point of
+    /// Jacobian `j` (∂p/∂q_i per coordinate): its damping part diag(min(∂fx/∂vx, 0),
+    /// min(∂fy/∂vy, 0)) adds j_iᵀ·C·j_k.
+    fn add_point_damping(&mut self, j: &[[f64; 2]; NQ], slope: [[f64; 2]; 2]) {
+        let c = [slope[0][0].min(0.0), slope[1][1].min(0.0)];
+        for (row, ji) in self.damping.iter_mut().zip(j) {
+            for (d, jk) in row.iter_mut().zip(j) {
+                *d += c[0] * ji[0] * jk[0] + c[1] * ji[1] * jk[1];
+            }
+        }
+    }
+}
+
 /// Everything worth reporting at one state.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Report {
@@ -201,7 +266,24 @@ impl BodyModel {
         gen: &mut [f64; NQ],
         zdot: &mut [f64],
     ) {
-        self.dynamics_recorded(q, u, z, excitation, gen, zdot, None)
+        self.dynamics_recorded(q, u, z, excitation, gen, zdot, None, None)
+    }
+
+    /// The activation rates (the first [`NMUSCLES`] entries of `zdot`): the only part of the
+    /// dynamics that depends on the excitations, so an evaluation at an unchanged state with new
+    /// excitations need redo only these.
+    pub fn activation_rates(excitation: &[f64], z: &[f64], zdot: &mut [f64]) {
+        for m in 0..NMUSCLES {
+            zdot[m] = activation_derivative(excitation[m], z[m]);
+        }
+    }
+
+    /// ∂żᵢ/∂aᵢ of the activation rates (into the first [`NMUSCLES`] entries of `slope`).
+    pub fn activation_slopes(excitation: &[f64], z: &[f64], slope: &mut [f64]) {
+        for m in 0..NMUSCLES {
+            let rate = activation_derivative(excitation[m], z[m]);
+            slope[m] = (activation_derivative(excitation[m], z[m] + FD_STATE) - rate) / FD_STATE;
+        }
     }
 
     /// [`BodyModel::dynamics`], also recording each muscle's state and MTU length (when the
@@ -216,11 +298,14 @@ impl BodyModel {
         gen: &mut [f64; NQ],
         zdot: &mut [f64],
         mut record: Option<&mut Vec<(MuscleState, f64)>>,
+        mut lin: Option<&mut Linearization>,
     ) {
         let pose = self.pose(q);
-        for m in 0..NMUSCLES {
-            zdot[m] = activation_derivative(excitation[m], z[m]);
+        if let Some(l) = lin.as_deref_mut() {
+            l.reset(zdot.len());
+            Self::activation_slopes(excitation, z, &mut l.rate_slope);
         }
+        Self::activation_rates(excitation, z, zdot);
         if let Some(r) = record.as_deref_mut() {
             r.clear();
         }
@@ -239,13 +324,35 @@ impl BodyModel {
                 if let Some(k) = self.fiber_state[m] {
                     zdot[NMUSCLES + k] = s.fiber_velocity;
                 }
+                if let Some(l) = lin.as_deref_mut() {
+                    let a = z[m].clamp(MIN_ACTIVATION, 1.0);
+                    match self.fiber_state[m] {
+                        // rigid tendon: the force-velocity slope damps the path's coordinates
+                        None => {
+                            let faster = self.muscles[m].rigid_state(a, path.length, speed + FD_SPEED);
+                            let slope = ((faster.force - s.force) / FD_SPEED).max(0.0);
+                            l.add_damping(&path.gradient, -slope);
+                        }
+                        // compliant tendon: the fiber velocity's slope in the fiber length
+                        Some(k) => {
+                            let muscle = &self.muscles[m];
+                            let longer = muscle.compliant_state(a, path.length, z[NMUSCLES + k] + FD_STATE);
+                            l.rate_slope[NMUSCLES + k] = (longer.fiber_velocity - s.fiber_velocity) / FD_STATE;
+                            let stretched = muscle.compliant_state(a, path.length + FD_LENGTH, z[NMUSCLES + k]);
+                            let along = (stretched.fiber_velocity - s.fiber_velocity) / FD_LENGTH;
+                            for (r, g) in l.rate_position[NMUSCLES + k].iter_mut().zip(&path.gradient) {
+                                *r = along * g;
+                            }
+                        }
+                    }
+                }
             }
         } else {
             for k in self.fiber_state.iter().flatten() {
                 zdot[NMUSCLES + k] = 0.0;
             }
         }
-        self.external(&pose, q, u, z, gen, Some(zdot), None);
+        self.external(&pose, q, u, z, gen, Some(zdot), None, lin);
     }
 
     /// Contact, harness and limits (and the bristle rates into `zdot`); with `report`, their
@@ -260,6 +367,7 @@ impl BodyModel {
         gen: &mut [f64; NQ],
         mut zdot: Option<&mut [f64]>,
         mut report: Option<&mut Report>,
+        mut lin: Option<&mut Linearization>,
     ) {
         let apply = |gen: &mut [f64; NQ], seg: usize, p: [f64; 2], f: [f64; 2]| pose.add_point_force(seg, p, f, gen);
         let velocity = |seg: usize, p: [f64; 2]| {
@@ -283,13 +391,38 @@ impl BodyModel {
                         if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
                             zd[b + 3 * side + k] = -s / crate::contact::BRISTLE_RELAXATION;
                         }
+                        if let (Some(b), Some(l)) = (bristles, lin.as_deref_mut()) {
+                            l.rate_slope[b + 3 * side + k] = -1.0 / crate::contact::BRISTLE_RELAXATION;
+                        }
                         continue;
                     }
                     let bottom = [centre[0], centre[1] - r];
                     let v = velocity(foot(side), bottom);
-                    let (f, sdot) = sphere_contact(&self.params.contact, r, centre[1], v[0], v[1], s);
+                    let contact =
+                        |vx: f64, vy: f64, s: f64| sphere_contact(&self.params.contact, r, centre[1], vx, vy, s);
+                    let (f, sdot) = contact(v[0], v[1], s);
                     if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
                         zd[b + 3 * side + k] = sdot;
+                    }
+                    if let Some(l) = lin.as_deref_mut() {
+                        // the force's slopes in the point's velocity (Hunt–Crossley and
+                        // friction damping): the stiffest part of the contact
+                        let (fx, _) = contact(v[0] + FD_SPEED, v[1], s);
+                        let (fy, _) = contact(v[0], v[1] + FD_SPEED, s);
+                        let slope = [
+                            [(fx[0] - f[0]) / FD_SPEED, (fy[0] - f[0]) / FD_SPEED],
+                            [(fx[1] - f[1]) / FD_SPEED, (fy[1] - f[1]) / FD_SPEED],
+                        ];
+                        let j = pose.jacobian(foot(side), bottom);
+                        l.add_point_damping(&j, slope);
+                        if let Some(b) = bristles {
+                            let i = b + 3 * side + k;
+                            l.rate_slope[i] = (contact(v[0], v[1], s + FD_STATE).1 - sdot) / FD_STATE;
+                            let along = (contact(v[0] + FD_SPEED, v[1], s).1 - sdot) / FD_SPEED;
+                            for (r, jk) in l.rate_speed[i].iter_mut().zip(&j) {
+                                *r = along * jk[0];
+                            }
+                        }
                     }
                     apply(gen, foot(side), bottom, f);
                     if let Some(rep) = report.as_deref_mut() {
@@ -305,6 +438,9 @@ impl BodyModel {
             if p[1] < h.rest_height {
                 let f = (h.stiffness * (h.rest_height - p[1]) - h.damping * vy).max(0.0);
                 apply(gen, PELVIS, p, [0.0, f]);
+                if let (Some(l), true) = (lin.as_deref_mut(), f > 0.0) {
+                    l.add_point_damping(&pose.jacobian(PELVIS, p), [[0.0, 0.0], [0.0, -h.damping]]);
+                }
                 if let Some(rep) = report.as_deref_mut() {
                     rep.harness_force = f;
                 }
@@ -316,6 +452,10 @@ impl BodyModel {
                     let i = hip(side) + j;
                     let tau = limit_torque(&self.params.limits, q[i], u[i], *range);
                     gen[i] += tau;
+                    if let Some(l) = lin.as_deref_mut() {
+                        let faster = limit_torque(&self.params.limits, q[i], u[i] + FD_SPEED, *range);
+                        l.damping[i][i] += ((faster - tau) / FD_SPEED).min(0.0);
+                    }
                     if let Some(rep) = report.as_deref_mut() {
                         rep.limit_torque[3 * side + j] = tau;
                     }
@@ -365,7 +505,7 @@ impl BodyModel {
             rep.mtu_length.push(path.length);
         }
         let mut scratch = [0.0; NQ];
-        self.external(&pose, q, u, z, &mut scratch, None, Some(&mut rep));
+        self.external(&pose, q, u, z, &mut scratch, None, Some(&mut rep), None);
         let segs = segments(&self.data);
         let total: f64 = segs.iter().map(|s| s.mass).sum();
         for (k, s) in segs.iter().enumerate() {
