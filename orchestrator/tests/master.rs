@@ -245,6 +245,17 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
         .map(|x| x.parse().unwrap())
         .collect();
     let signals = orchestrator::plots::Signals::read(&out.join("signals.csv")).unwrap();
+    // the summary's metrics come from the values kept in memory: the file must give the same
+    let opts = options(&out, &root().join("system/SystemStructure.ssd"));
+    let reference = orchestrator::metrics::Reference::read(&opts.reference).unwrap();
+    let emg = orchestrator::metrics::read_emg_norms(&opts.reference.with_file_name("emg_onoff_timing_normative.csv"))
+        .unwrap();
+    let from_file = orchestrator::metrics::metrics(&signals, &reference, &emg, 0.05 / 3.0, &[]);
+    assert_eq!(
+        serde_json::to_string(&from_file).unwrap(),
+        serde_json::to_string(&s.metrics).unwrap(),
+        "signals.csv parses back to the recorded values"
+    );
     let tilt = *signals.get("body.pelvis.tilt").unwrap().last().unwrap();
     assert!((last[1] - tilt.to_degrees()).abs() < 1e-9, "tilt in degrees");
     assert_eq!(
