@@ -60,39 +60,62 @@ fn main() {
     // an optional argument runs only the cases whose label contains it
     let only = std::env::args().nth(1).unwrap_or_default();
     for (label, settings) in cases.into_iter().filter(|(l, _)| l.contains(&only)) {
-        let mut i = instance(&settings);
-        let start = Instant::now();
-        let mut outputs = 0.0;
-        for k in 0..steps {
-            let t = k as f64 * h;
-            let e: Vec<f64> = (0..44)
-                .map(|m| 0.1 + 0.3 * (6.0 * t + 0.7 * m as f64).sin().max(0.0))
-                .collect();
-            i.set("set", BaseType::Real, &tables::MUSCLE_EXCITATION, &e).unwrap();
-            i.do_step(t, h)
-                .unwrap_or_else(|e| panic!("{label} at t = {t}: {}", e.message));
-            let o = Instant::now();
-            let mut out = [0.0; 44];
-            i.get("get", BaseType::Real, &tables::MUSCLE_FIBER_VELOCITY, &mut out)
-                .unwrap();
-            outputs += o.elapsed().as_secs_f64();
-        }
-        let wall = start.elapsed().as_secs_f64();
-        let model = i.model();
-        let forces = model.force_model_seconds();
-        let evals = model.force_evaluations();
-        let full = model.full_force_evaluations();
+        // this machine's timings vary by ±30 % between runs: the fastest of three is reported
+        let best = (0..REPEATS)
+            .map(|_| measure(label, &settings, steps, h))
+            .min_by(|a, b| a.wall.total_cmp(&b.wall))
+            .expect("REPEATS > 0");
         println!(
             "body.fmu, {label}: real-time factor {:.2} ({:.0} µs per 1 ms step; {:.2} force evaluations per step, \
              {:.2} of them full, {:.1} µs per full one in the Rust force model = {:.0} % of the time; \
-             Simbody core, integrator and outputs {:.0} %)",
-            seconds / wall,
-            wall / steps as f64 * 1e6,
-            evals as f64 / steps as f64,
-            full as f64 / steps as f64,
-            forces / full.max(1) as f64 * 1e6,
-            100.0 * forces / wall,
-            100.0 * (wall - forces - outputs) / wall,
+             Simbody core, integrator and outputs {:.0} %; fastest of {REPEATS})",
+            seconds / best.wall,
+            best.wall / steps as f64 * 1e6,
+            best.evaluations as f64 / steps as f64,
+            best.full as f64 / steps as f64,
+            best.forces / best.full.max(1) as f64 * 1e6,
+            100.0 * best.forces / best.wall,
+            100.0 * (best.wall - best.forces - best.outputs) / best.wall,
         );
+    }
+}
+
+const REPEATS: usize = 3;
+
+/// One timed run: wall time, time in the force model and in reading outputs (s), evaluations.
+struct Timing {
+    wall: f64,
+    forces: f64,
+    outputs: f64,
+    evaluations: i64,
+    full: u64,
+}
+
+fn measure(label: &str, settings: &[(u32, f64)], steps: usize, h: f64) -> Timing {
+    let mut i = instance(settings);
+    let start = Instant::now();
+    let mut outputs = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let e: Vec<f64> = (0..44)
+            .map(|m| 0.1 + 0.3 * (6.0 * t + 0.7 * m as f64).sin().max(0.0))
+            .collect();
+        i.set("set", BaseType::Real, &tables::MUSCLE_EXCITATION, &e).unwrap();
+        i.do_step(t, h)
+            .unwrap_or_else(|e| panic!("{label} at t = {t}: {}", e.message));
+        let o = Instant::now();
+        let mut out = [0.0; 44];
+        i.get("get", BaseType::Real, &tables::MUSCLE_FIBER_VELOCITY, &mut out)
+            .unwrap();
+        outputs += o.elapsed().as_secs_f64();
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let model = i.model();
+    Timing {
+        wall,
+        forces: model.force_model_seconds(),
+        outputs,
+        evaluations: model.force_evaluations(),
+        full: model.full_force_evaluations(),
     }
 }

@@ -85,6 +85,31 @@ private:
     mutable std::vector<double> z, zdot;
 };
 
+// Solve a·x = b in place (b becomes x) for a symmetric positive definite 9×9 a by Cholesky
+// factorization: M − h·D is one (M is, D is symmetric negative semidefinite). Written out because
+// SimTK's FactorLU (LAPACK through Matrix_ element access) cost more than the solve itself.
+void solveSymmetricPositiveDefinite(double (&a)[NQ][NQ], double (&b)[NQ]) {
+    for (int j = 0; j < NQ; ++j) {
+        double d = a[j][j];
+        for (int k = 0; k < j; ++k) d -= a[j][k] * a[j][k];
+        if (!(d > 0)) throw std::runtime_error("the step matrix M − h·D is not positive definite");
+        a[j][j] = std::sqrt(d);
+        for (int i = j + 1; i < NQ; ++i) {
+            double x = a[i][j];
+            for (int k = 0; k < j; ++k) x -= a[i][k] * a[j][k];
+            a[i][j] = x / a[j][j];
+        }
+    }
+    for (int i = 0; i < NQ; ++i) {  // L·y = b
+        for (int k = 0; k < i; ++k) b[i] -= a[i][k] * b[k];
+        b[i] /= a[i][i];
+    }
+    for (int i = NQ - 1; i >= 0; --i) {  // Lᵀ·x = y
+        for (int k = i + 1; k < NQ; ++k) b[i] -= a[k][i] * b[k];
+        b[i] /= a[i][i];
+    }
+}
+
 class BodySystemImpl {
 public:
     BodySystemImpl(const SystemSpec& spec, rust::Box<ForceModel> forcesIn)
@@ -176,27 +201,48 @@ public:
         const double t0 = s.getTime();
         const int n = std::max(1, int(std::ceil((t_end - t0) / fixedStep - 1e-9)));
         const double h = (t_end - t0) / n;
-        Matrix M(NQ, NQ), A(NQ, NQ);
+        Matrix M(NQ, NQ);
         Vector qdot(NQ), du(NQ), dz(nz);
+        std::vector<double> z0(nz);
+        std::vector<double> rate(nz), slope(nz);
+        const int na = int(excitation.size());
         for (int k = 0; k < n; ++k) {
+            // a step starts where the last one ended, realized there: the forces do not depend
+            // on the excitations, only the activation rates do, and those are redone below
             system.realize(s, Stage::Acceleration);
             const std::vector<double>& D = custom->damping;
-            const std::vector<double>& slope = custom->rateSlope;
-            matter.calcM(s, M);
-            for (int i = 0; i < NQ; ++i)
-                for (int j = 0; j < NQ; ++j) A(i, j) = M(i, j) - h * D[NQ * i + j];
-            FactorLU lu(A);
-            lu.solve(Vector(h * (M * s.getUDot())), du);
+            const Vector& zAll = s.getZ(sub);
             const Vector& zdot = s.getZDot(sub);
+            for (int i = 0; i < nz; ++i) {
+                z0[i] = zAll[zOff + i];
+                rate[i] = zdot[zOff + i];
+                slope[i] = custom->rateSlope[i];
+            }
+            forces->activation(rust::Slice<const double>(excitation.data(), na), rust::Slice<const double>(z0.data(), na),
+                               rust::Slice<double>(rate.data(), na), rust::Slice<double>(slope.data(), na));
+            matter.calcM(s, M);
+            if (!M.hasContiguousData()) throw std::logic_error("calcM: mass matrix not contiguous");
+            const double* m = M.getContiguousScalarData();  // column-major, leading dimension NQ
+            const Vector& udot = s.getUDot();
+            double a[NQ][NQ], b[NQ];
+            for (int i = 0; i < NQ; ++i) {
+                b[i] = 0;
+                for (int j = 0; j < NQ; ++j) {
+                    a[i][j] = m[i + NQ * j] - h * D[NQ * i + j];
+                    b[i] += h * m[i + NQ * j] * udot[j];
+                }
+            }
+            solveSymmetricPositiveDefinite(a, b);
+            for (int i = 0; i < NQ; ++i) du[i] = b[i];
             Vector u = s.getU() + du;
             matter.multiplyByN(s, false, u, qdot);
             const std::vector<double>& Ru = custom->rateSpeed;
             const std::vector<double>& Rq = custom->ratePosition;
             for (int i = 0; i < nz; ++i) {
-                double rate = zdot[zOff + i];
-                for (int j = 0; j < NQ; ++j) rate += Ru[NQ * i + j] * du[j] + Rq[NQ * i + j] * h * qdot[j];
+                double r = rate[i];
+                for (int j = 0; j < NQ; ++j) r += Ru[NQ * i + j] * du[j] + Rq[NQ * i + j] * h * qdot[j];
                 const double sl = std::min(slope[i], 0.0);  // only relaxing modes are made implicit
-                dz[i] = h * rate / (1.0 - h * sl);
+                dz[i] = h * r / (1.0 - h * sl);
             }
             s.updU() = u;
             s.updQ() += h * qdot;
@@ -261,11 +307,7 @@ double BodySystem::predicted_step() const {
 int64_t BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
     if (excitation.size() != impl->excitation.size()) throw std::invalid_argument("advance: wrong number of excitations");
     std::copy(excitation.begin(), excitation.end(), impl->excitation.begin());
-    if (impl->lean) {
-        // the excitations changed: the cached dynamics are stale
-        impl->state.invalidateAllCacheAtOrAbove(Stage::Dynamics);
-        return impl->leanAdvance(t_end);
-    }
+    if (impl->lean) return impl->leanAdvance(t_end);
     Integrator& integ = *impl->integ;
     if (impl->fresh) {
         integ.initialize(impl->state);

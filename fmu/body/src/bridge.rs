@@ -39,6 +39,8 @@ pub mod ffi {
             rate_speed: &mut [f64],
             rate_position: &mut [f64],
         ) -> bool;
+        /// The activation rates and their slopes for the first `rate.len()` states.
+        fn activation(self: &ForceModel, excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]);
     }
 
     unsafe extern "C++" {
@@ -87,6 +89,11 @@ pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
 }
 
 impl ForceModel {
+    fn activation(&self, excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]) {
+        BodyModel::activation_rates(excitation, z, rate);
+        BodyModel::activation_slopes(excitation, z, slope);
+    }
+
     /// Generalized forces and state rates at (q, u, z); with non-empty `damping` (NQ² entries,
     /// row-major), `rate_slope` (nz), `rate_speed` and `rate_position` (nz × NQ, row-major),
     /// also the [`Linearization`].
@@ -167,7 +174,12 @@ impl ForceModel {
         } else {
             g.fill(0.0);
             self.full_evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            let mut lin = wanted.then(Linearization::default);
+            // reuse the last linearization's storage
+            let mut lin = if wanted {
+                Some(linearization.take().unwrap_or_default())
+            } else {
+                None
+            };
             self.model
                 .dynamics_recorded(q, u, z, excitation, g, zdot, Some(muscles), lin.as_mut());
             *linearization = lin;

@@ -79,11 +79,9 @@ impl Default for BodyParams {
     }
 }
 
-/// Forward-difference steps of the [`Linearization`]: speeds (m/s or rad/s), states, MTU
-/// lengths (m).
+/// Forward-difference steps of the [`Linearization`]: speeds (m/s or rad/s) and states.
 const FD_SPEED: f64 = 1e-7;
 const FD_STATE: f64 = 1e-7;
-const FD_LENGTH: f64 = 1e-8;
 
 /// The stiff parts of the dynamics' Jacobian at one state, for a linearly implicit step: the
 /// dissipative part of the generalized forces' slopes in the speeds, each state rate's slope in
@@ -335,11 +333,9 @@ impl BodyModel {
                         }
                         // compliant tendon: the fiber velocity's slope in the fiber length
                         Some(k) => {
-                            let muscle = &self.muscles[m];
-                            let longer = muscle.compliant_state(a, path.length, z[NMUSCLES + k] + FD_STATE);
-                            l.rate_slope[NMUSCLES + k] = (longer.fiber_velocity - s.fiber_velocity) / FD_STATE;
-                            let stretched = muscle.compliant_state(a, path.length + FD_LENGTH, z[NMUSCLES + k]);
-                            let along = (stretched.fiber_velocity - s.fiber_velocity) / FD_LENGTH;
+                            let (in_fiber, along) =
+                                self.muscles[m].compliant_slopes(a, path.length, z[NMUSCLES + k], s.fiber_velocity);
+                            l.rate_slope[NMUSCLES + k] = in_fiber;
                             for (r, g) in l.rate_position[NMUSCLES + k].iter_mut().zip(&path.gradient) {
                                 *r = along * g;
                             }

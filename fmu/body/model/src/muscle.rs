@@ -37,6 +37,19 @@ pub struct MuscleState {
     pub fiber_velocity: f64,
 }
 
+/// See [`Muscle::equilibrium_terms`].
+#[derive(Debug, Clone, Copy)]
+struct Equilibrium {
+    /// fiber length (m)
+    lf: f64,
+    /// normalized tendon force
+    ft: f64,
+    /// what the active fiber and its damping must carry: ft/cos α − fP
+    target: f64,
+    /// a·fL
+    fl: f64,
+}
+
 impl Muscle {
     pub fn new(d: &MuscleData, all_rigid: bool) -> Muscle {
         Muscle {
@@ -83,13 +96,7 @@ impl Muscle {
 
     /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
     pub fn compliant_state(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> MuscleState {
-        let lf = (norm_fiber_length * self.optimal_length).max(self.thickness * 1.001);
-        let l = lf / self.optimal_length;
-        let cos = self.cos_pennation(lf);
-        let tendon = (mtu_length - lf * cos) / self.slack_length;
-        let ft = tendon_force_length(tendon);
-        let target = ft / cos - self.passive(l);
-        let fl = a * active_force_length(l);
+        let Equilibrium { lf, ft, target, fl } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
         // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
         let v = if g(-1.0) >= 0.0 {
@@ -97,7 +104,14 @@ impl Muscle {
         } else if g(1.0) <= 0.0 {
             1.0
         } else {
-            let (mut lo, mut hi, mut v) = (-1.0, 1.0, 0.0);
+            // start from the undamped solution fV⁻¹(target/fl): Newton then needs 2–3 steps
+            let undamped = force_velocity_inverse(target / fl);
+            let start = if undamped.is_finite() {
+                undamped.clamp(-0.999, 0.999)
+            } else {
+                0.0
+            };
+            let (mut lo, mut hi, mut v) = (-1.0, 1.0, start);
             for _ in 0..60 {
                 let gv = g(v);
                 if gv.abs() < 1e-13 {
@@ -118,6 +132,44 @@ impl Muscle {
             fiber_length: lf,
             fiber_velocity: v * MAX_CONTRACTION_VELOCITY,
         }
+    }
+
+    /// The terms of the compliant muscle's force balance fl·fV(ṽ) + β·ṽ = target at a
+    /// normalized fiber length.
+    fn equilibrium_terms(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> Equilibrium {
+        let lf = (norm_fiber_length * self.optimal_length).max(self.thickness * 1.001);
+        let l = lf / self.optimal_length;
+        let cos = self.cos_pennation(lf);
+        let ft = tendon_force_length((mtu_length - lf * cos) / self.slack_length);
+        Equilibrium {
+            lf,
+            ft,
+            target: ft / cos - self.passive(l),
+            fl: a * active_force_length(l),
+        }
+    }
+
+    /// Slopes of a compliant muscle's fiber velocity (l_opt/s, as [`Muscle::compliant_state`]
+    /// gives it) in its normalized fiber length and in the MTU length (m), by the implicit
+    /// function theorem on the force balance r(ṽ, l̃, L) = fl·fV(ṽ) + β·ṽ − target = 0:
+    /// ∂ṽ/∂x = −(∂r/∂x)/(∂r/∂ṽ), ∂r/∂ṽ analytic, ∂r/∂x by forward differences of the balance's
+    /// terms (no second velocity solve). Zero where the velocity is saturated at ±1.
+    pub fn compliant_slopes(&self, a: f64, mtu_length: f64, norm_fiber_length: f64, fiber_velocity: f64) -> (f64, f64) {
+        let v = fiber_velocity / MAX_CONTRACTION_VELOCITY;
+        if v.abs() >= 1.0 {
+            return (0.0, 0.0);
+        }
+        let r = |e: Equilibrium| e.fl * force_velocity(v) + self.damping * v - e.target;
+        let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        let r0 = r(here);
+        let (dl, dmtu) = (1e-7, 1e-8);
+        let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r0) / dl;
+        let r_mtu = (r(self.equilibrium_terms(a, mtu_length + dmtu, norm_fiber_length)) - r0) / dmtu;
+        let r_v = here.fl * force_velocity_slope(v) + self.damping;
+        (
+            -MAX_CONTRACTION_VELOCITY * r_l / r_v,
+            -MAX_CONTRACTION_VELOCITY * r_mtu / r_v,
+        )
     }
 
     /// Normalized fiber length in static equilibrium (ṽ = 0) at this MTU length and activation.

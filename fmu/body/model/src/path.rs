@@ -638,8 +638,10 @@ impl PathModel {
         // Gauss–Seidel sweeps over the wraps, accelerated with Anderson mixing of depth 1 on the
         // tangent points (plain sweeps converge linearly, ≈ 0.25 per sweep: 13–16 sweeps for the gastrocnemii, 5 with
         // the mixing)
-        let tangents = |nodes: &[Node]| -> Vec<f64> {
-            let mut v = Vec::new();
+        // on the stack: two wraps' tangent points, 12 numbers
+        type Tangents = SmallVec<[f64; 12]>;
+        let tangents = |nodes: &[Node]| -> Tangents {
+            let mut v = Tangents::new();
             for (i, n) in nodes.iter().enumerate() {
                 if n.arc.is_some() || (i > 0 && nodes[i - 1].arc.is_some()) {
                     v.extend_from_slice(&n.p);
@@ -647,7 +649,7 @@ impl PathModel {
             }
             v
         };
-        let mut previous: Option<(Vec<f64>, Vec<f64>)> = None; // (x, F(x)) of the last sweep
+        let mut previous: Option<(Tangents, Tangents)> = None; // (x, F(x)) of the last sweep
         for _ in 0..SETTLE_PASSES {
             let x = tangents(nodes);
             let mut moved = 0.0f64;
@@ -685,13 +687,13 @@ impl PathModel {
             }
             if let Some((px, pfx)) = &previous {
                 // r = F(x) − x; mix the last two sweeps to cancel the dominant error mode
-                let r: Vec<f64> = fx.iter().zip(&x).map(|(a, b)| a - b).collect();
-                let pr: Vec<f64> = pfx.iter().zip(px).map(|(a, b)| a - b).collect();
-                let dr: Vec<f64> = r.iter().zip(&pr).map(|(a, b)| a - b).collect();
+                let r: Tangents = fx.iter().zip(&x).map(|(a, b)| a - b).collect();
+                let pr: Tangents = pfx.iter().zip(px).map(|(a, b)| a - b).collect();
+                let dr: Tangents = r.iter().zip(&pr).map(|(a, b)| a - b).collect();
                 let dd: f64 = dr.iter().map(|v| v * v).sum();
                 if dd > 0.0 {
                     let gamma = r.iter().zip(&dr).map(|(a, b)| a * b).sum::<f64>() / dd;
-                    let mixed: Vec<f64> = fx.iter().zip(pfx).map(|(f, pf)| f - gamma * (f - pf)).collect();
+                    let mixed: Tangents = fx.iter().zip(pfx).map(|(f, pf)| f - gamma * (f - pf)).collect();
                     let mut k = 0;
                     for j in 0..nodes.len() {
                         if nodes[j].arc.is_some() || (j > 0 && nodes[j - 1].arc.is_some()) {
