@@ -90,8 +90,7 @@ pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
 
 impl ForceModel {
     fn activation(&self, excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]) {
-        BodyModel::activation_rates(excitation, z, rate);
-        BodyModel::activation_slopes(excitation, z, slope);
+        BodyModel::activation_rates_and_slopes(excitation, z, rate, slope);
     }
 
     /// Generalized forces and state rates at (q, u, z); with non-empty `damping` (NQ² entries,
@@ -200,7 +199,8 @@ impl ForceModel {
             }
             slope.copy_from_slice(&lin.rate_slope);
             // the activation slopes depend on the excitations
-            BodyModel::activation_slopes(excitation, z, slope);
+            let mut rates = [0.0; body_model::body::NMUSCLES];
+            BodyModel::activation_rates_and_slopes(excitation, z, &mut rates, slope);
             if !damping
                 .iter()
                 .chain(&*slope)

@@ -9,7 +9,7 @@
 use crate::contact::{sphere_contact, ContactParams, FrictionModel};
 use crate::data::{ModelData, SegmentData};
 use crate::kinematics::{foot, hip, shank, thigh, Pose, NQ, NSEG, PELVIS, TY};
-use crate::muscle::{activation_derivative, Muscle, MuscleState, MIN_ACTIVATION};
+use crate::muscle::{activation_derivative, activation_derivative_and_slope, Muscle, MuscleState, MIN_ACTIVATION};
 use crate::path::PathModel;
 
 pub const NMUSCLES: usize = 44;
@@ -276,11 +276,10 @@ impl BodyModel {
         }
     }
 
-    /// ∂żᵢ/∂aᵢ of the activation rates (into the first [`NMUSCLES`] entries of `slope`).
-    pub fn activation_slopes(excitation: &[f64], z: &[f64], slope: &mut [f64]) {
+    /// The activation rates and their slopes ∂żᵢ/∂aᵢ (the first [`NMUSCLES`] entries of each).
+    pub fn activation_rates_and_slopes(excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]) {
         for m in 0..NMUSCLES {
-            let rate = activation_derivative(excitation[m], z[m]);
-            slope[m] = (activation_derivative(excitation[m], z[m] + FD_STATE) - rate) / FD_STATE;
+            (rate[m], slope[m]) = activation_derivative_and_slope(excitation[m], z[m]);
         }
     }
 
@@ -299,11 +298,13 @@ impl BodyModel {
         mut lin: Option<&mut Linearization>,
     ) {
         let pose = self.pose(q);
-        if let Some(l) = lin.as_deref_mut() {
-            l.reset(zdot.len());
-            Self::activation_slopes(excitation, z, &mut l.rate_slope);
+        match lin.as_deref_mut() {
+            Some(l) => {
+                l.reset(zdot.len());
+                Self::activation_rates_and_slopes(excitation, z, zdot, &mut l.rate_slope);
+            }
+            None => Self::activation_rates(excitation, z, zdot),
         }
-        Self::activation_rates(excitation, z, zdot);
         if let Some(r) = record.as_deref_mut() {
             r.clear();
         }
@@ -558,15 +559,24 @@ impl BodyModel {
 
     /// Height of the lowest point of the six contact spheres at q.
     pub fn lowest_foot_point(&self, q: &[f64; NQ]) -> f64 {
+        self.sphere_bottoms(q)
+            .iter()
+            .flatten()
+            .fold(f64::INFINITY, |a, &b| a.min(b))
+    }
+
+    /// Height of each contact sphere's lowest point at q: per side (right, left), heel then
+    /// the two toe spheres.
+    pub fn sphere_bottoms(&self, q: &[f64; NQ]) -> [[f64; 3]; 2] {
         let pose = self.pose(q);
-        let mut low = f64::INFINITY;
-        for side in 0..2 {
-            for k in 0..3 {
+        let mut h = [[0.0; 3]; 2];
+        for (side, row) in h.iter_mut().enumerate() {
+            for (k, x) in row.iter_mut().enumerate() {
                 let c = self.spheres[side][k];
-                low = low.min(pose.point(foot(side), [c[0], c[1]])[1] - self.radii[k]);
+                *x = pose.point(foot(side), [c[0], c[1]])[1] - self.radii[k];
             }
         }
-        low
+        h
     }
 
     /// q with the pelvis height set so the lowest sphere sinks `depth` into the floor.

@@ -68,9 +68,18 @@ pub fn tendon_force_length(l: f64) -> f64 {
 /// Activation dynamics (Millard/Thelen with a smooth switch, b = 10):
 /// ȧ = [(f+½)/(τa(0.5+1.5a)) + (0.5+1.5a)(½−f)/τd]·(e−a), f = ½·tanh(b(e−a)).
 pub fn activation_rate(excitation: f64, a: f64, tau_act: f64, tau_deact: f64) -> f64 {
-    let f = 0.5 * (10.0 * (excitation - a)).tanh();
+    activation_rate_and_slope(excitation, a, tau_act, tau_deact).0
+}
+
+/// [`activation_rate`] and its slope ∂ȧ/∂a, from one tanh.
+pub fn activation_rate_and_slope(excitation: f64, a: f64, tau_act: f64, tau_deact: f64) -> (f64, f64) {
+    let d = excitation - a;
+    let f = 0.5 * (10.0 * d).tanh();
+    let df = -5.0 * (1.0 - 4.0 * f * f); // ∂f/∂a = −½·b·sech²(b·d)
     let k = 0.5 + 1.5 * a;
-    ((f + 0.5) / (tau_act * k) + k * (0.5 - f) / tau_deact) * (excitation - a)
+    let g = (f + 0.5) / (tau_act * k) + k * (0.5 - f) / tau_deact;
+    let dg = (df * k - 1.5 * (f + 0.5)) / (tau_act * k * k) + (1.5 * (0.5 - f) - k * df) / tau_deact;
+    (g * d, dg * d - g)
 }
 
 #[cfg(test)]
@@ -92,6 +101,15 @@ mod tests {
             let e = 1e-6;
             let fd = (force_velocity(v + e) - force_velocity(v - e)) / (2.0 * e);
             assert!((force_velocity_slope(v) - fd).abs() < 1e-6);
+        }
+        for (e, a) in [(0.0, 0.3), (1.0, 0.2), (0.5, 0.45), (0.1, 0.9), (0.3, 0.3)] {
+            let h = 1e-6;
+            let (_, slope) = activation_rate_and_slope(e, a, 0.015, 0.06);
+            let fd = (activation_rate(e, a + h, 0.015, 0.06) - activation_rate(e, a - h, 0.015, 0.06)) / (2.0 * h);
+            assert!(
+                (slope - fd).abs() < 1e-6 * fd.abs().max(1.0),
+                "∂ȧ/∂a at e {e}, a {a}: {slope} vs {fd}"
+            );
         }
         assert_eq!(tendon_force_length(1.0), 0.0);
         let at_fmax = 0.995 + (1.25f64 / 0.2).ln() / 35.0; // ≈ 4.7 % strain

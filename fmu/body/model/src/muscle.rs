@@ -214,6 +214,11 @@ pub fn activation_derivative(excitation: f64, a: f64) -> f64 {
     activation_rate(excitation.clamp(0.0, 1.0), a, TAU_ACTIVATION, TAU_DEACTIVATION)
 }
 
+/// [`activation_derivative`] and its slope ∂ȧ/∂a.
+pub fn activation_derivative_and_slope(excitation: f64, a: f64) -> (f64, f64) {
+    activation_rate_and_slope(excitation.clamp(0.0, 1.0), a, TAU_ACTIVATION, TAU_DEACTIVATION)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
