@@ -16,6 +16,18 @@ namespace gait {
 
 namespace {
 constexpr int NQ = 9;
+
+// Copy n numbers of a vector from `offset` on. Vector element access goes through an
+// out-of-line, asserting helper for each element, which cost more than the copies it served;
+// state vectors are contiguous, the element-wise path is only a fallback. Never throws.
+void copyOut(const Vector& v, int offset, int n, double* out) {
+    if (v.hasContiguousData()) {
+        const double* p = v.getContiguousScalarData() + offset;
+        std::copy(p, p + n, out);
+    } else {
+        for (int i = 0; i < n; ++i) out[i] = v[offset + i];
+    }
+}
 }
 
 // All forces of the model, computed in Rust as generalized forces; the muscle states are Simbody
@@ -31,17 +43,12 @@ public:
     }
 
     void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
-        const Vector& q = state.getQ();
-        const Vector& u = state.getU();
-        const Vector& zAll = state.getZ(subsystem.getMySubsystemIndex());
         double qa[NQ], ua[NQ], gen[NQ] = {0};
-        for (int i = 0; i < NQ; ++i) {
-            qa[i] = q[i];
-            ua[i] = u[i];
-        }
+        copyOut(state.getQ(), 0, NQ, qa);
+        copyOut(state.getU(), 0, NQ, ua);
         z.resize(nz);
+        copyOut(state.getZ(subsystem.getMySubsystemIndex()), int(zStart), nz, z.data());
         zdot.resize(nz);
-        for (int i = 0; i < nz; ++i) z[i] = zAll[zStart + i];
         ++evaluations;
         damping.resize(linearize ? NQ * NQ : 0);
         rateSlope.resize(linearize ? nz : 0);
@@ -211,13 +218,9 @@ public:
             // on the excitations, only the activation rates do, and those are redone below
             system.realize(s, Stage::Acceleration);
             const std::vector<double>& D = custom->damping;
-            const Vector& zAll = s.getZ(sub);
-            const Vector& zdot = s.getZDot(sub);
-            for (int i = 0; i < nz; ++i) {
-                z0[i] = zAll[zOff + i];
-                rate[i] = zdot[zOff + i];
-                slope[i] = custom->rateSlope[i];
-            }
+            copyOut(s.getZ(sub), zOff, nz, z0.data());
+            copyOut(s.getZDot(sub), zOff, nz, rate.data());
+            std::copy(custom->rateSlope.begin(), custom->rateSlope.end(), slope.begin());
             forces->activation(rust::Slice<const double>(excitation.data(), na), rust::Slice<const double>(z0.data(), na),
                                rust::Slice<double>(rate.data(), na), rust::Slice<double>(slope.data(), na));
             matter.calcM(s, M);
@@ -290,12 +293,9 @@ void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<co
 
 void BodySystem::get_state(rust::Slice<double> q, rust::Slice<double> u, rust::Slice<double> z) const {
     const auto& s = impl->current();
-    for (int i = 0; i < NQ; ++i) {
-        q[i] = s.getQ()[i];
-        u[i] = s.getU()[i];
-    }
-    const Vector& zs = s.getZ(impl->general.getMySubsystemIndex());
-    for (int i = 0; i < impl->nz; ++i) z[i] = zs[impl->custom->zOffset() + i];
+    copyOut(s.getQ(), 0, NQ, q.data());
+    copyOut(s.getU(), 0, NQ, u.data());
+    copyOut(s.getZ(impl->general.getMySubsystemIndex()), impl->custom->zOffset(), impl->nz, z.data());
 }
 
 double BodySystem::time() const { return impl->current().getTime(); }
