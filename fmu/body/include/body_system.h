@@ -36,6 +36,8 @@ public:
     double energy() const;
     // Force evaluations since construction.
     int64_t force_evaluations() const;
+    // Simbody's mass matrix at the current state (row-major), to test the force model's.
+    void simbody_mass_matrix(rust::Slice<double> m) const;
 
 private:
     std::unique_ptr<BodySystemImpl> impl;

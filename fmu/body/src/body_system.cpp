@@ -208,7 +208,6 @@ public:
         const double t0 = s.getTime();
         const int n = std::max(1, int(std::ceil((t_end - t0) / fixedStep - 1e-9)));
         const double h = (t_end - t0) / n;
-        Matrix M(NQ, NQ);
         Vector qdot(NQ), du(NQ), dz(nz);
         std::vector<double> z0(nz);
         std::vector<double> rate(nz), slope(nz);
@@ -223,16 +222,18 @@ public:
             std::copy(custom->rateSlope.begin(), custom->rateSlope.end(), slope.begin());
             forces->activation(rust::Slice<const double>(excitation.data(), na), rust::Slice<const double>(z0.data(), na),
                                rust::Slice<double>(rate.data(), na), rust::Slice<double>(slope.data(), na));
-            matter.calcM(s, M);
-            if (!M.hasContiguousData()) throw std::logic_error("calcM: mass matrix not contiguous");
-            const double* m = M.getContiguousScalarData();  // column-major, leading dimension NQ
-            const Vector& udot = s.getUDot();
+            // M from the force model's kinematics (tested against Simbody's calcM, which
+            // costs more: one multiplyByM per column through Matrix_ element access)
+            double m[NQ * NQ], ud[NQ], q[NQ];
+            copyOut(s.getQ(), 0, NQ, q);
+            forces->mass_matrix(rust::Slice<const double>(q, NQ), rust::Slice<double>(m, NQ * NQ));
+            copyOut(s.getUDot(), 0, NQ, ud);
             double a[NQ][NQ], b[NQ];
             for (int i = 0; i < NQ; ++i) {
                 b[i] = 0;
                 for (int j = 0; j < NQ; ++j) {
-                    a[i][j] = m[i + NQ * j] - h * D[NQ * i + j];
-                    b[i] += h * m[i + NQ * j] * udot[j];
+                    a[i][j] = m[NQ * i + j] - h * D[NQ * i + j];
+                    b[i] += h * m[NQ * i + j] * ud[j];
                 }
             }
             solveSymmetricPositiveDefinite(a, b);
@@ -333,6 +334,16 @@ double BodySystem::energy() const {
 }
 
 int64_t BodySystem::force_evaluations() const { return impl->evaluations; }
+
+void BodySystem::simbody_mass_matrix(rust::Slice<double> m) const {
+    if (m.size() != size_t(NQ * NQ)) throw std::invalid_argument("simbody_mass_matrix: 81 numbers expected");
+    const State& s = impl->current();
+    impl->system.realize(s, Stage::Position);
+    Matrix M;
+    impl->matter.calcM(s, M);
+    for (int i = 0; i < NQ; ++i)
+        for (int j = 0; j < NQ; ++j) m[NQ * i + j] = M(i, j);
+}
 
 std::unique_ptr<BodySystem> new_body_system(const SystemSpec& spec, rust::Box<ForceModel> forces) {
     return std::unique_ptr<BodySystem>(new BodySystem(spec, std::move(forces)));

@@ -39,6 +39,8 @@ pub mod ffi {
             rate_speed: &mut [f64],
             rate_position: &mut [f64],
         ) -> bool;
+        /// The mass matrix at q (NQ², row-major).
+        fn mass_matrix(self: &ForceModel, q: &[f64], m: &mut [f64]);
         /// The activation rates and their slopes for the first `rate.len()` states.
         fn activation(self: &ForceModel, excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]);
     }
@@ -55,6 +57,8 @@ pub mod ffi {
         fn advance(self: Pin<&mut BodySystem>, t_end: f64, excitation: &[f64]) -> Result<i64>;
         fn energy(self: &BodySystem) -> f64;
         fn force_evaluations(self: &BodySystem) -> i64;
+        /// Simbody's mass matrix at the current state (NQ², row-major), for tests.
+        fn simbody_mass_matrix(self: &BodySystem, m: &mut [f64]) -> Result<()>;
     }
 }
 
@@ -89,6 +93,14 @@ pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
 }
 
 impl ForceModel {
+    fn mass_matrix(&self, q: &[f64], m: &mut [f64]) {
+        if let (Ok(q), true) = (<&[f64; NQ]>::try_from(q), m.len() == NQ * NQ) {
+            for (row, out) in self.model.mass_matrix(q).iter().zip(m.chunks_mut(NQ)) {
+                out.copy_from_slice(row);
+            }
+        }
+    }
+
     fn activation(&self, excitation: &[f64], z: &[f64], rate: &mut [f64], slope: &mut [f64]) {
         BodyModel::activation_rates_and_slopes(excitation, z, rate, slope);
     }

@@ -261,6 +261,21 @@ impl BodyFmu {
         self.sim.as_ref().map(|s| s.system.energy())
     }
 
+    /// Simbody's and the force model's mass matrices at the current state, for tests.
+    pub fn mass_matrices(&self) -> Option<([f64; NQ * NQ], [f64; NQ * NQ])> {
+        let sim = self.sim.as_ref()?;
+        let mut simbody = [0.0; NQ * NQ];
+        sim.system.simbody_mass_matrix(&mut simbody).ok()?;
+        let st = sim.state();
+        let q: [f64; NQ] = st.q.try_into().ok()?;
+        let ours = sim.model.mass_matrix(&q);
+        let mut flat = [0.0; NQ * NQ];
+        for (row, out) in ours.iter().zip(flat.chunks_mut(NQ)) {
+            out.copy_from_slice(row);
+        }
+        Some((simbody, flat))
+    }
+
     /// Force evaluations so far, for benchmarks.
     pub fn force_evaluations(&self) -> i64 {
         self.sim.as_ref().map_or(0, |s| s.system.force_evaluations())

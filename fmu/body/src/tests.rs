@@ -302,3 +302,22 @@ fn the_linearly_implicit_step_is_accurate_and_stable_at_1_ms() {
     let d = worst_joint_difference(&mut default, &mut reference);
     assert!(d < 0.02, "after the touchdown: {d} rad off");
 }
+
+/// The linearly implicit step takes M from the force model's kinematics: it is Simbody's.
+#[test]
+fn the_force_models_mass_matrix_is_simbodys() {
+    let mut i = instance(&[(vr::HARNESS_ENABLED, 0.0), (tables::INIT_JOINT_ANGLE[1], 0.7)]);
+    for _ in 0..5 {
+        drive_pattern(&mut i, 0.1).unwrap();
+        let (simbody, ours) = i.model().mass_matrices().unwrap();
+        let scale = simbody.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        for (k, (a, b)) in simbody.iter().zip(&ours).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-12 * scale,
+                "M[{}][{}]: Simbody {a}, force model {b}",
+                k / NQ,
+                k % NQ
+            );
+        }
+    }
+}

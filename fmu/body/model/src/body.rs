@@ -170,6 +170,8 @@ pub struct BodyModel {
     /// Sphere centres in the foot frame per side, and radii.
     spheres: [[[f64; 3]; 3]; 2],
     radii: [f64; 3],
+    /// per segment: mass, centre of mass (segment frame), inertia about it
+    inertia: [(f64, [f64; 2], f64); NSEG],
 }
 
 /// Segment parameters in the order of the kinematics (pelvis/HAT, thigh, shank, foot × 2).
@@ -219,6 +221,7 @@ impl BodyModel {
             spheres[1][k] = [s.center[0], s.center[1], -s.center[2]];
             radii[k] = s.radius;
         }
+        let inertia = segments(&data).map(|s| (s.mass, [s.com[0], s.com[1]], s.izz));
         Ok(BodyModel {
             data,
             paths,
@@ -227,6 +230,7 @@ impl BodyModel {
             params,
             spheres,
             radii,
+            inertia,
         })
     }
 
@@ -563,6 +567,11 @@ impl BodyModel {
             .iter()
             .flatten()
             .fold(f64::INFINITY, |a, &b| a.min(b))
+    }
+
+    /// The mass matrix at q (the same segments Simbody is built from).
+    pub fn mass_matrix(&self, q: &[f64; NQ]) -> [[f64; NQ]; NQ] {
+        self.pose(q).mass_matrix(&self.inertia)
     }
 
     /// Height of each contact sphere's lowest point at q: per side (right, left), heel then

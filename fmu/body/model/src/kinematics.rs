@@ -167,6 +167,40 @@ impl Pose {
         }
     }
 
+    /// ∂θ/∂q of a segment's angle: +1 for the pelvis tilt and the hip, −1 for the knee
+    /// (flexion turns the shank about −z), +1 for the ankle, along the segment's chain.
+    pub fn angular_jacobian(seg: usize) -> [f64; NQ] {
+        let mut w = [0.0; NQ];
+        w[TILT] = 1.0;
+        if let Some(s) = side_of(seg) {
+            let level = seg - thigh(s);
+            w[hip(s)] = 1.0;
+            if level >= 1 {
+                w[hip(s) + 1] = -1.0;
+            }
+            if level >= 2 {
+                w[hip(s) + 2] = 1.0;
+            }
+        }
+        w
+    }
+
+    /// The mass matrix M(q) = Σ m·J_cᵀJ_c + I·ωᵀω over the segments (mass, centre of mass in
+    /// the segment frame, inertia about it).
+    pub fn mass_matrix(&self, segments: &[(f64, [f64; 2], f64); NSEG]) -> [[f64; NQ]; NQ] {
+        let mut m = [[0.0; NQ]; NQ];
+        for (seg, &(mass, com, izz)) in segments.iter().enumerate() {
+            let j = self.jacobian(seg, self.point(seg, com));
+            let w = Self::angular_jacobian(seg);
+            for (a, row) in m.iter_mut().enumerate() {
+                for (b, x) in row.iter_mut().enumerate() {
+                    *x += mass * (j[a][0] * j[b][0] + j[a][1] * j[b][1]) + izz * w[a] * w[b];
+                }
+            }
+        }
+        m
+    }
+
     /// ∂p/∂q of a point fixed to `seg` at ground position `p`: column j is ∂(x, y)/∂q_j.
     pub fn jacobian(&self, seg: usize, p: [f64; 2]) -> [[f64; 2]; NQ] {
         let mut j = [[0.0; 2]; NQ];
