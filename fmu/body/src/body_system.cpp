@@ -28,6 +28,15 @@ void copyOut(const Vector& v, int offset, int n, double* out) {
         for (int i = 0; i < n; ++i) out[i] = v[offset + i];
     }
 }
+
+// Copy n numbers into a vector from `offset` on (see copyOut).
+void copyIn(const double* in, int n, Vector& v, int offset) {
+    if (v.hasContiguousData()) {
+        std::copy(in, in + n, v.updContiguousScalarData() + offset);
+    } else {
+        for (int i = 0; i < n; ++i) v[offset + i] = in[i];
+    }
+}
 }
 
 // All forces of the model, computed in Rust as generalized forces; the muscle states are Simbody
@@ -68,8 +77,7 @@ public:
 
     void realizeAcceleration(const State& state) const override {
         // calcForce ran at Dynamics stage for this same state
-        Vector& zd = state.updZDot(subsystem.getMySubsystemIndex());
-        for (int i = 0; i < nz; ++i) zd[zStart + i] = zdot[i];
+        copyIn(zdot.data(), nz, state.updZDot(subsystem.getMySubsystemIndex()), int(zStart));
     }
 
     Real calcPotentialEnergy(const State&) const override { return 0; }
@@ -208,7 +216,7 @@ public:
         const double t0 = s.getTime();
         const int n = std::max(1, int(std::ceil((t_end - t0) / fixedStep - 1e-9)));
         const double h = (t_end - t0) / n;
-        Vector qdot(NQ), du(NQ), dz(nz);
+        Vector u(NQ), qdot(NQ);
         std::vector<double> z0(nz);
         std::vector<double> rate(nz), slope(nz);
         const int na = int(excitation.size());
@@ -236,26 +244,33 @@ public:
                     b[i] += h * m[NQ * i + j] * ud[j];
                 }
             }
-            solveSymmetricPositiveDefinite(a, b);
-            for (int i = 0; i < NQ; ++i) du[i] = b[i];
-            Vector u = s.getU() + du;
+            solveSymmetricPositiveDefinite(a, b);  // b is now Δu
+            double un[NQ], dq[NQ];
+            copyOut(s.getU(), 0, NQ, un);
+            for (int i = 0; i < NQ; ++i) un[i] += b[i];
+            copyIn(un, NQ, u, 0);
             matter.multiplyByN(s, false, u, qdot);
+            copyOut(qdot, 0, NQ, dq);
+            for (int i = 0; i < NQ; ++i) dq[i] *= h;
             const std::vector<double>& Ru = custom->rateSpeed;
             const std::vector<double>& Rq = custom->ratePosition;
             for (int i = 0; i < nz; ++i) {
                 double r = rate[i];
-                for (int j = 0; j < NQ; ++j) r += Ru[NQ * i + j] * du[j] + Rq[NQ * i + j] * h * qdot[j];
+                for (int j = 0; j < NQ; ++j) r += Ru[NQ * i + j] * b[j] + Rq[NQ * i + j] * dq[j];
                 const double sl = std::min(slope[i], 0.0);  // only relaxing modes are made implicit
-                dz[i] = h * r / (1.0 - h * sl);
+                z0[i] += h * r / (1.0 - h * sl);
             }
-            s.updU() = u;
-            s.updQ() += h * qdot;
-            Vector& z = s.updZ(sub);
-            for (int i = 0; i < nz; ++i) z[zOff + i] += dz[i];
+            double qn[NQ];
+            bool finite = true;
+            for (int i = 0; i < NQ; ++i) {
+                qn[i] = q[i] + dq[i];
+                finite = finite && std::isfinite(qn[i]) && std::isfinite(un[i]);
+            }
+            if (!finite) throw std::runtime_error("the state became non-finite");
+            copyIn(qn, NQ, s.updQ(), 0);
+            copyIn(un, NQ, s.updU(), 0);
+            copyIn(z0.data(), nz, s.updZ(sub), zOff);
             s.setTime(k + 1 == n ? t_end : t0 + (k + 1) * h);
-            for (int i = 0; i < NQ; ++i)
-                if (!std::isfinite(s.getQ()[i]) || !std::isfinite(s.getU()[i]))
-                    throw std::runtime_error("the state became non-finite");
         }
         // evaluate at the end state: its results serve the outputs and the next step
         system.realize(s, Stage::Acceleration);
