@@ -81,13 +81,19 @@ fn mul(a: &M3, b: &M3) -> M3 {
     r
 }
 
+// The 3-vector products are written element by element: `[0, 1, 2].map(..)` was not inlined
+// (core's array map goes through try_map) and cost 3.5 % of a body step.
+#[inline]
 fn apply(a: &M3, v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2])
+    let row = |i: usize| a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
+    [row(0), row(1), row(2)]
 }
 
 /// aᵀ·v without forming aᵀ.
+#[inline]
 fn apply_transposed(a: &M3, v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| a[0][i] * v[0] + a[1][i] * v[1] + a[2][i] * v[2])
+    let column = |i: usize| a[0][i] * v[0] + a[1][i] * v[1] + a[2][i] * v[2];
+    [column(0), column(1), column(2)]
 }
 
 fn transpose(a: &M3) -> M3 {
@@ -300,8 +306,9 @@ struct Node {
     arc: Option<(f64, usize)>,
 }
 
-/// Nodes of one path: anchors plus two tangent points per active wrap (at most 8 + 2·2 here).
-const INLINE_NODES: usize = 16;
+/// Nodes of one path: anchors plus two tangent points per active wrap (at most 8 in Rajagopal's
+/// paths; a longer one spills to the heap). Small on purpose: the nodes are moved around.
+const INLINE_NODES: usize = 8;
 type Nodes = SmallVec<[Node; INLINE_NODES]>;
 
 /// MTU length and its gradient.
@@ -525,11 +532,11 @@ impl PathModel {
             };
             let v = [l[0] - c.origin[0], l[1] - c.origin[1], l[2] - c.origin[2]];
             // axes are columns: coordinates along each axis
-            [0, 1, 2].map(|k| c.axes[k][0] * v[0] + c.axes[k][1] * v[1] + c.axes[k][2] * v[2])
+            apply(&c.axes, v)
         };
         let w = wrap(to_cyl(a.p), to_cyl(b.p), c.radius, c.quadrant)?;
         let to_ground = |t: [f64; 3], rank: f64| {
-            let v = [0, 1, 2].map(|r| c.axes[0][r] * t[0] + c.axes[1][r] * t[1] + c.axes[2][r] * t[2]);
+            let v = apply_transposed(&c.axes, t);
             let local = add3(v, c.origin);
             // a tangent point stays fixed to its cylinder (envelope theorem): with the knee map
             // it moves in the shank frame as the map moves the cylinder
@@ -573,12 +580,13 @@ impl PathModel {
         let knee_map = path.below_knee.and_then(|side| maps[side].map(|map| (side, map)));
         let knee_map = knee_map.as_ref();
         // on the stack: this runs 44 times per force evaluation
-        let mut nodes: Nodes = path
-            .anchors
-            .iter()
-            .enumerate()
-            .map(|(k, a)| self.node(pose, q, a, k as f64, knee_map))
-            .collect();
+        let mut nodes = Nodes::new();
+        nodes.extend(
+            path.anchors
+                .iter()
+                .enumerate()
+                .map(|(k, a)| self.node(pose, q, a, k as f64, knee_map)),
+        );
         for (ci, range) in &path.wraps {
             let c = &self.cylinders[*ci];
             for i in 0..nodes.len() - 1 {
