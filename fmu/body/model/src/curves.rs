@@ -65,6 +65,11 @@ pub fn tendon_force_length(l: f64) -> f64 {
     (0.2 * (K_T * (l - 0.995)).exp() - 0.25).max(0.0)
 }
 
+/// d f̃T / d l̃T from the tendon force f̃T itself (where f̃T > 0): kT·(f̃T + 0.25).
+pub fn tendon_force_length_slope(force: f64) -> f64 {
+    K_T * (force + 0.25)
+}
+
 /// Activation dynamics (Millard/Thelen with a smooth switch, b = 10):
 /// ȧ = [(f+½)/(τa(0.5+1.5a)) + (0.5+1.5a)(½−f)/τd]·(e−a), f = ½·tanh(b(e−a)).
 pub fn activation_rate(excitation: f64, a: f64, tau_act: f64, tau_deact: f64) -> f64 {
@@ -109,6 +114,15 @@ mod tests {
             assert!(
                 (slope - fd).abs() < 1e-6 * fd.abs().max(1.0),
                 "∂ȧ/∂a at e {e}, a {a}: {slope} vs {fd}"
+            );
+        }
+        for l in [1.01, 1.03, 1.05] {
+            let h = 1e-7;
+            let fd = (tendon_force_length(l + h) - tendon_force_length(l - h)) / (2.0 * h);
+            let slope = tendon_force_length_slope(tendon_force_length(l));
+            assert!(
+                (slope - fd).abs() < 1e-5 * fd.max(1.0),
+                "tendon slope at {l}: {slope} vs {fd}"
             );
         }
         assert_eq!(tendon_force_length(1.0), 0.0);

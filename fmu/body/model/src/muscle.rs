@@ -153,7 +153,8 @@ impl Muscle {
     /// gives it) in its normalized fiber length and in the MTU length (m), by the implicit
     /// function theorem on the force balance r(ṽ, l̃, L) = fl·fV(ṽ) + β·ṽ − target = 0:
     /// ∂ṽ/∂x = −(∂r/∂x)/(∂r/∂ṽ), ∂r/∂ṽ analytic, ∂r/∂x by forward differences of the balance's
-    /// terms (no second velocity solve). Zero where the velocity is saturated at ±1.
+    /// terms in the fiber length and analytically in the MTU length (no second velocity solve).
+    /// Zero where the velocity is saturated at ±1.
     pub fn compliant_slopes(&self, a: f64, mtu_length: f64, norm_fiber_length: f64, fiber_velocity: f64) -> (f64, f64) {
         let v = fiber_velocity / MAX_CONTRACTION_VELOCITY;
         if v.abs() >= 1.0 {
@@ -161,10 +162,16 @@ impl Muscle {
         }
         let r = |e: Equilibrium| e.fl * force_velocity(v) + self.damping * v - e.target;
         let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
-        let r0 = r(here);
-        let (dl, dmtu) = (1e-7, 1e-8);
-        let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r0) / dl;
-        let r_mtu = (r(self.equilibrium_terms(a, mtu_length + dmtu, norm_fiber_length)) - r0) / dmtu;
+        let dl = 1e-7;
+        let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r(here)) / dl;
+        // only the tendon term depends on the MTU length: ∂f̃T/∂l̃T = kT·(f̃T + 0.25) where it
+        // is not clamped at 0, and ∂l̃T/∂L = 1/l_s
+        let cos = self.cos_pennation(here.lf);
+        let r_mtu = if here.ft > 0.0 {
+            -tendon_force_length_slope(here.ft) / (self.slack_length * cos)
+        } else {
+            0.0
+        };
         let r_v = here.fl * force_velocity_slope(v) + self.damping;
         (
             -MAX_CONTRACTION_VELOCITY * r_l / r_v,
