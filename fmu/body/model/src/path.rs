@@ -521,20 +521,40 @@ impl PathModel {
         b: &Node,
         knee_map: Option<&(usize, KneeMap)>,
     ) -> Option<(Node, Node, f64)> {
-        let moved = knee_map.filter(|(side, _)| c.seg == shank(*side));
-        let to_cyl = |p: [f64; 3]| {
-            let o = pose.origin[c.seg];
-            let l = pose.unrotate(c.seg, [p[0] - o[0], p[1] - o[1]]);
-            let l = [l[0], l[1], p[2] - self.geometry.segment_z[c.seg]];
-            let l = match moved {
-                Some((_, map)) => map.inverse(l),
-                None => l,
-            };
-            let v = [l[0] - c.origin[0], l[1] - c.origin[1], l[2] - c.origin[2]];
-            // axes are columns: coordinates along each axis
-            apply(&c.axes, v)
+        let (pa, pb) = (
+            self.in_cylinder(pose, c, a.p, knee_map),
+            self.in_cylinder(pose, c, b.p, knee_map),
+        );
+        self.try_wrap_from(pose, c, a, b, pa, pb, knee_map)
+    }
+
+    /// A ground point in a cylinder's coordinates (along each of its axes from its origin).
+    fn in_cylinder(&self, pose: &Pose, c: &Cylinder, p: [f64; 3], knee_map: Option<&(usize, KneeMap)>) -> [f64; 3] {
+        let o = pose.origin[c.seg];
+        let l = pose.unrotate(c.seg, [p[0] - o[0], p[1] - o[1]]);
+        let l = [l[0], l[1], p[2] - self.geometry.segment_z[c.seg]];
+        let l = match knee_map.filter(|(side, _)| c.seg == shank(*side)) {
+            Some((_, map)) => map.inverse(l),
+            None => l,
         };
-        let w = wrap(to_cyl(a.p), to_cyl(b.p), c.radius, c.quadrant)?;
+        // axes are columns: coordinates along each axis
+        apply(&c.axes, [l[0] - c.origin[0], l[1] - c.origin[1], l[2] - c.origin[2]])
+    }
+
+    /// [`PathModel::try_wrap`] with the end points already in the cylinder's coordinates.
+    #[allow(clippy::too_many_arguments)]
+    fn try_wrap_from(
+        &self,
+        pose: &Pose,
+        c: &Cylinder,
+        a: &Node,
+        b: &Node,
+        pa: [f64; 3],
+        pb: [f64; 3],
+        knee_map: Option<&(usize, KneeMap)>,
+    ) -> Option<(Node, Node, f64)> {
+        let moved = knee_map.filter(|(side, _)| c.seg == shank(*side));
+        let w = wrap(pa, pb, c.radius, c.quadrant)?;
         let to_ground = |t: [f64; 3], rank: f64| {
             let v = apply_transposed(&c.axes, t);
             let local = add3(v, c.origin);
@@ -589,21 +609,27 @@ impl PathModel {
         );
         for (ci, range) in &path.wraps {
             let c = &self.cylinders[*ci];
+            // each node goes into the cylinder's coordinates once: a part's end is the next start
+            let mut start = None;
             for i in 0..nodes.len() - 1 {
-                if nodes[i].arc.is_some() {
+                let skip = nodes[i].arc.is_some()
+                    || range.is_some_and(|(lo, hi)| nodes[i].rank < lo as f64 || nodes[i + 1].rank > hi as f64);
+                if skip {
+                    start = None;
                     continue;
                 }
-                if let Some((lo, hi)) = range {
-                    if nodes[i].rank < *lo as f64 || nodes[i + 1].rank > *hi as f64 {
-                        continue;
-                    }
-                }
-                if let Some((mut t1, t2, arc)) = self.try_wrap(pose, c, &nodes[i], &nodes[i + 1], knee_map) {
+                let pa = start
+                    .take()
+                    .unwrap_or_else(|| self.in_cylinder(pose, c, nodes[i].p, knee_map));
+                let pb = self.in_cylinder(pose, c, nodes[i + 1].p, knee_map);
+                if let Some((mut t1, t2, arc)) = self.try_wrap_from(pose, c, &nodes[i], &nodes[i + 1], pa, pb, knee_map)
+                {
                     t1.arc = Some((arc, *ci));
                     nodes.insert(i + 1, t1);
                     nodes.insert(i + 2, t2);
                     break;
                 }
+                start = Some(pb);
             }
         }
         if path.wraps.len() > 1 {
