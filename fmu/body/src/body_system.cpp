@@ -202,8 +202,9 @@ public:
     const State& current() const { return fresh ? state : integ->getState(); }
 
     // Linearly implicit Euler on Simbody's operators, without Simbody's integrator, one force
-    // evaluation per step: (M − h·D)·Δu = h·M·u̇ with D = ∂f/∂u from the force model (contact,
-    // friction, muscle and limit damping: the terms that make an explicit 1 ms step unstable),
+    // evaluation per step: (M − h·D)·Δu = h·M·u̇ with D the dissipative part of ∂f/∂u from the
+    // force model (contact, friction, muscle and limit damping: the terms that make an explicit
+    // 1 ms step unstable),
     // q += h·N(q)·u_new, and each state rate implicit in its own state and in the new speeds
     // and coordinates: Δz = h·(ż + ∂ż/∂u·Δu + ∂ż/∂q·Δq)/(1 − h·∂ż/∂z) (the bristles move with
     // the new speeds, as q; the fibers follow their MTU lengths).
@@ -232,7 +233,7 @@ public:
                                rust::Slice<double>(rate.data(), na), rust::Slice<double>(slope.data(), na));
             // M from the force model's kinematics (tested against Simbody's calcM, which
             // costs more: one multiplyByM per column through Matrix_ element access)
-            double m[NQ * NQ], ud[NQ], q[NQ];
+            double m[NQ * NQ] = {0}, ud[NQ], q[NQ];  // a zero M fails the factorization below
             copyOut(s.getQ(), 0, NQ, q);
             forces->mass_matrix(rust::Slice<const double>(q, NQ), rust::Slice<double>(m, NQ * NQ));
             copyOut(s.getUDot(), 0, NQ, ud);
