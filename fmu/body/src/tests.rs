@@ -204,9 +204,16 @@ fn excitation_out_of_range_or_nan_is_refused() {
 
 #[test]
 fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_back() {
-    // a fixed 10 ms step on a very stiff floor, dropped onto it: the explicit step blows up
+    // a fixed 10 ms step on a very stiff floor, dropped onto it: Simbody's explicit step and
+    // the default linearly implicit one (explicit in the floor's stiffness) blow up
+    for method in [2.0, 6.0] {
+        discards_and_rolls_back(method);
+    }
+}
+
+fn discards_and_rolls_back(method: f64) {
     let mut i = instance(&[
-        (vr::INTEGRATOR_METHOD, 2.0),
+        (vr::INTEGRATOR_METHOD, method),
         (vr::INTEGRATOR_FIXED_STEP, 0.01),
         (vr::CONTACT_STIFFNESS, 1e10),
         (vr::INIT_PELVIS_VY, -5.0),
@@ -219,7 +226,7 @@ fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_ba
             break;
         }
     }
-    let e = outcome.expect("the blow-up is detected");
+    let e = outcome.unwrap_or_else(|| panic!("method {method}: the blow-up is detected"));
     assert_eq!(e.status, fmi2_export::Fmi2Status::Discard, "{}", e.message);
     assert!(e.message.contains("discarded"), "{}", e.message);
     assert_eq!(i.mode(), fmi2_export::Mode::StepFailed);
