@@ -1,6 +1,6 @@
 //! The committed parameter sets (`params/cpg`, `params/body`) are valid and name only real
-//! parameters within their bounds; `default.ssv` holds exactly the XML start values (rewrite it
-//! with `cargo xtask default-params`).
+//! parameters within their bounds; each FMU's `default.ssv` holds exactly the XML start values
+//! (rewrite them with `cargo xtask default-params`).
 
 use fmi2_model_description::Causality;
 use orchestrator::ssv::ParameterSet;
@@ -10,22 +10,34 @@ fn root() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
 }
 
+/// `params/<fmu>/default.ssv` holds exactly the start values of `modelDescription/<fmu>.xml`.
+fn default_set_is_fresh(md: &fmi2_model_description::ModelDescription, fmu: &str) {
+    let default = ParameterSet::read(&root().join(format!("params/{fmu}/default.ssv"))).unwrap();
+    assert_eq!(
+        default,
+        ParameterSet::defaults_of(md, "default"),
+        "params/{fmu}/default.ssv is stale: cargo xtask default-params"
+    );
+}
+
 #[test]
 fn cpg_parameter_sets_match_the_model_description() {
     let md = fmi2_model_description::read(&root().join("modelDescription/cpg.xml")).unwrap();
-    let default = ParameterSet::read(&root().join("params/cpg/default.ssv")).unwrap();
-    assert_eq!(
-        default,
-        ParameterSet::defaults_of(&md, "default"),
-        "params/cpg/default.ssv is stale"
-    );
+    default_set_is_fresh(&md, "cpg");
     sets_name_real_parameters_in_bounds(&md, "params/cpg");
 }
 
 #[test]
 fn body_parameter_sets_match_the_model_description() {
     let md = fmi2_model_description::read(&root().join("modelDescription/body.xml")).unwrap();
+    default_set_is_fresh(&md, "body");
     sets_name_real_parameters_in_bounds(&md, "params/body");
+}
+
+#[test]
+fn the_integrator_test_fmus_default_set_is_fresh() {
+    let md = fmi2_model_description::read(&root().join("modelDescription/integrator.xml")).unwrap();
+    default_set_is_fresh(&md, "integrator");
 }
 
 fn sets_name_real_parameters_in_bounds(md: &fmi2_model_description::ModelDescription, dir: &str) {
