@@ -165,7 +165,6 @@ public:
         }
         if (spec.integrator == 6) {
             fixedStep = spec.fixed_step;
-            lean = true;
             custom->linearize = true;
         } else if (spec.integrator != 2) {
             integ->setAccuracy(spec.accuracy);
@@ -195,9 +194,8 @@ public:
     bool fresh = true;
     double stepHint = 1e-4;
     double maxStep = 0;    // error-controlled methods
-    double fixedStep = 0;  // > 0 for the fixed-step method
-    std::unique_ptr<Integrator> integ;  // null for the lean fixed-step method
-    bool lean = false;
+    double fixedStep = 0;  // > 0 for the fixed-step methods (2 and 6)
+    std::unique_ptr<Integrator> integ;  // null for this FMU's own linearly implicit step (6)
 
     const State& current() const { return fresh ? state : integ->getState(); }
 
@@ -324,7 +322,7 @@ double BodySystem::predicted_step() const {
 int64_t BodySystem::advance(double t_end, rust::Slice<const double> excitation) {
     if (excitation.size() != impl->excitation.size()) throw std::invalid_argument("advance: wrong number of excitations");
     std::copy(excitation.begin(), excitation.end(), impl->excitation.begin());
-    if (impl->lean) return impl->leanAdvance(t_end);
+    if (!impl->integ) return impl->leanAdvance(t_end);
     Integrator& integ = *impl->integ;
     if (impl->fresh) {
         integ.initialize(impl->state);

@@ -87,6 +87,13 @@ pub struct ForceModel {
     pub full_evaluations: Arc<std::sync::atomic::AtomicU64>,
 }
 
+/// Copy a matrix's rows into a flat row-major slice.
+pub fn copy_rows(rows: &[[f64; NQ]], out: &mut [f64]) {
+    for (row, o) in rows.iter().zip(out.chunks_mut(NQ)) {
+        o.copy_from_slice(row);
+    }
+}
+
 /// Equal bit for bit (so −0 ≠ +0 and NaN = NaN): the test for reusing an evaluation's results.
 pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
@@ -95,9 +102,7 @@ pub fn bit_equal(a: &[f64], b: &[f64]) -> bool {
 impl ForceModel {
     fn mass_matrix(&self, q: &[f64], m: &mut [f64]) {
         if let (Ok(q), true) = (<&[f64; NQ]>::try_from(q), m.len() == NQ * NQ) {
-            for (row, out) in self.model.mass_matrix(q).iter().zip(m.chunks_mut(NQ)) {
-                out.copy_from_slice(row);
-            }
+            copy_rows(&self.model.mass_matrix(q), m);
         }
     }
 
@@ -181,7 +186,6 @@ impl ForceModel {
         if reuse {
             g.copy_from_slice(lg);
             zdot.copy_from_slice(lzd);
-            BodyModel::activation_rates(excitation, z, zdot);
         } else {
             g.fill(0.0);
             self.full_evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
@@ -199,29 +203,29 @@ impl ForceModel {
                 dst.extend_from_slice(src);
             }
         }
-        if let (Some([damping, slope, speed, position]), Some(lin)) = (lin_out, linearization.as_ref()) {
-            for (rows, out) in [
-                (&lin.damping[..], &mut *damping),
-                (&lin.rate_speed[..], &mut *speed),
-                (&lin.rate_position[..], &mut *position),
-            ] {
-                for (row, o) in rows.iter().zip(out.chunks_mut(NQ)) {
-                    o.copy_from_slice(row);
+        match (lin_out, linearization.as_ref()) {
+            (Some([damping, slope, speed, position]), Some(lin)) => {
+                copy_rows(&lin.damping, damping);
+                copy_rows(&lin.rate_speed, speed);
+                copy_rows(&lin.rate_position, position);
+                slope.copy_from_slice(&lin.rate_slope);
+                // the activation rates and slopes depend on the excitations: a reused evaluation
+                // had others (a fresh one computed them with these)
+                if reuse {
+                    BodyModel::activation_rates_and_slopes(excitation, z, zdot, slope);
+                }
+                if !damping
+                    .iter()
+                    .chain(&*slope)
+                    .chain(&*speed)
+                    .chain(&*position)
+                    .all(|x| x.is_finite())
+                {
+                    return false;
                 }
             }
-            slope.copy_from_slice(&lin.rate_slope);
-            // the activation slopes depend on the excitations
-            let mut rates = [0.0; body_model::body::NMUSCLES];
-            BodyModel::activation_rates_and_slopes(excitation, z, &mut rates, slope);
-            if !damping
-                .iter()
-                .chain(&*slope)
-                .chain(&*speed)
-                .chain(&*position)
-                .all(|x| x.is_finite())
-            {
-                return false;
-            }
+            _ if reuse => BodyModel::activation_rates(excitation, z, zdot),
+            _ => {}
         }
         g.iter().chain(zdot.iter()).all(|x| x.is_finite())
     }

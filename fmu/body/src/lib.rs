@@ -268,12 +268,9 @@ impl BodyFmu {
         sim.system.simbody_mass_matrix(&mut simbody).ok()?;
         let st = sim.state();
         let q: [f64; NQ] = st.q.try_into().ok()?;
-        let ours = sim.model.mass_matrix(&q);
-        let mut flat = [0.0; NQ * NQ];
-        for (row, out) in ours.iter().zip(flat.chunks_mut(NQ)) {
-            out.copy_from_slice(row);
-        }
-        Some((simbody, flat))
+        let mut ours = [0.0; NQ * NQ];
+        bridge::copy_rows(&sim.model.mass_matrix(&q), &mut ours);
+        Some((simbody, ours))
     }
 
     /// Force evaluations so far, for benchmarks.

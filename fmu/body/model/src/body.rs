@@ -170,8 +170,8 @@ pub struct BodyModel {
     /// Sphere centres in the foot frame per side, and radii.
     spheres: [[[f64; 3]; 3]; 2],
     radii: [f64; 3],
-    /// per segment: mass, centre of mass (segment frame), inertia about it
-    inertia: [(f64, [f64; 2], f64); NSEG],
+    /// the segments' mass properties in the order of the kinematics ([`segments`])
+    segments: [SegmentData; NSEG],
 }
 
 /// Segment parameters in the order of the kinematics (pelvis/HAT, thigh, shank, foot × 2).
@@ -221,7 +221,7 @@ impl BodyModel {
             spheres[1][k] = [s.center[0], s.center[1], -s.center[2]];
             radii[k] = s.radius;
         }
-        let inertia = segments(&data).map(|s| (s.mass, [s.com[0], s.com[1]], s.izz));
+        let segments = segments(&data);
         Ok(BodyModel {
             data,
             paths,
@@ -230,7 +230,7 @@ impl BodyModel {
             params,
             spheres,
             radii,
-            inertia,
+            segments,
         })
     }
 
@@ -507,7 +507,7 @@ impl BodyModel {
         }
         let mut scratch = [0.0; NQ];
         self.external(&pose, q, u, z, &mut scratch, None, Some(&mut rep), None);
-        let segs = segments(&self.data);
+        let segs = &self.segments;
         let total: f64 = segs.iter().map(|s| s.mass).sum();
         for (k, s) in segs.iter().enumerate() {
             let p = pose.point(k, [s.com[0], s.com[1]]);
@@ -571,7 +571,7 @@ impl BodyModel {
 
     /// The mass matrix at q (the same segments Simbody is built from).
     pub fn mass_matrix(&self, q: &[f64; NQ]) -> [[f64; NQ]; NQ] {
-        self.pose(q).mass_matrix(&self.inertia)
+        self.pose(q).mass_matrix(&self.segments)
     }
 
     /// Height of each contact sphere's lowest point at q: per side (right, left), heel then

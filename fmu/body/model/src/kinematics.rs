@@ -4,7 +4,7 @@
 //! ankle_r, hip_l, knee_l, ankle_l]`; knee flexion + is a rotation about −z. Every rotation is
 //! about z, so a point keeps its z: muscle paths are 3-D polylines whose points move in x, y.
 
-use crate::data::ModelData;
+use crate::data::{ModelData, SegmentData};
 
 pub const NQ: usize = 9;
 pub const TILT: usize = 0;
@@ -145,6 +145,23 @@ impl Pose {
         [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
     }
 
+    /// The rotations that move a segment, along its chain: (coordinate, sign of the rotation
+    /// about z per unit coordinate, centre in ground) for the pelvis tilt, then the hip, knee
+    /// (−1: flexion turns the shank about −z) and ankle as far as the segment; `n` of them.
+    #[inline]
+    fn rotations(&self, seg: usize) -> ([(usize, f64, [f64; 2]); 4], usize) {
+        let mut r = [(TILT, 1.0, self.origin[PELVIS]); 4];
+        let Some(s) = side_of(seg) else {
+            return (r, 1);
+        };
+        let h = hip(s);
+        let level = seg - thigh(s); // 0 thigh, 1 shank, 2 foot
+        r[1] = (h, 1.0, self.joints[s][0]);
+        r[2] = (h + 1, -1.0, self.joints[s][1]);
+        r[3] = (h + 2, 1.0, self.joints[s][2]);
+        (r, 2 + level)
+    }
+
     /// Add J(p)ᵀ·f to `gen`: the generalized force of a force `f` at the point `p` fixed to `seg`
     /// (what [`Pose::jacobian`] gives, without building the matrix).
     #[inline]
@@ -152,49 +169,32 @@ impl Pose {
         gen[TX] += f[0];
         gen[TY] += f[1];
         // a unit rotation about c moves p by ẑ × (p − c): its work is (p − c) × f
-        let moment = |c: [f64; 2]| (p[0] - c[0]) * f[1] - (p[1] - c[1]) * f[0];
-        gen[TILT] += moment(self.origin[PELVIS]);
-        if let Some(s) = side_of(seg) {
-            let h = hip(s);
-            let level = seg - thigh(s);
-            gen[h] += moment(self.joints[s][0]);
-            if level >= 1 {
-                gen[h + 1] -= moment(self.joints[s][1]);
-            }
-            if level >= 2 {
-                gen[h + 2] += moment(self.joints[s][2]);
-            }
+        let (rotations, n) = self.rotations(seg);
+        for &(i, sign, c) in &rotations[..n] {
+            gen[i] += sign * ((p[0] - c[0]) * f[1] - (p[1] - c[1]) * f[0]);
         }
     }
 
-    /// ∂θ/∂q of a segment's angle: +1 for the pelvis tilt and the hip, −1 for the knee
-    /// (flexion turns the shank about −z), +1 for the ankle, along the segment's chain.
-    pub fn angular_jacobian(seg: usize) -> [f64; NQ] {
+    /// ∂θ/∂q of a segment's angle (the signs of [`Pose::rotations`]).
+    pub fn angular_jacobian(&self, seg: usize) -> [f64; NQ] {
         let mut w = [0.0; NQ];
-        w[TILT] = 1.0;
-        if let Some(s) = side_of(seg) {
-            let level = seg - thigh(s);
-            w[hip(s)] = 1.0;
-            if level >= 1 {
-                w[hip(s) + 1] = -1.0;
-            }
-            if level >= 2 {
-                w[hip(s) + 2] = 1.0;
-            }
+        let (rotations, n) = self.rotations(seg);
+        for &(i, sign, _) in &rotations[..n] {
+            w[i] = sign;
         }
         w
     }
 
     /// The mass matrix M(q) = Σ m·J_cᵀJ_c + I·ωᵀω over the segments (mass, centre of mass in
-    /// the segment frame, inertia about it).
-    pub fn mass_matrix(&self, segments: &[(f64, [f64; 2], f64); NSEG]) -> [[f64; NQ]; NQ] {
+    /// the segment frame, inertia about it), in the order of the kinematics.
+    pub fn mass_matrix(&self, segments: &[SegmentData; NSEG]) -> [[f64; NQ]; NQ] {
         let mut m = [[0.0; NQ]; NQ];
-        for (seg, &(mass, com, izz)) in segments.iter().enumerate() {
-            let j = self.jacobian(seg, self.point(seg, com));
-            let w = Self::angular_jacobian(seg);
+        for (seg, s) in segments.iter().enumerate() {
+            let j = self.jacobian(seg, self.point(seg, [s.com[0], s.com[1]]));
+            let w = self.angular_jacobian(seg);
             for (a, row) in m.iter_mut().enumerate() {
                 for (b, x) in row.iter_mut().enumerate() {
-                    *x += mass * (j[a][0] * j[b][0] + j[a][1] * j[b][1]) + izz * w[a] * w[b];
+                    *x += s.mass * (j[a][0] * j[b][0] + j[a][1] * j[b][1]) + s.izz * w[a] * w[b];
                 }
             }
         }
@@ -206,19 +206,10 @@ impl Pose {
         let mut j = [[0.0; 2]; NQ];
         j[TX] = [1.0, 0.0];
         j[TY] = [0.0, 1.0];
-        // rotation by +1 about centre c moves p by ẑ × (p − c)
-        let spin = |c: [f64; 2], sign: f64| [-sign * (p[1] - c[1]), sign * (p[0] - c[0])];
-        j[TILT] = spin(self.origin[PELVIS], 1.0);
-        if let Some(s) = side_of(seg) {
-            let h = hip(s);
-            let level = seg - thigh(s); // 0 thigh, 1 shank, 2 foot
-            j[h] = spin(self.joints[s][0], 1.0);
-            if level >= 1 {
-                j[h + 1] = spin(self.joints[s][1], -1.0);
-            }
-            if level >= 2 {
-                j[h + 2] = spin(self.joints[s][2], 1.0);
-            }
+        // rotation by `sign` about centre c moves p by sign·ẑ × (p − c)
+        let (rotations, n) = self.rotations(seg);
+        for &(i, sign, c) in &rotations[..n] {
+            j[i] = [-sign * (p[1] - c[1]), sign * (p[0] - c[0])];
         }
         j
     }

@@ -42,6 +42,8 @@ pub struct MuscleState {
 struct Equilibrium {
     /// fiber length (m)
     lf: f64,
+    /// cosine of the pennation angle
+    cos: f64,
     /// normalized tendon force
     ft: f64,
     /// what the active fiber and its damping must carry: ft/cos α − fP
@@ -96,7 +98,7 @@ impl Muscle {
 
     /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
     pub fn compliant_state(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> MuscleState {
-        let Equilibrium { lf, ft, target, fl } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        let Equilibrium { lf, ft, target, fl, .. } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
         // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
         let v = if g(-1.0) >= 0.0 {
@@ -143,6 +145,7 @@ impl Muscle {
         let ft = tendon_force_length((mtu_length - lf * cos) / self.slack_length);
         Equilibrium {
             lf,
+            cos,
             ft,
             target: ft / cos - self.passive(l),
             fl: a * active_force_length(l),
@@ -166,9 +169,8 @@ impl Muscle {
         let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r(here)) / dl;
         // only the tendon term depends on the MTU length: ∂f̃T/∂l̃T = kT·(f̃T + 0.25) where it
         // is not clamped at 0, and ∂l̃T/∂L = 1/l_s
-        let cos = self.cos_pennation(here.lf);
         let r_mtu = if here.ft > 0.0 {
-            -tendon_force_length_slope(here.ft) / (self.slack_length * cos)
+            -tendon_force_length_slope(here.ft) / (self.slack_length * here.cos)
         } else {
             0.0
         };
