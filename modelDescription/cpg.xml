@@ -811,6 +811,12 @@
     <ScalarVariable name="prestim.knee.ext" valueReference="264" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.09" min="0.0" max="1.0"/></ScalarVariable>
     <ScalarVariable name="prestim.ankle.flex" valueReference="265" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
     <ScalarVariable name="prestim.ankle.ext" valueReference="266" description="reflex layer: constant prestimulation of the group (Geyer-Herr S0)" causality="parameter" variability="tunable"><Real start="0.01" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="r.knee.bfsh.excitation" valueReference="267" description="excitation of the short head of biceps femoris: the knee-flexor group's plus the swing knee drive (equal to the group's when reflex.swing_knee_kp and _kd are 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="l.knee.bfsh.excitation" valueReference="268" description="excitation of the short head of biceps femoris: the knee-flexor group's plus the swing knee drive (equal to the group's when reflex.swing_knee_kp and _kd are 0)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_knee_kp" valueReference="269" description="swing knee flexion onto BFSH: proportional gain on the knee flexion (1/rad; 0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="10.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_knee_kd" valueReference="270" description="swing knee flexion onto BFSH: derivative gain on the knee flexion rate (s/rad)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="2.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_knee_angle" valueReference="271" description="swing knee flexion onto BFSH: target knee flexion" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="2.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_knee_release" valueReference="272" description="swing knee flexion onto BFSH: fades out over this thigh angle before the placement target" causality="parameter" variability="tunable"><Real start="0.1" min="0.01" max="1.0" unit="rad"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -919,6 +925,8 @@
       <Unknown index="215" dependencies=""/>
       <Unknown index="216" dependencies=""/>
       <Unknown index="217" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="25"/>
@@ -1026,6 +1034,8 @@
       <Unknown index="215"/>
       <Unknown index="216"/>
       <Unknown index="217"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

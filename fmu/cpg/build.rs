@@ -41,6 +41,7 @@ fn main() {
         "hip.angle",
         "hip.speed",
         "stance",
+        "knee.bfsh.excitation",
     ] {
         let per_side = SIDES.map(|s| vr(format!("{s}.{signal}")));
         writeln!(

@@ -460,9 +460,11 @@ pub fn metrics(
 ///   window), else (t_survived/T)³; g_survive = g_alive without a fall, else 0.1·(t_survived/T)³:
 ///   any fall costs at least 90 % of the stepping stages, a late fall as much as an early one
 ///   would otherwise be worth it (a linear gate rewarded diving in a prototype);
-/// - g_move = 0.4 + 0.3·g_speed + 0.3·g_steps: standing still is worth less than moving on
-///   (a search stuck on a standing body learned nothing more: it was the best it could reach
-///   without risk);
+/// - g_move = 0.1 + 0.45·g_speed + 0.45·g_steps: standing still is worth little against moving
+///   on. With 0.4 (standing 0.04) every search from a mid-stride start ended standing on its
+///   muscles: a shuffle at 0.4 m/s scored less once it leaned on its joint stops a little, and
+///   nothing between standing and a stepping gait scored more without first falling. Some worth
+///   is kept, so a search from a falling start still learns to stay up;
 /// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
 /// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
 ///   step with both legs, heels down;
@@ -473,7 +475,7 @@ pub fn metrics(
 ///   gaits propped on locked knees, hips and ankles at their limits, τ̄ ≈ 300 N·m; human gait
 ///   barely touches them).
 ///
-/// Standing still scores 0.04, any gait without alternating heel strikes at most 0.1, a
+/// Standing still scores 0.01, any gait without alternating heel strikes at most 0.1, a
 /// human-like walk ≈ 1.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
@@ -499,7 +501,7 @@ impl Score {
         let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
         let stepping = survive * speed * steps;
-        let moving = 0.4 + 0.3 * speed + 0.3 * steps;
+        let moving = 0.1 + 0.45 * speed + 0.45 * steps;
         let limits = 1.0 / (1.0 + (m.mean_limit_torque / 50.0).powi(2));
         let total = limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
         Score {

@@ -2,7 +2,8 @@
 //! [`crate::metrics::Score`], evaluations in parallel (one set of FMU instances per worker),
 //! early stop on a fall, a checkpoint after every generation, resumable, reproducible from a seed.
 //!
-//! Episodes run the scenario one second past its duration (a fall there counts too); the search
+//! Episodes run the scenario one second past its duration (a fall there counts too; the gait is
+//! scored over the scenario's own window, so an episode scores what `gait run` reports); the search
 //! works in the unit cube, x ∈ [0, 1]ⁿ ↦ lo + x·(hi − lo), candidates outside it are clipped for
 //! the run and pay a penalty proportional to their squared distance from it.
 
@@ -217,24 +218,45 @@ impl Problem {
         let holds = crate::run::freeze_windows(sc);
         let mut watch = FallWatch::new(m.outputs(body)[ty], &holds);
         let steps = (duration / sc.step - 1e-9).ceil() as usize;
+        let mut fell_at = None;
         for _ in 0..steps {
             if m.step().is_err() {
                 break; // a failed step ends the episode like a fall
             }
             record(&m, &mut cols, &mut time);
             let o = m.outputs(body);
-            if watch.push(m.time(), o[ty], o[harness]) && self.early_stop {
-                break;
+            if watch.push(m.time(), o[ty], o[harness]) {
+                fell_at.get_or_insert(m.time());
+                if self.early_stop {
+                    break;
+                }
             }
         }
         let simulated = m.time() - sc.start;
+        // the gait is scored over the scenario's own window, as `gait run` reports it; the extra
+        // second only checks that the gait does not end in a fall
+        let scored = time.partition_point(|t| *t <= sc.start + sc.duration + 1e-9);
+        time.truncate(scored);
+        cols.iter_mut().for_each(|c| c.truncate(scored));
         let signals = Signals::from_columns(time, names.into_iter().zip(cols).collect());
-        let gm: GaitMetrics =
-            metrics(&signals, &self.reference, &[], sc.start + 2.0, &holds).ok_or("no body signals")?;
-        // a stopped episode is judged against the full duration
-        let mut gm = gm;
+        let mut gm: GaitMetrics = metrics(
+            &signals,
+            &self.reference,
+            &[],
+            crate::run::scoring_window_start(sc),
+            &holds,
+        )
+        .ok_or("no body signals")?;
+        // a fall in the extra second, or a stopped episode, is judged against the full duration
+        if !gm.fell {
+            if let Some(t) = fell_at {
+                gm.fell = true;
+                gm.time_survived = t - sc.start;
+            }
+        }
         if simulated < duration - 1e-9 {
             gm.fell = true;
+            gm.time_survived = gm.time_survived.min(simulated);
         }
         let s = Score::of(&gm, duration);
         let ev = Evaluation {

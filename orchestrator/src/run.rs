@@ -50,6 +50,12 @@ pub struct Summary {
     pub freezing: Vec<crate::metrics::FreezeMetrics>,
 }
 
+/// Where a scenario's gait metrics start: 2 s in (the start transient excluded), or a third of
+/// a shorter run.
+pub fn scoring_window_start(scenario: &Scenario) -> f64 {
+    scenario.start + (2.0f64).min(scenario.duration / 3.0)
+}
+
 /// Where a scenario holds `cpg.mlr.theta` at 1 or more (its freezing command), exactly: the
 /// value can only cross 1 at a schedule point or, when linear, inside a segment.
 pub fn freeze_windows(scenario: &Scenario) -> Vec<(f64, f64)> {
@@ -215,7 +221,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         progress(k + 1, steps);
     }
     let recorded = rec.finish()?;
-    let window = scenario.start + (2.0f64).min(scenario.duration / 3.0);
+    let window = scoring_window_start(scenario);
     let windows = freeze_windows(scenario);
     let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window, &windows);
     let freezing = windows

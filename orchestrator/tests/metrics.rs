@@ -219,6 +219,22 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
 }
 
 #[test]
+fn moving_on_without_heel_strikes_is_worth_far_more_than_standing_on_the_same_stops() {
+    // the survival stage must not pull a search from a shuffle back to standing still
+    let of = |speed: f64| {
+        let m = orchestrator::metrics::GaitMetrics {
+            mean_forward_speed: speed,
+            mean_limit_torque: 40.0,
+            ..Default::default()
+        };
+        orchestrator::metrics::Score::of(&m, 7.0).total
+    };
+    let (standing, shuffle) = (of(0.0), of(0.4));
+    assert!(standing < 0.4 * shuffle, "standing {standing} vs shuffling at 0.4 m/s {shuffle}");
+    assert!(standing > 0.0, "standing up still beats falling");
+}
+
+#[test]
 fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
     use orchestrator::metrics::FallWatch;
     let bw = BODY_WEIGHT;

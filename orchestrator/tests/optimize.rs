@@ -90,6 +90,41 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
 }
 
 #[test]
+fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
+    // the committed normal gait, shortened so that the scoring window [2, 2.6] s is short
+    let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
+    sc.duration = 2.6;
+    let p = problem(
+        sc.clone(),
+        &root().join("system/SystemStructure.ssd"),
+        &fmu_dir(),
+        &reference(),
+        Some(vec!["cpg.knee.w_m".into()]),
+        &[],
+    )
+    .unwrap();
+    let mut systems = vec![orchestrator::optimize::load_system(&p).unwrap()];
+    let ev = orchestrator::optimize::evaluate_all(&p, &mut systems, &[orchestrator::optimize::unit_start(&p.dims)]);
+    let ev = ev[0].as_ref().unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let ro = RunOptions {
+        system: root().join("system/SystemStructure.ssd"),
+        fmu_dir: fmu_dir(),
+        out: dir.path().join("run"),
+        force: false,
+        scheme: None,
+        initial_inputs: Default::default(),
+        reference: reference(),
+    };
+    let summary = run(&sc, &ro, |_, _| ()).unwrap();
+    let m = summary.metrics.expect("metrics of the run");
+    assert!(!m.fell, "the committed gait stands to 3.6 s");
+    // the episode ran a second longer, but scores the same window
+    assert_eq!(ev.mean_forward_speed, m.mean_forward_speed);
+    assert_eq!(ev.score, m.score.total, "{ev:?} against {:?}", m.score);
+}
+
+#[test]
 fn a_searched_body_parameter_lands_in_its_own_set() {
     let names = vec!["cpg.knee.w_m".to_string(), "body.muscles.passive_scale".to_string()];
     let p = short_problem(Some(names), &[]).unwrap();

@@ -124,6 +124,10 @@ pub fn params_from(v: &Values) -> Params {
             swing_kd: v.get(vr::REFLEX_SWING_KD),
             swing_angle: v.get(vr::REFLEX_SWING_ANGLE),
             swing_speed_gain: v.get(vr::REFLEX_SWING_SPEED_GAIN),
+            swing_knee_kp: v.get(vr::REFLEX_SWING_KNEE_KP),
+            swing_knee_kd: v.get(vr::REFLEX_SWING_KNEE_KD),
+            swing_knee_angle: v.get(vr::REFLEX_SWING_KNEE_ANGLE),
+            swing_knee_release: v.get(vr::REFLEX_SWING_KNEE_RELEASE),
             prestim: tables::PRESTIM.map(|c| c.map(|r| v.get(r))),
         },
         stance: StanceParams {
@@ -167,6 +171,7 @@ fn write_outputs(o: &Outputs, v: &mut Values) {
     write_per_half(v, &tables::REFLEX, &o.reflex);
     for side in 0..2 {
         v.set(tables::STANCE[side], o.stance[side]);
+        v.set(tables::KNEE_BFSH_EXCITATION[side], o.bfsh_excitation[side]);
         v.set(tables::GB[side], o.gb[side]);
         v.set(tables::GF[side], o.gf[side]);
     }

@@ -116,6 +116,12 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::RESET_PHASE, 0.3);
     base.set(vr::REFLEX_SWING_KP, 1.0);
     base.set(vr::REFLEX_SWING_KD, 0.2);
+    base.set(vr::REFLEX_SWING_KNEE_KP, 1.0);
+    base.set(vr::REFLEX_SWING_KNEE_KD, 0.2);
+    // a target and fade wide enough that the thigh angles of the varied inputs (0.2–0.7 rad)
+    // lie inside the fade
+    base.set(vr::REFLEX_SWING_ANGLE, 0.8);
+    base.set(vr::REFLEX_SWING_KNEE_RELEASE, 0.6);
     // half gains keep the excitations off their clamps
     for g in tables::GAIN.iter().flatten() {
         base.set(*g, 0.5);

@@ -23,14 +23,15 @@
 //!
 //! Extensions (all off by default, which is the seed's network): the reflex layer
 //! ([`crate::reflex`]) and a gain per half-centre on the final excitation:
-//! `excitation = clamp(gain·(w_m·MN + g·R), 0, 1)`.
+//! `excitation = clamp(gain·(w_m·MN + g·R), 0, 1)`. BFSH gets its own output, the knee-flexor
+//! group's excitation plus the gated swing knee drive (the same value while that law is off).
 //!
 //! Co-simulation timing: [`Network::step`] holds the inputs over the step and gives the
 //! outputs at its end, so the outputs never depend on inputs set at the same instant (no
 //! direct feedthrough; the sensory pathway has a delay of one communication step).
 
 use crate::params::{ParamError, Params};
-use crate::reflex::{self, LegSignals};
+use crate::reflex::{self, LegDrive, LegSignals};
 use crate::rhythm::{self, LimitCycle, PairState};
 use crate::stance::LegPhase;
 use crate::{sensors, sigmoid, PerHalf, ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
@@ -186,6 +187,9 @@ pub struct Outputs {
     pub ff: f64,
     /// Reflex drive R after the gate.
     pub reflex: PerHalf,
+    /// Excitation of BFSH per side: the knee-flexor group's plus the gated swing knee drive
+    /// ([`crate::reflex`]); equal to the group's when that law is off.
+    pub bfsh_excitation: [f64; 2],
     /// 1 in stance, 0 in swing, per side.
     pub stance: [f64; 2],
     /// Small-signal frequency of the current σs, mean over the 16 cells (Hz).
@@ -355,9 +359,9 @@ impl Network {
     }
 
     /// Reflex drive of both legs (before the gate).
-    fn reflex_drive(&self) -> PerHalf {
+    fn reflex_drive(&self) -> [LegDrive; 2] {
         let p = &self.params.reflex;
-        let mut out = [[[0.0; 2]; 4]; 2];
+        let mut out = [LegDrive::default(); 2];
         let loads = [0, 1].map(|s| self.load[s][0] + self.load[s][1]);
         let stance = self.stance();
         let at = [0, 1, 2].map(|k| self.delayed(p.delay[k]));
@@ -396,11 +400,15 @@ impl Network {
         let p = &self.params;
         let s = &p.sensors;
         let w = &p.weights;
-        let drive_r = if p.reflex.enabled {
+        let (drive_r, drive_bfsh) = if p.reflex.enabled {
             let g = reflex::gate(&p.reflex, inputs.mlr_theta);
-            self.reflex_drive().map(|c| c.map(|h| h.map(|r| g * r)))
+            let legs = self.reflex_drive();
+            (
+                legs.map(|l| l.group.map(|h| h.map(|r| g * r))),
+                legs.map(|l| g * l.bfsh),
+            )
         } else {
-            [[[0.0; 2]; 4]; 2]
+            ([[[0.0; 2]; 4]; 2], [0.0; 2])
         };
         let stance = self.stance();
         let o = &mut self.outputs;
@@ -445,6 +453,9 @@ impl Network {
                     o.ia[side][c][x] = ia[c][x];
                     let e = p.gain[c][x] * (cp.w_m * mn + reflex[c][x]);
                     o.excitation[side][c][x] = e.clamp(0.0, 1.0);
+                    if (c, x) == (KNEE, FLEX) {
+                        o.bfsh_excitation[side] = (e + drive_bfsh[side]).clamp(0.0, 1.0);
+                    }
                     sigma_sum += pair.sigma_s[x];
                 }
             }

@@ -21,6 +21,7 @@
 //! | swing | HAM | G_ham·F_HAM |
 //! | swing | TA | G_ta·[L_TA − l_ta]+ |
 //! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
+//! | swing | BFSH only | [k_kp·(φ* − φ) − k_kd·φ̇]+ · clamp((α* − α)/δ, 0, 1) |
 //!
 //! The last row is the swing-leg placement of Song & Geyer 2015 ("A neural circuitry that
 //! emphasizes spinal feedback generates diverse behaviours of human locomotion", J Physiol
@@ -28,6 +29,15 @@
 //! α = hip flexion − forward trunk lean towards α* = α₀ + c_v·v (v the pelvis' forward speed),
 //! so a faster body steps further ahead. Off at the default k_sp = k_sd = 0 (Geyer & Herr 2010 has
 //! none).
+//!
+//! The BFSH row holds the swing knee flexed while the thigh swings forward and fades out over
+//! the last δ of thigh angle before the placement target, so the knee extends for the heel
+//! strike: the knee-flexion module of Song & Geyer 2015
+//! (their BFSH acts in swing), in SIMBICON's PD form with the release of Yin et al.'s swing
+//! state change. It drives the short head of biceps femoris alone (output
+//! `<s>.knee.bfsh.excitation`), because the knee-flexor group's gastrocnemii also plantarflex
+//! the ankle and would lower the toe it should lift. Off at the default k_kp = k_kd = 0, where
+//! BFSH gets exactly its group's excitation (the seed's wiring).
 //!
 //! Every group also gets a constant prestimulation S0 (`prestim.<cpg>.<half>`; Geyer & Herr:
 //! 0.09 for VAS, 0.05 for HAM, GLU and HFL, 0.01 for the others), which seeds the positive
@@ -86,6 +96,12 @@ pub struct ReflexParams {
     pub swing_kd: f64,
     pub swing_angle: f64,
     pub swing_speed_gain: f64,
+    /// Swing knee flexion onto BFSH: PD gains (1/rad, s/rad), target knee flexion φ* (rad) and
+    /// the thigh angle δ (rad) before the placement target over which it fades out.
+    pub swing_knee_kp: f64,
+    pub swing_knee_kd: f64,
+    pub swing_knee_angle: f64,
+    pub swing_knee_release: f64,
     /// Prestimulation S0 per `[cpg][half]`.
     pub prestim: [[f64; 2]; 4],
 }
@@ -120,6 +136,10 @@ impl Default for ReflexParams {
             swing_kd: 0.0,
             swing_angle: 0.35,
             swing_speed_gain: 0.1,
+            swing_knee_kp: 0.0,
+            swing_knee_kd: 0.0,
+            swing_knee_angle: 1.0,
+            swing_knee_release: 0.1,
             // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
             prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
         }
@@ -128,7 +148,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 28] {
+    pub fn named(&self) -> [(&'static str, f64); 32] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -158,6 +178,10 @@ impl ReflexParams {
             ("reflex.swing_kd", self.swing_kd),
             ("reflex.swing_angle", self.swing_angle),
             ("reflex.swing_speed_gain", self.swing_speed_gain),
+            ("reflex.swing_knee_kp", self.swing_knee_kp),
+            ("reflex.swing_knee_kd", self.swing_knee_kd),
+            ("reflex.swing_knee_angle", self.swing_knee_angle),
+            ("reflex.swing_knee_release", self.swing_knee_release),
         ]
     }
 
@@ -167,10 +191,11 @@ impl ReflexParams {
                 "reflex.gate_theta" => x > 0.0,
                 n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
                 "reflex.trunk_ref" | "reflex.swing_angle" | "reflex.swing_speed_gain" => true,
+                "reflex.swing_knee_release" => x > 0.0,
                 _ => x >= 0.0,
             };
             let rule = match name {
-                "reflex.gate_theta" => "> 0",
+                "reflex.gate_theta" | "reflex.swing_knee_release" => "> 0",
                 n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
                 _ => ">= 0",
             };
@@ -219,12 +244,21 @@ pub struct LegSignals {
     pub trailing: bool,
 }
 
-/// Reflex drive R of one leg's 8 groups (before the gate).
-pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> [[f64; 2]; 4] {
+/// Reflex drive of one leg (before the gate): R of its 8 groups, and the extra drive of BFSH.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LegDrive {
+    pub group: [[f64; 2]; 4],
+    /// Added to the knee-flexor group's excitation for BFSH alone.
+    pub bfsh: f64,
+}
+
+/// Reflex drive R of one leg's 8 groups and BFSH (before the gate).
+pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
     let pos = |x: f64| x.max(0.0);
     let f = &s.force;
     let l = &s.fiber_length;
     let mut r = p.prestim;
+    let mut bfsh = 0.0;
     let lean_error = s.lean - p.trunk_ref;
     let ta_stretch = p.ta_length * pos(l[ANKLE][FLEX] - p.ta_offset);
     if s.stance {
@@ -262,8 +296,10 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> [[f64; 2]; 4] {
         let u = p.swing_kp * (target - alpha) - p.swing_kd * alpha_rate;
         r[HIP1][FLEX] += pos(u);
         r[HIP1][EXT] += pos(-u);
+        let fade = ((target - alpha) / p.swing_knee_release).clamp(0.0, 1.0);
+        bfsh = fade * pos(p.swing_knee_kp * (p.swing_knee_angle - s.knee_angle) - p.swing_knee_kd * s.knee_speed);
     }
-    r
+    LegDrive { group: r, bfsh }
 }
 
 /// The descending gate g ∈ [0, 1] from θMLR.
@@ -316,7 +352,7 @@ mod tests {
         let p = gh();
         let mut s = quiet(true);
         s.force[ANKLE][EXT] = 0.5;
-        let r = leg_drive(&p, &s);
+        let r = leg_drive(&p, &s).group;
         assert_eq!(r[ANKLE][EXT], 1.2 * 0.5);
         // SOL inhibits TA in stance; TA stretched 0.29 past its offset
         assert!((r[ANKLE][FLEX] - (1.1 * 0.29 - 0.3 * 0.5)).abs() < 1e-12);
@@ -324,7 +360,7 @@ mod tests {
         assert_eq!(r[HIP1][EXT], 0.0);
         // leaning forward more than the reference: GLU and HAM pull the trunk back
         s.lean = 0.2;
-        let r = leg_drive(&p, &s);
+        let r = leg_drive(&p, &s).group;
         assert!((r[HIP1][EXT] - 1.91 * 0.095).abs() < 1e-12);
         assert_eq!(r[HIP1][EXT], r[HIP2][EXT]);
         assert_eq!(r[HIP1][FLEX], 0.0);
@@ -332,7 +368,7 @@ mod tests {
         let mut s = quiet(false);
         s.force[ANKLE][EXT] = 0.5;
         s.fiber_length[HIP2][EXT] = 0.9;
-        let r = leg_drive(&p, &s);
+        let r = leg_drive(&p, &s).group;
         assert_eq!(r[ANKLE][EXT], 0.0);
         assert!((r[HIP1][FLEX] - (0.35 * 0.4 - 4.0 * 0.05)).abs() < 1e-12);
     }
@@ -344,19 +380,49 @@ mod tests {
             swing_kd: 0.5,
             ..gh()
         };
-        let off = leg_drive(&gh(), &quiet(false));
+        let off = leg_drive(&gh(), &quiet(false)).group;
         let mut s = quiet(false);
         // trunk leaning forward 0.105 rad: a thigh 0.1 rad forward of the vertical is flexed
         // 0.205 rad at the hip, behind its target (0.35 + 0.1·1 m/s): the hip flexors pull it
         s.hip_angle = 0.1 + s.lean;
-        let r = leg_drive(&p, &s);
+        let r = leg_drive(&p, &s).group;
         assert!((r[HIP1][FLEX] - off[HIP1][FLEX] - 2.0 * 0.35).abs() < 1e-12);
         assert_eq!(r[HIP1][EXT], off[HIP1][EXT]);
         // past it and still swinging forward: the glutei brake
         s.hip_angle = 0.6 + s.lean;
         s.hip_speed = 1.0;
-        let r = leg_drive(&p, &s);
+        let r = leg_drive(&p, &s).group;
         assert!((r[HIP1][EXT] - off[HIP1][EXT] - (2.0 * 0.15 + 0.5)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn swing_knee_flexion_drives_bfsh_until_the_thigh_nears_its_target() {
+        let p = ReflexParams {
+            swing_knee_kp: 2.0,
+            swing_knee_kd: 0.5,
+            ..gh()
+        };
+        // off by default, and never in stance
+        assert_eq!(leg_drive(&gh(), &quiet(false)).bfsh, 0.0);
+        assert_eq!(leg_drive(&p, &quiet(true)).bfsh, 0.0);
+        // early swing: thigh 0.1 rad forward (target 0.45, release 0.1 before), knee at 0.5 rad
+        // flexing at 1 rad/s: 2·(1 − 0.5) − 0.5·1
+        let mut s = quiet(false);
+        s.hip_angle = 0.1 + s.lean;
+        s.knee_speed = 1.0;
+        let d = leg_drive(&p, &s);
+        assert!((d.bfsh - 0.5).abs() < 1e-12);
+        // the group drives are those without the knee law
+        assert_eq!(d.group, leg_drive(&gh(), &s).group);
+        // flexing fast past the target: no negative drive
+        s.knee_speed = 3.0;
+        assert_eq!(leg_drive(&p, &s).bfsh, 0.0);
+        // thigh within the release angle of its target: fading out, then off
+        s.knee_speed = 0.0;
+        s.hip_angle = 0.42 + s.lean;
+        assert!((leg_drive(&p, &s).bfsh - 0.3 * 2.0 * 0.5).abs() < 1e-12);
+        s.hip_angle = 0.46 + s.lean;
+        assert_eq!(leg_drive(&p, &s).bfsh, 0.0);
     }
 
     #[test]
@@ -366,9 +432,9 @@ mod tests {
         s.force[KNEE][EXT] = 0.4;
         s.knee_angle = 0.07;
         s.knee_speed = 0.5; // flexing
-        assert!((leg_drive(&p, &s)[KNEE][EXT] - 1.15 * 0.4).abs() < 1e-12);
+        assert!((leg_drive(&p, &s).group[KNEE][EXT] - 1.15 * 0.4).abs() < 1e-12);
         s.knee_speed = -0.5;
-        assert!((leg_drive(&p, &s)[KNEE][EXT] - (1.15 * 0.4 - 2.0 * 0.1)).abs() < 1e-12);
+        assert!((leg_drive(&p, &s).group[KNEE][EXT] - (1.15 * 0.4 - 2.0 * 0.1)).abs() < 1e-12);
     }
 
     #[test]

@@ -494,6 +494,59 @@ fn the_seeds_configuration_ignores_the_reflex_inputs() {
     let (a, b) = (run(false), run(true));
     assert_eq!(a.excitation, b.excitation);
     assert_eq!(a.reflex, [[[0.0; 2]; 4]; 2]);
+    // BFSH gets exactly its group's excitation
+    for o in [a, b] {
+        assert_eq!(o.bfsh_excitation, [0, 1].map(|s| o.excitation[s][KNEE][FLEX]));
+    }
+}
+
+#[test]
+fn the_swing_knee_law_drives_bfsh_of_the_swing_leg_alone() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.swing_knee_kp = 1.0;
+    p.reflex.swing_knee_kd = 0.0;
+    // no CPG or prestimulation drive: the knee flexors' group is silent
+    p.cpg[KNEE].w_m = 0.0;
+    p.reflex.prestim = [[0.0; 2]; 4];
+    p.reflex.swing_knee_angle = 1.0;
+    // the default placement target 0.35 + 0.1·1 m/s, 0.3 rad of fade: full drive below 0.15
+    p.reflex.swing_knee_release = 0.3;
+    let mut i = right_foot_load(1.0);
+    i.forward_speed = 1.0;
+    i.knee_angle = [0.2, 0.4];
+    i.hip_angle = [-0.2, 0.0];
+    // upright trunk: the thigh angle to the vertical is the hip flexion
+    i.trunk_pitch = 0.0;
+    let mut net = Network::new(p, &i).unwrap();
+    for _ in 0..30 {
+        net.step(&i, 0.001).unwrap();
+    }
+    assert_eq!(net.stance(), [true, false]);
+    let o = *net.outputs();
+    // stance leg: its group's excitation; swing leg: 1·(1 − 0.4) on a silent group
+    assert_eq!(o.bfsh_excitation[RIGHT], o.excitation[RIGHT][KNEE][FLEX]);
+    assert_eq!(o.excitation[LEFT][KNEE][FLEX], 0.0);
+    assert!(
+        (o.bfsh_excitation[LEFT] - 0.6).abs() < 1e-12,
+        "{}",
+        o.bfsh_excitation[LEFT]
+    );
+    // the gastrocnemii's group is untouched: the same as without the law
+    let mut off = p;
+    off.reflex.swing_knee_kp = 0.0;
+    let mut net_off = Network::new(off, &i).unwrap();
+    for _ in 0..30 {
+        net_off.step(&i, 0.001).unwrap();
+    }
+    assert_eq!(net_off.outputs().excitation, o.excitation);
+    // the thigh swung to its target: released
+    i.hip_angle[LEFT] = 0.46;
+    for _ in 0..30 {
+        net.step(&i, 0.001).unwrap();
+    }
+    let o = net.outputs();
+    assert_eq!(o.bfsh_excitation[LEFT], o.excitation[LEFT][KNEE][FLEX]);
 }
 
 #[test]
