@@ -460,11 +460,13 @@ pub fn metrics(
 ///   window), else (t_survived/T)³; g_survive = g_alive without a fall, else 0.1·(t_survived/T)³:
 ///   any fall costs at least 90 % of the stepping stages, a late fall as much as an early one
 ///   would otherwise be worth it (a linear gate rewarded diving in a prototype);
-/// - g_move = 0.1 + 0.45·g_speed + 0.45·g_steps: standing still is worth little against moving
-///   on. With 0.4 (standing 0.04) every search from a mid-stride start ended standing on its
+/// - g_move = 0.1 + 0.45·g_speed·(1 + g_steps): standing still is worth little against moving
+///   on, and steps count as far as they carry the body forward. With 0.4 + 0.3·g_speed +
+///   0.3·g_steps (standing 0.04) every search from a mid-stride start ended standing on its
 ///   muscles: a shuffle at 0.4 m/s scored less once it leaned on its joint stops a little, and
-///   nothing between standing and a stepping gait scored more without first falling. Some worth
-///   is kept, so a search from a falling start still learns to stay up;
+///   nothing between standing and a stepping gait scored more without first falling; with steps
+///   counted alone, a search stepped backwards. Some worth is kept, so a search from a falling
+///   start still learns to stay up;
 /// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
 /// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
 ///   step with both legs, heels down;
@@ -501,7 +503,7 @@ impl Score {
         let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
         let stepping = survive * speed * steps;
-        let moving = 0.1 + 0.45 * speed + 0.45 * steps;
+        let moving = 0.1 + 0.45 * speed * (1.0 + steps);
         let limits = 1.0 / (1.0 + (m.mean_limit_torque / 50.0).powi(2));
         let total = limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
         Score {

@@ -197,6 +197,7 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
                 },
             ),
         ),
+        ("stepping backwards", score_of(-0.3, 7.0, Variant::default())),
         (
             "one leg paddling, the other fixed",
             score_of(
@@ -216,6 +217,8 @@ fn the_score_ranks_every_known_exploit_far_below_walking() {
     // an early fall stays below anything that does not fall
     let of = |n: &str| cases.iter().find(|c| c.0 == n).unwrap().1;
     assert!(of("forward dive falling at 3 s") < of("tiptoe creeping, sliding feet"));
+    // heel strikes that carry the body backwards are worth no more than standing still
+    assert!(of("stepping backwards") <= of("standing still"));
 }
 
 #[test]
@@ -230,7 +233,10 @@ fn moving_on_without_heel_strikes_is_worth_far_more_than_standing_on_the_same_st
         orchestrator::metrics::Score::of(&m, 7.0).total
     };
     let (standing, shuffle) = (of(0.0), of(0.4));
-    assert!(standing < 0.4 * shuffle, "standing {standing} vs shuffling at 0.4 m/s {shuffle}");
+    assert!(
+        standing < 0.4 * shuffle,
+        "standing {standing} vs shuffling at 0.4 m/s {shuffle}"
+    );
     assert!(standing > 0.0, "standing up still beats falling");
 }
 
