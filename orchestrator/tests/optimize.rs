@@ -47,6 +47,18 @@ fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
     }
 }
 
+fn run_options(out: &Path) -> RunOptions {
+    RunOptions {
+        system: root().join("system/SystemStructure.ssd"),
+        fmu_dir: fmu_dir(),
+        out: out.to_path_buf(),
+        force: false,
+        scheme: None,
+        initial_inputs: Default::default(),
+        reference: reference(),
+    }
+}
+
 const PARAMS: [&str; 3] = ["cpg.ankle.w_m", "cpg.knee.w_m", "cpg.hip1.pf.theta"];
 
 #[test]
@@ -74,15 +86,7 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     assert!(best.exists());
     let mut sc = Scenario::parse("name = 'check'\nduration = 0.2", dir.path()).unwrap();
     sc.parameters.insert("cpg".into(), best);
-    let ro = RunOptions {
-        system: root().join("system/SystemStructure.ssd"),
-        fmu_dir: fmu_dir(),
-        out: dir.path().join("run"),
-        force: false,
-        scheme: None,
-        initial_inputs: Default::default(),
-        reference: reference(),
-    };
+    let ro = run_options(&dir.path().join("run"));
     assert!(run(&sc, &ro, |_, _| ()).unwrap().completed);
     // an existing search is not silently restarted
     let e = search(&p, &opts(&dir.path().join("a"), 2, false), |_, _| ()).unwrap_err();
@@ -91,7 +95,7 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
 
 #[test]
 fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
-    // the committed normal gait, shortened so that the scoring window [2, 2.6] s is short
+    // the committed normal gait, shortened to 2.6 s (scored from a third of it on)
     let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
     sc.duration = 2.6;
     let p = problem(
@@ -107,18 +111,10 @@ fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
     let ev = orchestrator::optimize::evaluate_all(&p, &mut systems, &[orchestrator::optimize::unit_start(&p.dims)]);
     let ev = ev[0].as_ref().unwrap();
     let dir = tempfile::tempdir().unwrap();
-    let ro = RunOptions {
-        system: root().join("system/SystemStructure.ssd"),
-        fmu_dir: fmu_dir(),
-        out: dir.path().join("run"),
-        force: false,
-        scheme: None,
-        initial_inputs: Default::default(),
-        reference: reference(),
-    };
+    let ro = run_options(&dir.path().join("run"));
     let summary = run(&sc, &ro, |_, _| ()).unwrap();
     let m = summary.metrics.expect("metrics of the run");
-    assert!(!m.fell, "the committed gait stands to 3.6 s");
+    assert!(!m.fell, "the committed gait does not fall by 2.6 s");
     // the episode ran a second longer, but scores the same window
     assert_eq!(ev.mean_forward_speed, m.mean_forward_speed);
     assert_eq!(ev.score, m.score.total, "{ev:?} against {:?}", m.score);
