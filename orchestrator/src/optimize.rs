@@ -218,12 +218,17 @@ impl Problem {
         let holds = crate::run::freeze_windows(sc);
         let mut watch = FallWatch::new(m.outputs(body)[ty], &holds);
         let steps = (duration / sc.step - 1e-9).ceil() as usize;
+        // the gait is scored over the scenario's own window, as `gait run` reports it; the extra
+        // second only checks that the gait does not end in a fall, so it is not recorded
+        let scored_until = sc.start + sc.duration + 1e-9;
         let mut fell_at = None;
         for _ in 0..steps {
             if m.step().is_err() {
                 break; // a failed step ends the episode like a fall
             }
-            record(&m, &mut cols, &mut time);
+            if m.time() <= scored_until {
+                record(&m, &mut cols, &mut time);
+            }
             let o = m.outputs(body);
             if watch.push(m.time(), o[ty], o[harness]) {
                 fell_at.get_or_insert(m.time());
@@ -233,11 +238,6 @@ impl Problem {
             }
         }
         let simulated = m.time() - sc.start;
-        // the gait is scored over the scenario's own window, as `gait run` reports it; the extra
-        // second only checks that the gait does not end in a fall
-        let scored = time.partition_point(|t| *t <= sc.start + sc.duration + 1e-9);
-        time.truncate(scored);
-        cols.iter_mut().for_each(|c| c.truncate(scored));
         let signals = Signals::from_columns(time, names.into_iter().zip(cols).collect());
         let mut gm: GaitMetrics = metrics(
             &signals,
