@@ -25,6 +25,11 @@ fn short_problem(params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> 
         &root().join("scenarios"),
     )
     .unwrap();
+    problem_for(sc, params, bounds)
+}
+
+/// The search problem of a scenario on the committed system and reference.
+fn problem_for(sc: Scenario, params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> Result<Problem, String> {
     problem(
         sc,
         &root().join("system/SystemStructure.ssd"),
@@ -98,15 +103,7 @@ fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
     // the committed normal gait, shortened to 2.6 s (scored from a third of it on)
     let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
     sc.duration = 2.6;
-    let p = problem(
-        sc.clone(),
-        &root().join("system/SystemStructure.ssd"),
-        &fmu_dir(),
-        &reference(),
-        Some(vec!["cpg.knee.w_m".into()]),
-        &[],
-    )
-    .unwrap();
+    let p = problem_for(sc.clone(), Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
     let mut systems = vec![orchestrator::optimize::load_system(&p).unwrap()];
     let ev = orchestrator::optimize::evaluate_all(&p, &mut systems, &[orchestrator::optimize::unit_start(&p.dims)]);
     let ev = ev[0].as_ref().unwrap();
