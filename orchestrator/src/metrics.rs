@@ -256,6 +256,9 @@ pub struct GaitMetrics {
     pub mean_forward_speed: f64,
     pub heel_strikes_right: usize,
     pub heel_strikes_left: usize,
+    /// the heel strikes the window holds at each leg's own stride rate, the fewer of the two
+    /// (see [`stride_count`]); what the score's g_steps counts
+    pub stride_count: f64,
     /// right and left strikes alternate (R L R L … in time order)
     pub alternating: bool,
     pub stride_time: Option<f64>,
@@ -382,6 +385,8 @@ pub fn metrics(
     let sl = in_window(heel_strikes(t, hl, BODY_WEIGHT));
     m.heel_strikes_right = sr.len();
     m.heel_strikes_left = sl.len();
+    let window = end - window_start;
+    m.stride_count = stride_count(&sr, window).min(stride_count(&sl, window));
     let mut all: Vec<(f64, bool)> = sr
         .iter()
         .map(|&x| (x, true))
@@ -451,6 +456,23 @@ pub fn metrics(
     Some(m)
 }
 
+/// The stride rate (strides per second and leg) at which g_steps is full: 3 per leg in 4 s.
+pub const STRIDE_RATE: f64 = 0.75;
+
+/// The heel strikes a window of `window` seconds holds at the leg's stride rate: the window over
+/// the mean interval between `strikes`, at most half a strike more than counted (so that two
+/// strikes close together are not worth a gait); the count itself with fewer than two. Unlike the
+/// count it grows with the cadence, so a search sees a faster stride as better before it fits a
+/// whole strike more into the window (with whole counts the searches sat at a 2-strike gait).
+pub fn stride_count(strikes: &[f64], window: f64) -> f64 {
+    let n = strikes.len();
+    if n < 2 {
+        return n as f64;
+    }
+    let stride = (strikes[n - 1] - strikes[0]) / (n - 1) as f64;
+    (window / stride).min(n as f64 + 0.5)
+}
+
 /// The score (documented definition), staged so that a search first learns to survive while
 /// moving forward, then to step, then to walk like a human:
 ///
@@ -468,8 +490,10 @@ pub fn metrics(
 ///   counted alone, a search stepped backwards. Some worth is kept, so a search from a falling
 ///   start still learns to stay up;
 /// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
-/// - g_steps = (min(1, min(n_R, n_L)/3))² · (1 if the heel strikes alternate, else 0.3): a gait must
-///   step with both legs, heels down;
+/// - g_steps = (min(1, n/(0.75 Hz·W)))² · (1 if the heel strikes alternate, else 0.3), n the fewer
+///   of the two legs' [`stride_count`]s over the window of W seconds: a gait must step with both
+///   legs, heels down, and often (3 heel strikes per leg in the 4 s of `normal`'s window, the
+///   target; per second so that a longer window does not pay a slower gait);
 /// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep;
 /// - g_limits = 1/(1 + (τ̄/50 N·m)²), τ̄ the mean over the run (until a fall) of the summed
 ///   joint-limit torques:
@@ -499,8 +523,8 @@ impl Score {
         };
         let survive = if m.fell { 0.1 * alive } else { 1.0 };
         let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
-        let n = m.heel_strikes_right.min(m.heel_strikes_left) as f64;
-        let steps = (n / 3.0).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
+        let needed = (STRIDE_RATE * (m.window_end - m.window_start)).max(1.0);
+        let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);

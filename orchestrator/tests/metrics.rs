@@ -269,3 +269,46 @@ fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
     assert!(!w.push(0.0, 0.95, 0.0));
     assert!(w.push(2.0, 0.6, bw), "the pelvis rule still holds in a hold window");
 }
+
+#[test]
+fn a_faster_stride_scores_more_before_it_fits_another_heel_strike_into_the_window() {
+    // 4 s window: at 0.5 and 0.6 strides/s each leg strikes twice in it, at 0.75 three times
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let at = |f: f64| metrics(&synthetic_walk(0.8, f, 6.0), &r, &[], 2.0, &[]).unwrap();
+    let (slow, faster, fast) = (at(0.5), at(0.6), at(0.76));
+    assert_eq!(
+        (
+            slow.heel_strikes_right.min(slow.heel_strikes_left),
+            faster.heel_strikes_right.min(faster.heel_strikes_left)
+        ),
+        (2, 2)
+    );
+    assert!((slow.stride_count - 2.0).abs() < 0.01, "{}", slow.stride_count);
+    assert!((faster.stride_count - 2.4).abs() < 0.01, "{}", faster.stride_count);
+    assert!(faster.score.steps > 1.4 * slow.score.steps);
+    assert_eq!(fast.score.steps, 1.0);
+}
+
+#[test]
+fn two_strikes_close_together_count_at_most_half_a_strike_more() {
+    use orchestrator::metrics::stride_count;
+    assert_eq!(stride_count(&[], 4.0), 0.0);
+    assert_eq!(stride_count(&[2.5], 4.0), 1.0);
+    assert_eq!(stride_count(&[2.5, 4.5], 4.0), 2.0);
+    assert_eq!(stride_count(&[2.5, 2.8], 4.0), 2.5);
+}
+
+#[test]
+fn a_longer_window_asks_the_same_stride_rate() {
+    // 0.6 strides/s falls short of the 0.75 the score asks, over 4 s as over 8 s
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let steps = |duration: f64| {
+        metrics(&synthetic_walk(0.8, 0.6, duration), &r, &[], 2.0, &[])
+            .unwrap()
+            .score
+            .steps
+    };
+    let (short, long) = (steps(6.0), steps(10.0));
+    assert!((short - 0.64).abs() < 0.02, "{short}");
+    assert!((long - short).abs() < 0.02, "4 s {short} vs 8 s {long}");
+}

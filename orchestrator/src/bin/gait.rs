@@ -166,9 +166,22 @@ fn optimize(
     let mut evaluations = 0u64;
     let ck = search(&problem, &opts, |ck, results| {
         if let Some((_, ev)) = &ck.best {
+            // the generation's own best and the step size show whether the population is near the
+            // best or, as around a fragile gait, falling everywhere while the best stands still
+            let this_generation = ck.history.last().map_or(f64::NAN, |h| h.1);
             let message = format!(
-                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s)",
-                ck.es.generation, ev.score, ev.similarity, ev.survive, ev.speed, ev.steps, ev.slip, ev.limits, ev.mean_forward_speed
+                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s); this generation {:.4}, σ {:.3}",
+                ck.es.generation,
+                ev.score,
+                ev.similarity,
+                ev.survive,
+                ev.speed,
+                ev.steps,
+                ev.slip,
+                ev.limits,
+                ev.mean_forward_speed,
+                this_generation,
+                ck.es.sigma
             );
             if log_lines {
                 println!("{message} [{:.0} s]", start.elapsed().as_secs_f64());
