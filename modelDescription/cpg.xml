@@ -15,6 +15,8 @@
     <Unit name="1/rad"><BaseUnit rad="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="rad/m"><BaseUnit m="-1" rad="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialization, resets, state save and restore"/>
@@ -817,6 +819,10 @@
     <ScalarVariable name="reflex.swing_knee_kd" valueReference="270" description="swing knee flexion onto BFSH: derivative gain on the knee flexion rate (s/rad)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="2.0"/></ScalarVariable>
     <ScalarVariable name="reflex.swing_knee_angle" valueReference="271" description="swing knee flexion onto BFSH: target knee flexion" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="2.0" unit="rad"/></ScalarVariable>
     <ScalarVariable name="reflex.swing_knee_release" valueReference="272" description="swing knee flexion onto BFSH: fades out over this thigh angle before the placement target" causality="parameter" variability="tunable"><Real start="0.1" min="0.01" max="1.0" unit="rad"/></ScalarVariable>
+    <ScalarVariable name="com.x" valueReference="273" description="forward position of the body's centre of mass (for the swing-leg placement's lead over the stance ankle)" causality="input" variability="continuous"><Real start="0.0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="r.ankle.x" valueReference="274" description="forward position of the ankle" causality="input" variability="continuous"><Real start="0.0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="l.ankle.x" valueReference="275" description="forward position of the ankle" causality="input" variability="continuous"><Real start="0.0" unit="m"/></ScalarVariable>
+    <ScalarVariable name="reflex.swing_offset_gain" valueReference="276" description="swing-leg placement: gain c_d of the target thigh angle on how far the centre of mass is ahead of the stance ankle (SIMBICON; 0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="-5.0" max="5.0" unit="rad/m"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -42,6 +42,7 @@ fn main() {
         "hip.speed",
         "stance",
         "knee.bfsh.excitation",
+        "ankle.x",
     ] {
         let per_side = SIDES.map(|s| vr(format!("{s}.{signal}")));
         writeln!(

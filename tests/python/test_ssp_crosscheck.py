@@ -34,6 +34,6 @@ def test_orchestrator_jacobi_equals_fmpy_simulate_ssp(tmp_path):
         checked += 1
     # every output with a connection: 16 group excitations and 2 of BFSH; 16 fiber velocities, 4 foot
     # forces, tilt, and the reflex sensors (10 forces, 6 fiber lengths, 4 knee and 4 hip signals,
-    # tilt rate, speed)
-    assert checked == 16 + 2 + 16 + 4 + 1 + 26
+    # tilt rate, speed; centre of mass and 2 ankles)
+    assert checked == 16 + 2 + 16 + 4 + 1 + 26 + 3
     assert np.ptp(ours["body.pelvis.ty"][: n + 1]) > 1e-3  # the system moved

@@ -124,6 +124,7 @@ pub fn params_from(v: &Values) -> Params {
             swing_kd: v.get(vr::REFLEX_SWING_KD),
             swing_angle: v.get(vr::REFLEX_SWING_ANGLE),
             swing_speed_gain: v.get(vr::REFLEX_SWING_SPEED_GAIN),
+            swing_offset_gain: v.get(vr::REFLEX_SWING_OFFSET_GAIN),
             swing_knee_kp: v.get(vr::REFLEX_SWING_KNEE_KP),
             swing_knee_kd: v.get(vr::REFLEX_SWING_KNEE_KD),
             swing_knee_angle: v.get(vr::REFLEX_SWING_KNEE_ANGLE),
@@ -159,6 +160,8 @@ pub fn inputs_from(v: &Values) -> Inputs {
         hip_angle: tables::HIP_ANGLE.map(|r| v.get(r)),
         hip_speed: tables::HIP_SPEED.map(|r| v.get(r)),
         forward_speed: v.get(vr::PELVIS_FORWARD_SPEED),
+        com_x: v.get(vr::COM_X),
+        ankle_x: tables::ANKLE_X.map(|r| v.get(r)),
     }
 }
 

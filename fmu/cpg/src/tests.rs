@@ -56,6 +56,8 @@ fn varied_inputs(v: &mut Values, scale: f64) {
             n if n.ends_with(".knee.angle") => 0.05 * scale,
             n if n.ends_with(".knee.speed") => -0.2 * scale,
             n if n.ends_with(".hip.speed") => 0.5 * scale,
+            // the centre of mass 0.1·scale m ahead of the ankles
+            n if n.ends_with(".ankle.x") => 0.1 * scale,
             _ => 0.2 * scale,
         };
         v.set(var.vr, x);
@@ -116,6 +118,7 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::RESET_PHASE, 0.3);
     base.set(vr::REFLEX_SWING_KP, 1.0);
     base.set(vr::REFLEX_SWING_KD, 0.2);
+    base.set(vr::REFLEX_SWING_OFFSET_GAIN, 0.1);
     base.set(vr::REFLEX_SWING_KNEE_KP, 1.0);
     base.set(vr::REFLEX_SWING_KNEE_KD, 0.2);
     // a target and fade wide enough that the thigh angles of the varied inputs (0.2–0.7 rad)

@@ -53,6 +53,8 @@ struct Sample {
     hip_angle: [f64; 2],
     hip_speed: [f64; 2],
     forward_speed: f64,
+    com_x: f64,
+    ankle_x: [f64; 2],
 }
 
 impl Sample {
@@ -67,6 +69,8 @@ impl Sample {
             hip_angle: i.hip_angle,
             hip_speed: i.hip_speed,
             forward_speed: i.forward_speed,
+            com_x: i.com_x,
+            ankle_x: i.ankle_x,
         }
     }
 
@@ -90,6 +94,8 @@ impl Sample {
             hip_angle: [0, 1].map(|s| f(self.hip_angle[s], other.hip_angle[s])),
             hip_speed: [0, 1].map(|s| f(self.hip_speed[s], other.hip_speed[s])),
             forward_speed: f(self.forward_speed, other.forward_speed),
+            com_x: f(self.com_x, other.com_x),
+            ankle_x: [0, 1].map(|s| f(self.ankle_x[s], other.ankle_x[s])),
         }
     }
 }
@@ -125,6 +131,9 @@ pub struct Inputs {
     pub hip_speed: [f64; 2],
     /// Forward speed of the pelvis (m/s).
     pub forward_speed: f64,
+    /// Forward position of the body's centre of mass and of each ankle (m).
+    pub com_x: f64,
+    pub ankle_x: [f64; 2],
 }
 
 impl Default for Inputs {
@@ -145,6 +154,8 @@ impl Default for Inputs {
             hip_angle: [0.0; 2],
             hip_speed: [0.0; 2],
             forward_speed: 0.0,
+            com_x: 0.0,
+            ankle_x: [0.0; 2],
         }
     }
 }
@@ -158,8 +169,10 @@ impl Inputs {
             self.trunk_pitch,
             self.trunk_pitch_speed,
             self.forward_speed,
+            self.com_x,
         ];
         let legs = self.heel_force.iter().chain(&self.toe_force).chain(&self.knee_angle);
+        let legs = legs.chain(&self.ankle_x);
         let legs = legs.chain(&self.hip_angle).chain(&self.hip_speed);
         let muscles = [self.fiber_velocity, self.force, self.fiber_length];
         let muscles = muscles.iter().flatten().flatten().flatten();
@@ -386,6 +399,7 @@ impl Network {
                 hip_angle: at[0].hip_angle[side],
                 hip_speed: at[0].hip_speed[side],
                 forward_speed: at[0].forward_speed,
+                com_offset: at[0].com_x - at[0].ankle_x[other],
                 load: loads[side],
                 other_load: loads[other],
                 stance: stance[side],

@@ -26,9 +26,11 @@
 //! The last row is the swing-leg placement of Song & Geyer 2015 ("A neural circuitry that
 //! emphasizes spinal feedback generates diverse behaviours of human locomotion", J Physiol
 //! 593(16)), in SIMBICON's form (Yin et al. 2007): a PD on the thigh's angle to the vertical
-//! α = hip flexion − forward trunk lean towards α* = α₀ + c_v·v (v the pelvis' forward speed),
-//! so a faster body steps further ahead. Off at the default k_sp = k_sd = 0 (Geyer & Herr 2010 has
-//! none).
+//! α = hip flexion − forward trunk lean towards α* = α₀ + c_v·v + c_d·d (v the pelvis' forward
+//! speed, d how far the centre of mass is ahead of the other, stance, ankle), so a faster body,
+//! or one further ahead of its support, steps further ahead: SIMBICON's balance feedback, and
+//! Song & Geyer's α_tgt = α₀ + C_d·d + C_v·v. Off at the default k_sp = k_sd = 0 (Geyer & Herr
+//! 2010 has none); c_d = 0 by default.
 //!
 //! The BFSH row holds the swing knee flexed while the thigh swings forward and fades out over
 //! the last δ of thigh angle before the placement target, so the knee extends for the heel
@@ -96,6 +98,8 @@ pub struct ReflexParams {
     pub swing_kd: f64,
     pub swing_angle: f64,
     pub swing_speed_gain: f64,
+    /// Swing-leg placement: gain c_d on the centre of mass' lead over the stance ankle (rad/m).
+    pub swing_offset_gain: f64,
     /// Swing knee flexion onto BFSH: PD gains (1/rad, s/rad), target knee flexion φ* (rad) and
     /// the thigh angle δ (rad) before the placement target over which it fades out.
     pub swing_knee_kp: f64,
@@ -136,6 +140,7 @@ impl Default for ReflexParams {
             swing_kd: 0.0,
             swing_angle: 0.35,
             swing_speed_gain: 0.1,
+            swing_offset_gain: 0.0,
             swing_knee_kp: 0.0,
             swing_knee_kd: 0.0,
             swing_knee_angle: 1.0,
@@ -148,7 +153,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 32] {
+    pub fn named(&self) -> [(&'static str, f64); 33] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -178,6 +183,7 @@ impl ReflexParams {
             ("reflex.swing_kd", self.swing_kd),
             ("reflex.swing_angle", self.swing_angle),
             ("reflex.swing_speed_gain", self.swing_speed_gain),
+            ("reflex.swing_offset_gain", self.swing_offset_gain),
             ("reflex.swing_knee_kp", self.swing_knee_kp),
             ("reflex.swing_knee_kd", self.swing_knee_kd),
             ("reflex.swing_knee_angle", self.swing_knee_angle),
@@ -190,7 +196,9 @@ impl ReflexParams {
             let ok = match name {
                 "reflex.gate_theta" => x > 0.0,
                 n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
-                "reflex.trunk_ref" | "reflex.swing_angle" | "reflex.swing_speed_gain" => true,
+                "reflex.trunk_ref" | "reflex.swing_angle" | "reflex.swing_speed_gain" | "reflex.swing_offset_gain" => {
+                    true
+                }
                 "reflex.swing_knee_release" => x > 0.0,
                 _ => x >= 0.0,
             };
@@ -236,6 +244,8 @@ pub struct LegSignals {
     pub hip_angle: f64,
     pub hip_speed: f64,
     pub forward_speed: f64,
+    /// How far the centre of mass is ahead of the other leg's ankle (m), at the hip delay.
+    pub com_offset: f64,
     /// This leg's and the other leg's load (F/BW, filtered).
     pub load: f64,
     pub other_load: f64,
@@ -292,7 +302,7 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
         // thigh angle to the vertical: hip flexion (thigh to pelvis) minus the forward lean
         let alpha = s.hip_angle - s.lean;
         let alpha_rate = s.hip_speed - s.lean_rate;
-        let target = p.swing_angle + p.swing_speed_gain * s.forward_speed;
+        let target = p.swing_angle + p.swing_speed_gain * s.forward_speed + p.swing_offset_gain * s.com_offset;
         let u = p.swing_kp * (target - alpha) - p.swing_kd * alpha_rate;
         r[HIP1][FLEX] += pos(u);
         r[HIP1][EXT] += pos(-u);
@@ -340,6 +350,7 @@ mod tests {
             hip_angle: 0.0,
             hip_speed: 0.0,
             forward_speed: 1.0,
+            com_offset: 0.0,
             load: 1.0,
             other_load: 0.0,
             stance,
@@ -393,6 +404,28 @@ mod tests {
         s.hip_speed = 1.0;
         let r = leg_drive(&p, &s).group;
         assert!((r[HIP1][EXT] - off[HIP1][EXT] - (2.0 * 0.15 + 0.5)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_body_further_ahead_of_its_stance_ankle_steps_further() {
+        let p = ReflexParams {
+            swing_kp: 2.0,
+            swing_offset_gain: 0.5,
+            ..gh()
+        };
+        let mut s = quiet(false);
+        s.hip_angle = 0.1 + s.lean;
+        let level = leg_drive(&p, &s).group[HIP1][FLEX];
+        // 0.2 m ahead: the target moves 0.1 rad forward, the hip flexors pull 2·0.1 harder
+        s.com_offset = 0.2;
+        let ahead = leg_drive(&p, &s).group[HIP1][FLEX];
+        assert!((ahead - level - 2.0 * 0.5 * 0.2).abs() < 1e-12);
+        // off by default
+        let off = ReflexParams { swing_kp: 2.0, ..gh() };
+        assert_eq!(leg_drive(&off, &s).group, {
+            s.com_offset = 0.0;
+            leg_drive(&off, &s).group
+        });
     }
 
     #[test]
