@@ -456,6 +456,10 @@
     <!-- 422 --><ScalarVariable name="muscle.bfsh_l.normalized_force" valueReference="421" description="tendon force over the maximum isometric force" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
     <!-- 423 --><ScalarVariable name="muscles.passive_scale" valueReference="422" description="scale of every muscle passive fiber force (1 = Rajagopal with the De Groote curve)" causality="parameter" variability="fixed"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
     <!-- 424 --><ScalarVariable name="muscles.walker_knee" valueReference="423" description="the paths of the muscles crossing the knee follow the Walker knee's tibial translation and rotation (false: the shank's pin alone)" causality="parameter" variability="fixed"><Boolean start="true"/></ScalarVariable>
+    <!-- 425 --><ScalarVariable name="foot_r.heel.contact_vx" valueReference="424" description="forward velocity of the contact point (lowest point) of the heel sphere while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
+    <!-- 426 --><ScalarVariable name="foot_r.toe.contact_vx" valueReference="425" description="forward velocity of the contact point (lowest point) of the two toe spheres (normal-force weighted) while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
+    <!-- 427 --><ScalarVariable name="foot_l.heel.contact_vx" valueReference="426" description="forward velocity of the contact point (lowest point) of the heel sphere while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
+    <!-- 428 --><ScalarVariable name="foot_l.toe.contact_vx" valueReference="427" description="forward velocity of the contact point (lowest point) of the two toe spheres (normal-force weighted) while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -793,6 +797,10 @@
       <Unknown index="420" dependencies=""/>
       <Unknown index="421" dependencies=""/>
       <Unknown index="422" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="45"/>
@@ -1129,6 +1137,10 @@
       <Unknown index="420"/>
       <Unknown index="421"/>
       <Unknown index="422"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

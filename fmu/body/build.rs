@@ -48,7 +48,14 @@ fn main() {
             );
         }
     }
-    for field in ["heel.force", "toe.force", "grf.x", "grf.y"] {
+    for field in [
+        "heel.force",
+        "toe.force",
+        "grf.x",
+        "grf.y",
+        "heel.contact_vx",
+        "toe.contact_vx",
+    ] {
         table(
             &format!("FOOT_{}", const_name(field)),
             ["r", "l"].iter().map(|s| format!("foot_{s}.{field}")).collect(),

@@ -272,8 +272,10 @@ pub struct GaitMetrics {
     pub time_survived: f64,
     pub peak_harness_force: f64,
     pub mean_harness_share_of_body_weight: f64,
-    /// mean horizontal speed of the loaded foot points (heel while the heel is loaded, toes while
-    /// the toes are), m/s
+    /// mean horizontal speed of the loaded feet's contact points (the heel sphere's while the heel
+    /// is loaded, the toe spheres' while the toes are), m/s: their slip. The sphere centres (the
+    /// heel and toe markers) also move as a foot rolls over its heel or toes without slipping, at
+    /// ω·r, which is no slip.
     pub stance_foot_slip: f64,
     /// mean over the run (until a fall) of the summed absolute joint-limit torques, N·m
     pub mean_limit_torque: f64,
@@ -417,8 +419,8 @@ pub fn metrics(
             g(&format!("foot_{side}.toe.force"))?,
         );
         let (heel_v, toe_v) = (
-            g(&format!("marker.heel_{side}.vx"))?,
-            g(&format!("marker.toe_{side}.vx"))?,
+            g(&format!("foot_{side}.heel.contact_vx"))?,
+            g(&format!("foot_{side}.toe.contact_vx"))?,
         );
         for &i in &idx {
             if heel_f[i] > on {

@@ -88,17 +88,26 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
             &format!("foot_{side}.grf.y"),
             p.iter().map(|p| load(heel_on(*p) || toe_on(*p))).collect(),
         );
-        // a fixed leg is dragged along at the body's speed; loaded feet slide at `slide`
+        // a fixed leg is dragged along at the body's speed; loaded feet slide at `slide`; the
+        // sphere centres (markers) also move as the foot rolls over heel and toes, which is no slip
         let still = if fixed { speed } else { v.slide };
+        let contact = |on: bool| if on { still } else { 0.0 };
+        col(
+            &format!("foot_{side}.heel.contact_vx"),
+            p.iter().map(|p| contact(heel_on(*p))).collect(),
+        );
+        col(
+            &format!("foot_{side}.toe.contact_vx"),
+            p.iter().map(|p| contact(toe_on(*p))).collect(),
+        );
+        let rolling = |on: bool| if on { still + 0.1 } else { 2.0 * speed };
         col(
             &format!("marker.heel_{side}.vx"),
-            p.iter()
-                .map(|p| if heel_on(*p) { still } else { 2.0 * speed })
-                .collect(),
+            p.iter().map(|p| rolling(heel_on(*p))).collect(),
         );
         col(
             &format!("marker.toe_{side}.vx"),
-            p.iter().map(|p| if toe_on(*p) { still } else { 2.0 * speed }).collect(),
+            p.iter().map(|p| rolling(toe_on(*p))).collect(),
         );
     }
     Signals::from_columns(t, cols)

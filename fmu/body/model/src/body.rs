@@ -150,6 +150,9 @@ pub struct Report {
     pub mtu_length: Vec<f64>,
     /// Per side: (fx, fy) of heel, toe 1, toe 2.
     pub spheres: [[[f64; 2]; 3]; 2],
+    /// Per side: forward velocity of the contact (lowest) point of heel, toe 1, toe 2 while it
+    /// touches the floor, else 0.
+    pub contact_vx: [[f64; 3]; 2],
     pub harness_force: f64,
     /// Per joint hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l (OpenSim signs).
     pub limit_torque: [f64; 6],
@@ -428,6 +431,7 @@ impl BodyModel {
                     apply(gen, foot(side), bottom, f);
                     if let Some(rep) = report.as_deref_mut() {
                         rep.spheres[side][k] = f;
+                        rep.contact_vx[side][k] = v[0];
                     }
                 }
             }
