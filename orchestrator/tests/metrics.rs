@@ -77,38 +77,25 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
         let toe_on = |p: f64| fixed || (0.2..0.6).contains(&p);
         let load = |on: bool| if on { 0.8 * BODY_WEIGHT } else { 0.0 };
         col(
-            &format!("foot_{side}.heel.force"),
-            p.iter().map(|p| load(heel_on(*p))).collect(),
-        );
-        col(
-            &format!("foot_{side}.toe.force"),
-            p.iter().map(|p| load(toe_on(*p))).collect(),
-        );
-        col(
             &format!("foot_{side}.grf.y"),
             p.iter().map(|p| load(heel_on(*p) || toe_on(*p))).collect(),
         );
         // a fixed leg is dragged along at the body's speed; loaded feet slide at `slide`; the
         // sphere centres (markers) also move as the foot rolls over heel and toes, which is no slip
         let still = if fixed { speed } else { v.slide };
-        let contact = |on: bool| if on { still } else { 0.0 };
-        col(
-            &format!("foot_{side}.heel.contact_vx"),
-            p.iter().map(|p| contact(heel_on(*p))).collect(),
-        );
-        col(
-            &format!("foot_{side}.toe.contact_vx"),
-            p.iter().map(|p| contact(toe_on(*p))).collect(),
-        );
-        let rolling = |on: bool| if on { still + 0.1 } else { 2.0 * speed };
-        col(
-            &format!("marker.heel_{side}.vx"),
-            p.iter().map(|p| rolling(heel_on(*p))).collect(),
-        );
-        col(
-            &format!("marker.toe_{side}.vx"),
-            p.iter().map(|p| rolling(toe_on(*p))).collect(),
-        );
+        let points: [(&str, &dyn Fn(f64) -> bool); 2] = [("heel", &heel_on), ("toe", &toe_on)];
+        for (point, on) in points {
+            let signal = |f: &dyn Fn(bool) -> f64| p.iter().map(|p| f(on(*p))).collect::<Vec<f64>>();
+            col(&format!("foot_{side}.{point}.force"), signal(&load));
+            col(
+                &format!("foot_{side}.{point}.contact_vx"),
+                signal(&|on| if on { still } else { 0.0 }),
+            );
+            col(
+                &format!("marker.{point}_{side}.vx"),
+                signal(&|on| if on { still + 0.1 } else { 2.0 * speed }),
+            );
+        }
     }
     Signals::from_columns(t, cols)
 }
