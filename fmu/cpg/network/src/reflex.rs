@@ -196,15 +196,14 @@ impl ReflexParams {
             let ok = match name {
                 "reflex.gate_theta" => x > 0.0,
                 n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
-                "reflex.trunk_ref" | "reflex.swing_angle" | "reflex.swing_speed_gain" | "reflex.swing_offset_gain" => {
-                    true
-                }
+                n if SIGNED.contains(&n) => true,
                 "reflex.swing_knee_release" => x > 0.0,
                 _ => x >= 0.0,
             };
             let rule = match name {
                 "reflex.gate_theta" | "reflex.swing_knee_release" => "> 0",
                 n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
+                n if SIGNED.contains(&n) => "finite",
                 _ => ">= 0",
             };
             check(name, x, ok, rule)?;
@@ -217,6 +216,14 @@ impl ReflexParams {
         Ok(())
     }
 }
+
+/// The reflex parameters of either sign (the others are gains, ≥ 0).
+const SIGNED: [&str; 4] = [
+    "reflex.trunk_ref",
+    "reflex.swing_angle",
+    "reflex.swing_speed_gain",
+    "reflex.swing_offset_gain",
+];
 
 /// The (CPG, half-centre) groups whose representative muscle's force the reflexes read:
 /// GLU, HAM, GAS, VAS, SOL. The FMU has a `force` input for exactly these.
@@ -468,6 +475,21 @@ mod tests {
         assert!((leg_drive(&p, &s).group[KNEE][EXT] - 1.15 * 0.4).abs() < 1e-12);
         s.knee_speed = -0.5;
         assert!((leg_drive(&p, &s).group[KNEE][EXT] - (1.15 * 0.4 - 2.0 * 0.1)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_non_finite_signed_parameter_is_refused_by_name() {
+        let p = ReflexParams {
+            swing_offset_gain: f64::NAN,
+            ..ReflexParams::default()
+        };
+        let e = p.validate().unwrap_err().0;
+        assert!(e.contains("reflex.swing_offset_gain") && e.contains("finite"), "{e}");
+        let negative = ReflexParams {
+            swing_offset_gain: -1.0,
+            ..ReflexParams::default()
+        };
+        assert!(negative.validate().is_ok());
     }
 
     #[test]
