@@ -396,8 +396,7 @@ pub fn metrics(
         .collect();
     all.sort_by(|a, b| a.0.total_cmp(&b.0));
     m.alternating = all.len() >= 2 && all.windows(2).all(|w| w[0].1 != w[1].1);
-    if sr.len() >= 2 {
-        let stride = (sr[sr.len() - 1] - sr[0]) / (sr.len() - 1) as f64;
+    if let Some(stride) = mean_stride(&sr) {
         m.stride_time = Some(stride);
         m.stride_frequency = Some(1.0 / stride);
         m.stride_length = Some(m.mean_forward_speed * stride);
@@ -467,12 +466,14 @@ pub const STRIDE_RATE: f64 = 0.75;
 /// count it grows with the cadence, so a search sees a faster stride as better before it fits a
 /// whole strike more into the window (with whole counts the searches sat at a 2-strike gait).
 pub fn stride_count(strikes: &[f64], window: f64) -> f64 {
+    let n = strikes.len() as f64;
+    mean_stride(strikes).map_or(n, |stride| (window / stride).min(n + 0.5))
+}
+
+/// The mean interval between consecutive heel strikes of one leg (none with fewer than two).
+fn mean_stride(strikes: &[f64]) -> Option<f64> {
     let n = strikes.len();
-    if n < 2 {
-        return n as f64;
-    }
-    let stride = (strikes[n - 1] - strikes[0]) / (n - 1) as f64;
-    (window / stride).min(n as f64 + 0.5)
+    (n >= 2).then(|| (strikes[n - 1] - strikes[0]) / (n - 1) as f64)
 }
 
 /// The score (documented definition), staged so that a search first learns to survive while

@@ -220,12 +220,12 @@ impl Simulation {
         for side in 0..2 {
             let sp = &rep.spheres[side];
             v.set(tables::FOOT_HEEL_FORCE[side], sp[0][1]);
-            v.set(tables::FOOT_TOE_FORCE[side], sp[1][1] + sp[2][1]);
+            let toe_load = sp[1][1] + sp[2][1];
+            v.set(tables::FOOT_TOE_FORCE[side], toe_load);
             v.set(tables::FOOT_GRF_X[side], sp.iter().map(|f| f[0]).sum());
             v.set(tables::FOOT_GRF_Y[side], sp.iter().map(|f| f[1]).sum());
             let cv = &rep.contact_vx[side];
             v.set(tables::FOOT_HEEL_CONTACT_VX[side], cv[0]);
-            let toe_load = sp[1][1] + sp[2][1];
             let toe_vx = if toe_load > 0.0 {
                 (sp[1][1] * cv[1] + sp[2][1] * cv[2]) / toe_load
             } else {
