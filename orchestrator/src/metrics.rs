@@ -5,7 +5,7 @@
 //! 1. Reference r_j(φ), j ∈ {hip, knee, ankle}: one Winter stride, linear drift removed so that
 //!    r(0) = r(1), resampled to N = 100 points; the left leg uses r_j(φ + 0.5).
 //! 2. Simulation: only t ≥ the window start (2 s). Complete cycles are cut at right heel strikes
-//!    (heel force crossing 5 % of body weight upwards), each resampled to N points, averaged.
+//!    ([`heel_strikes`]: heel force crossing 5 % of body weight upwards after a swing), each resampled to N points, averaged.
 //! 3. One circular shift k*, shared by the six joints, maximizes Σ_j Pearson(x̄_j, roll(r_j, k)).
 //! 4. S_kin = (1/6)·Σ_j max(0, ρ_j(k*))·exp(−½·(RMSE_j(k*)/R_j)²), R_j = peak-to-peak of r_j.
 //!
@@ -380,11 +380,19 @@ pub fn metrics(
         });
         m.pelvis_vertical_excursion = hi - lo;
     }
-    let heel = |side: &str| g(&format!("foot_{side}.heel.force"));
-    let (hr, hl) = (heel("r")?, heel("l")?);
-    let in_window = |v: Vec<f64>| v.into_iter().filter(|x| *x >= window_start).collect::<Vec<f64>>();
-    let sr = in_window(heel_strikes(t, hr, BODY_WEIGHT));
-    let sl = in_window(heel_strikes(t, hl, BODY_WEIGHT));
+    let strikes = |side: &str| -> Option<Vec<f64>> {
+        let (heel, toe) = (
+            g(&format!("foot_{side}.heel.force"))?,
+            g(&format!("foot_{side}.toe.force"))?,
+        );
+        Some(
+            heel_strikes(t, heel, toe, BODY_WEIGHT)
+                .into_iter()
+                .filter(|x| *x >= window_start)
+                .collect(),
+        )
+    };
+    let (sr, sl) = (strikes("r")?, strikes("l")?);
     m.heel_strikes_right = sr.len();
     m.heel_strikes_left = sl.len();
     let window = end - window_start;

@@ -354,14 +354,31 @@ fn reference(root: &Path) -> Result<Vec<ReferenceRow>, String> {
     Ok(out)
 }
 
-/// Right heel strikes: the heel force crossing 5 % of body weight upwards.
-pub fn heel_strikes(time: &[f64], heel: &[f64], body_weight: f64) -> Vec<f64> {
+/// How long a foot must be off the ground (heel and toes below 5 % of body weight) before its
+/// next heel contact counts as a heel strike: a swing, not a bounce or a heel that lifts and
+/// falls again under a loaded forefoot (the freezing run's bouncing heel counted as 1 154 steps
+/// per minute before). Human swing lasts ≈ 0.4 s; 0.1 s keeps any real step.
+pub const MIN_SWING: f64 = 0.1;
+
+/// Heel strikes of one foot: the heel force crossing 5 % of body weight upwards after the whole
+/// foot has been unloaded for at least [`MIN_SWING`] since the previous strike (or the start).
+pub fn heel_strikes(time: &[f64], heel: &[f64], toe: &[f64], body_weight: f64) -> Vec<f64> {
     let level = 0.05 * body_weight;
-    heel.windows(2)
-        .zip(time.windows(2))
-        .filter(|(f, _)| f[0] < level && f[1] >= level)
-        .map(|(_, t)| t[1])
-        .collect()
+    let mut strikes = Vec::new();
+    let (mut off_since, mut swung) = (None, false);
+    for i in 0..time.len().min(heel.len()).min(toe.len()) {
+        if heel[i] + toe[i] < level {
+            let since = *off_since.get_or_insert(time[i]);
+            swung |= time[i] - since >= MIN_SWING;
+        } else {
+            off_since = None;
+        }
+        if i > 0 && heel[i - 1] < level && heel[i] >= level && swung {
+            strikes.push(time[i]);
+            swung = false;
+        }
+    }
+    strikes
 }
 
 fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
@@ -374,10 +391,15 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
             .collect())
     };
     let refs = reference(repo)?;
-    let strikes: Vec<f64> = heel_strikes(&s.time, need(s, "body.foot_r.heel.force")?, 738.8)
-        .into_iter()
-        .filter(|t| *t >= 2.0)
-        .collect();
+    let strikes: Vec<f64> = heel_strikes(
+        &s.time,
+        need(s, "body.foot_r.heel.force")?,
+        need(s, "body.foot_r.toe.force")?,
+        738.8,
+    )
+    .into_iter()
+    .filter(|t| *t >= 2.0)
+    .collect();
     save(&dir.join("joint_angles.png"), 1500, 800, |root| {
         let cells = root.split_evenly((2, 3));
         for (k, j) in joints.iter().enumerate() {

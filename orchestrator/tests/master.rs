@@ -266,15 +266,36 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
 }
 
 #[test]
-fn heel_strikes_are_upward_crossings_of_five_percent_body_weight() {
+fn heel_strikes_are_upward_crossings_of_five_percent_body_weight_after_a_swing() {
     let t: Vec<f64> = (0..400).map(|k| k as f64 * 0.01).collect();
     let heel: Vec<f64> = t
         .iter()
         .map(|x| (400.0 * (std::f64::consts::TAU * x).sin()).max(0.0))
         .collect();
-    let strikes = orchestrator::plots::heel_strikes(&t, &heel, 738.8);
-    assert_eq!(strikes.len(), 4);
+    let unloaded_toes = vec![0.0; t.len()];
+    let strikes = orchestrator::plots::heel_strikes(&t, &heel, &unloaded_toes, 738.8);
+    // the first contact, at the start, follows no observed swing
+    assert_eq!(strikes.len(), 3);
+    assert!((strikes[0] - 1.0).abs() < 0.03, "{strikes:?}");
     assert!(strikes.windows(2).all(|w| (w[1] - w[0] - 1.0).abs() < 0.011));
+    // the same heel bouncing under loaded toes: the foot never leaves the ground, no strike
+    let loaded_toes = vec![300.0; t.len()];
+    let bounces = orchestrator::plots::heel_strikes(&t, &heel, &loaded_toes, 738.8);
+    assert!(bounces.is_empty(), "{bounces:?}");
+    // a heel touching down twice within MIN_SWING is one strike
+    let double: Vec<f64> = t
+        .iter()
+        .map(|x| {
+            if (0.5..0.6).contains(x) || (0.65..0.9).contains(x) {
+                400.0
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let once = orchestrator::plots::heel_strikes(&t, &double, &unloaded_toes, 738.8);
+    assert_eq!(once.len(), 1);
+    assert!((once[0] - 0.5).abs() < 1e-9);
 }
 
 #[test]
