@@ -823,6 +823,8 @@
     <ScalarVariable name="r.ankle.x" valueReference="274" description="forward position of the ankle" causality="input" variability="continuous"><Real start="0.0" unit="m"/></ScalarVariable>
     <ScalarVariable name="l.ankle.x" valueReference="275" description="forward position of the ankle" causality="input" variability="continuous"><Real start="0.0" unit="m"/></ScalarVariable>
     <ScalarVariable name="reflex.swing_offset_gain" valueReference="276" description="swing-leg placement: gain c_d of the target thigh angle on how far the centre of mass is ahead of the stance ankle (SIMBICON; 0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="-5.0" max="5.0" unit="rad/m"/></ScalarVariable>
+    <ScalarVariable name="stance.swing_min" valueReference="277" description="minimum swing time before a load ends the swing; a load earlier is a stumble (0 = stance.dwell alone)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="1.0" unit="s"/></ScalarVariable>
+    <ScalarVariable name="reflex.stumble_flexion" valueReference="278" description="stumbling corrective reaction: drive onto BFSH and TA of a swing leg loaded before stance.swing_min (0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="1.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

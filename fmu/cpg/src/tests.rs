@@ -145,8 +145,15 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
         reference.iter().flatten().all(|x| x.is_finite()),
         "an output is not written"
     );
-    // thresholds: their wiring is checked in `stance_thresholds_reach_the_network`
-    let thresholds = ["stance.load_on", "stance.load_off", "stance.dwell"];
+    // thresholds and the stumble reflex, which needs a lift-off and a load within the swing:
+    // their wiring is checked in `stance_thresholds_reach_the_network`
+    let thresholds = [
+        "stance.load_on",
+        "stance.load_off",
+        "stance.dwell",
+        "stance.swing_min",
+        "reflex.stumble_flexion",
+    ];
     for var in MODEL
         .variables
         .iter()
@@ -178,8 +185,12 @@ fn stance_thresholds_reach_the_network() {
     v.set(vr::STANCE_LOAD_ON, 0.31);
     v.set(vr::STANCE_LOAD_OFF, 0.21);
     v.set(vr::STANCE_DWELL, 0.11);
-    let s = params_from(&v).stance;
-    assert_eq!((s.load_on, s.load_off, s.dwell), (0.31, 0.21, 0.11));
+    v.set(vr::STANCE_SWING_MIN, 0.27);
+    v.set(vr::REFLEX_STUMBLE_FLEXION, 0.23);
+    let p = params_from(&v);
+    let s = p.stance;
+    assert_eq!((s.load_on, s.load_off, s.dwell, s.swing_min), (0.31, 0.21, 0.11, 0.27));
+    assert_eq!(p.reflex.stumble_flexion, 0.23);
 }
 
 #[test]

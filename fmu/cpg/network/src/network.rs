@@ -404,6 +404,7 @@ impl Network {
                 other_load: loads[other],
                 stance: stance[side],
                 trailing: stance[side] && stance[other] && self.legs[side].since < self.legs[other].since,
+                stumble: self.legs[side].stumble,
             };
             out[side] = reflex::leg_drive(p, &signals);
         }

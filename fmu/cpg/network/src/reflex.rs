@@ -22,6 +22,7 @@
 //! | swing | TA | G_ta·[L_TA − l_ta]+ |
 //! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
 //! | swing | BFSH only | [k_kp·(φ* − φ) − k_kd·φ̇]+ · clamp((α* − α)/δ, 0, 1) |
+//! | swing, stumbling | BFSH only, TA | + k_st |
 //!
 //! The last row is the swing-leg placement of Song & Geyer 2015 ("A neural circuitry that
 //! emphasizes spinal feedback generates diverse behaviours of human locomotion", J Physiol
@@ -40,6 +41,13 @@
 //! `<s>.knee.bfsh.excitation`), because the knee-flexor group's gastrocnemii also plantarflex
 //! the ankle and would lower the toe it should lift. Off at the default k_kp = k_kd = 0, where
 //! BFSH gets exactly its group's excitation (the seed's wiring).
+//!
+//! The stumbling row is the elevating strategy of the stumbling corrective reaction (Forssberg
+//! 1979, "Stumbling corrective reaction: a phase-dependent compensatory reaction during
+//! locomotion", J Neurophysiol 42(4); in humans Eng, Winter & Patla 1994, "Strategies for
+//! recovery from a trip in early and late swing during human walking", Exp Brain Res 102): while
+//! a swing leg's foot is loaded before `stance.swing_min` ([`crate::stance`]), its knee flexes
+//! (BFSH) and its ankle dorsiflexes (TA) to lift the foot clear. Off at the default k_st = 0.
 //!
 //! Every group also gets a constant prestimulation S0 (`prestim.<cpg>.<half>`; Geyer & Herr:
 //! 0.09 for VAS, 0.05 for HAM, GLU and HFL, 0.01 for the others), which seeds the positive
@@ -106,6 +114,8 @@ pub struct ReflexParams {
     pub swing_knee_kd: f64,
     pub swing_knee_angle: f64,
     pub swing_knee_release: f64,
+    /// Elevating response k_st of a stumbling swing leg onto BFSH and TA.
+    pub stumble_flexion: f64,
     /// Prestimulation S0 per `[cpg][half]`.
     pub prestim: [[f64; 2]; 4],
 }
@@ -145,6 +155,7 @@ impl Default for ReflexParams {
             swing_knee_kd: 0.0,
             swing_knee_angle: 1.0,
             swing_knee_release: 0.1,
+            stumble_flexion: 0.0,
             // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
             prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
         }
@@ -153,7 +164,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 33] {
+    pub fn named(&self) -> [(&'static str, f64); 34] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -188,6 +199,7 @@ impl ReflexParams {
             ("reflex.swing_knee_kd", self.swing_knee_kd),
             ("reflex.swing_knee_angle", self.swing_knee_angle),
             ("reflex.swing_knee_release", self.swing_knee_release),
+            ("reflex.stumble_flexion", self.stumble_flexion),
         ]
     }
 
@@ -259,6 +271,8 @@ pub struct LegSignals {
     pub stance: bool,
     /// In double support and the leg whose stance began first.
     pub trailing: bool,
+    /// In swing and loaded before it may touch down ([`crate::stance::LegPhase::stumble`]).
+    pub stumble: bool,
 }
 
 /// Reflex drive of one leg (before the gate): R of its 8 groups, and the extra drive of BFSH.
@@ -315,6 +329,10 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
         r[HIP1][EXT] += pos(-u);
         let fade = ((target - alpha) / p.swing_knee_release).clamp(0.0, 1.0);
         bfsh = fade * pos(p.swing_knee_kp * (p.swing_knee_angle - s.knee_angle) - p.swing_knee_kd * s.knee_speed);
+        if s.stumble {
+            bfsh += p.stumble_flexion;
+            r[ANKLE][FLEX] += p.stumble_flexion;
+        }
     }
     LegDrive { group: r, bfsh }
 }
@@ -362,7 +380,27 @@ mod tests {
             other_load: 0.0,
             stance,
             trailing: false,
+            stumble: false,
         }
+    }
+
+    #[test]
+    fn a_stumbling_swing_leg_flexes_its_knee_and_dorsiflexes() {
+        let p = ReflexParams {
+            stumble_flexion: 0.4,
+            ..gh()
+        };
+        let mut s = quiet(false);
+        let clear = leg_drive(&p, &s);
+        s.stumble = true;
+        let caught = leg_drive(&p, &s);
+        assert!((caught.bfsh - clear.bfsh - 0.4).abs() < 1e-12);
+        assert!((caught.group[ANKLE][FLEX] - clear.group[ANKLE][FLEX] - 0.4).abs() < 1e-12);
+        let mut others = caught.group;
+        others[ANKLE][FLEX] = clear.group[ANKLE][FLEX];
+        assert_eq!(others, clear.group, "only TA and BFSH answer");
+        // off by default
+        assert_eq!(leg_drive(&gh(), &s), leg_drive(&gh(), &quiet(false)));
     }
 
     #[test]

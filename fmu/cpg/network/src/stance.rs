@@ -5,6 +5,12 @@
 //! `stance.load_on` and swing when it falls below `stance.load_off`, but only once it has been
 //! in its current phase for `stance.dwell` seconds: a bouncing contact would otherwise switch
 //! (and reset the rhythm) again and again (a prototype's lesson, `shared/design/objective.md`).
+//! A swing leg also touches down only `stance.swing_min` seconds after its lift-off: a load
+//! earlier in the swing is a stumble (the toes catching the ground as the leg swings through), not
+//! the next step. It neither starts a stance nor resets the rhythm, and the reflex layer answers it
+//! with the elevating strategy (`reflex.stumble_flexion`). Stumbling during early swing is met by
+//! knee flexion and ankle dorsiflexion rather than by a step (the stumbling corrective reaction:
+//! Forssberg 1979, J Neurophysiol 42; in humans Eng, Winter & Patla 1994, Exp Brain Res 102).
 //!
 //! Phase reset at touchdown: the leg's four RG pairs jump to their limit-cycle state at
 //! `phase_c + reset.phase` (the CPG's own phase offset plus a common touchdown phase), keeping
@@ -24,6 +30,8 @@ pub struct StanceParams {
     pub load_off: f64,
     /// Minimum time (s) in a phase before the next switch.
     pub dwell: f64,
+    /// Minimum swing time (s) before a load ends the swing (0: `dwell` alone).
+    pub swing_min: f64,
     /// Reset the leg's RG phases at touchdown.
     pub reset: bool,
     /// Touchdown phase (fraction of a period) added to each CPG's phase.
@@ -36,6 +44,7 @@ impl Default for StanceParams {
             load_on: 0.1,
             load_off: 0.05,
             dwell: 0.15,
+            swing_min: 0.0,
             reset: false,
             reset_phase: 0.0,
         }
@@ -52,6 +61,7 @@ impl StanceParams {
             "in [0, stance.load_on]",
         )?;
         check("stance.dwell", self.dwell, self.dwell >= 0.0, ">= 0")?;
+        check("stance.swing_min", self.swing_min, self.swing_min >= 0.0, ">= 0")?;
         check(
             "reset.phase",
             self.reset_phase,
@@ -67,6 +77,8 @@ pub struct LegPhase {
     pub stance: bool,
     /// Time of the last switch (s, network time).
     pub since: f64,
+    /// In swing and loaded before it may touch down: a stumble.
+    pub stumble: bool,
 }
 
 impl LegPhase {
@@ -75,12 +87,16 @@ impl LegPhase {
         LegPhase {
             stance: load > p.load_on,
             since: f64::NEG_INFINITY,
+            stumble: false,
         }
     }
 
     /// Update at time `t` with the leg's filtered load; true at a touchdown.
     pub fn update(&mut self, p: &StanceParams, load: f64, t: f64) -> bool {
-        if t - self.since < p.dwell {
+        let min = if self.stance { p.dwell } else { p.dwell.max(p.swing_min) };
+        let early = t - self.since < min;
+        self.stumble = early && !self.stance && load > p.load_on;
+        if early {
             return false;
         }
         let switch = if self.stance {
@@ -116,5 +132,29 @@ mod tests {
         assert!(!leg.stance, "lift-off");
         assert!(!leg.update(&p, 0.5, 1.3), "dwell after lift-off");
         assert!(leg.update(&p, 0.5, 1.36));
+    }
+
+    #[test]
+    fn a_load_early_in_the_swing_is_a_stumble_not_a_touchdown() {
+        let p = StanceParams {
+            swing_min: 0.3,
+            ..StanceParams::default()
+        };
+        let mut leg = LegPhase::initial(&p, 0.5);
+        assert!(!leg.update(&p, 0.0, 1.0), "lift-off");
+        assert!(!leg.stance && !leg.stumble);
+        // past the dwell time but before swing_min: the toes catch the ground
+        assert!(!leg.update(&p, 0.5, 1.2));
+        assert!(!leg.stance && leg.stumble);
+        assert!(!leg.update(&p, 0.0, 1.25));
+        assert!(!leg.stumble, "clear of the ground again");
+        // once swing_min has passed, a load is the touchdown
+        assert!(leg.update(&p, 0.5, 1.31));
+        assert!(leg.stance && !leg.stumble);
+        // without swing_min the same load at 0.2 s is a touchdown
+        let p = StanceParams::default();
+        let mut leg = LegPhase::initial(&p, 0.5);
+        leg.update(&p, 0.0, 1.0);
+        assert!(leg.update(&p, 0.5, 1.2));
     }
 }

@@ -473,6 +473,54 @@ fn touchdown_resets_the_legs_phases_only_when_switched_on() {
 }
 
 #[test]
+fn a_load_early_in_the_swing_is_a_stumble_met_by_knee_flexion_and_dorsiflexion() {
+    let run = |stumble_flexion: f64| {
+        let mut p = params_with(|p| {
+            p.stance.reset = true;
+            p.stance.swing_min = 0.3;
+        });
+        p.reflex.enabled = true;
+        p.reflex.stumble_flexion = stumble_flexion;
+        p.reflex.prestim = [[0.0; 2]; 4];
+        // no CPG drive onto the knee and ankle groups: they show the reflex alone
+        p.cpg[KNEE].w_m = 0.0;
+        p.cpg[ANKLE].w_m = 0.0;
+        let mut net = Network::new(p, &right_foot_load(1.0)).unwrap();
+        // stance, then lift-off (≈ 0.12 s, after the load filter) and swing
+        for k in 0..300 {
+            net.step(&right_foot_load(if k < 100 { 1.0 } else { 0.0 }), 0.001)
+                .unwrap();
+        }
+        assert_eq!(net.stance(), [false, false]);
+        let before = *net.rg_state(RIGHT, KNEE);
+        // the toes catch the ground ≈ 0.2 s into the swing: after the dwell, before swing_min
+        for _ in 0..50 {
+            net.step(&right_foot_load(0.5), 0.001).unwrap();
+        }
+        let caught = (net.stance(), *net.rg_state(RIGHT, KNEE), *net.outputs());
+        // clear again, then the real touchdown after swing_min
+        for _ in 0..100 {
+            net.step(&right_foot_load(0.0), 0.001).unwrap();
+        }
+        for _ in 0..30 {
+            net.step(&right_foot_load(1.0), 0.001).unwrap();
+        }
+        (before, caught, net.stance())
+    };
+    let (before, (stance, knee, with), touchdown) = run(0.3);
+    assert_eq!(stance, [false, false], "a stumble is no touchdown");
+    assert_ne!(knee.v, before.v);
+    assert_eq!(touchdown, [true, false], "the load after swing_min is");
+    let (_, (_, knee_off, without), _) = run(0.0);
+    assert_eq!(knee_off, knee, "and resets no phase");
+    // the elevating response: BFSH and TA of the stumbling leg, nothing else
+    assert!((with.bfsh_excitation[RIGHT] - without.bfsh_excitation[RIGHT] - 0.3).abs() < 1e-12);
+    assert!((with.excitation[RIGHT][ANKLE][FLEX] - without.excitation[RIGHT][ANKLE][FLEX] - 0.3).abs() < 1e-12);
+    assert_eq!(with.excitation[RIGHT][KNEE], without.excitation[RIGHT][KNEE]);
+    assert_eq!(with.excitation[LEFT], without.excitation[LEFT]);
+}
+
+#[test]
 fn the_seeds_configuration_ignores_the_reflex_inputs() {
     let base = Params::default();
     assert!(!base.reflex.enabled && !base.stance.reset);
