@@ -261,6 +261,9 @@ pub struct GaitMetrics {
     pub stride_count: f64,
     /// right and left strikes alternate (R L R L … in time order)
     pub alternating: bool,
+    /// foot contacts (heel + toes over 5 % of body weight) that end within 0.1 s, both feet, in
+    /// the window: toes scuffing the floor in swing, or a foot bouncing at touchdown
+    pub brief_foot_contacts: usize,
     pub stride_time: Option<f64>,
     pub stride_frequency: Option<f64>,
     pub stride_length: Option<f64>,
@@ -393,6 +396,14 @@ pub fn metrics(
         )
     };
     let (sr, sl) = (strikes("r")?, strikes("l")?);
+    for side in ["r", "l"] {
+        let (heel, toe) = (
+            g(&format!("foot_{side}.heel.force"))?,
+            g(&format!("foot_{side}.toe.force"))?,
+        );
+        let load: Vec<f64> = heel.iter().zip(toe).map(|(h, t)| h + t).collect();
+        m.brief_foot_contacts += brief_contacts(t, &load, BODY_WEIGHT, window_start);
+    }
     m.heel_strikes_right = sr.len();
     m.heel_strikes_left = sl.len();
     let window = end - window_start;
@@ -463,6 +474,26 @@ pub fn metrics(
     }
     m.score = Score::of(&m, end - t[0]);
     Some(m)
+}
+
+/// Contacts of one foot (its `load` over 5 % of body weight) that begin at or after `from` and
+/// end within [`crate::plots::MIN_SWING`]: shorter than any stance.
+fn brief_contacts(t: &[f64], load: &[f64], body_weight: f64, from: f64) -> usize {
+    let level = 0.05 * body_weight;
+    let mut began = None;
+    let mut count = 0;
+    for (i, (&ti, &f)) in t.iter().zip(load).enumerate() {
+        let on = f >= level;
+        let was = i > 0 && load[i - 1] >= level;
+        if on && !was {
+            began = Some(ti);
+        } else if !on && was {
+            if let Some(b) = began.take() {
+                count += (b >= from && ti - b < crate::plots::MIN_SWING) as usize;
+            }
+        }
+    }
+    count
 }
 
 /// The stride rate (strides per second and leg) at which g_steps is full: 3 per leg in 4 s.

@@ -21,6 +21,8 @@ struct Variant {
     slide: f64,
     /// the joints barely move (stiff creeping)
     stiff: bool,
+    /// the toes touch the floor for 2 % of the cycle in mid-swing
+    scuff: bool,
 }
 
 /// A walk at `speed` m/s and `f` strides/s: joint angles from the reference, alternating heel
@@ -74,7 +76,7 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
         // stance 0–60 % of the cycle: heel loaded 0–30 %, toes 20–60 %
         let p: Vec<f64> = t.iter().map(|x| phase(*x, -shift)).collect();
         let heel_on = |p: f64| !v.tiptoe && !fixed && p < 0.3;
-        let toe_on = |p: f64| fixed || (0.2..0.6).contains(&p);
+        let toe_on = |p: f64| fixed || (0.2..0.6).contains(&p) || (v.scuff && (0.75..0.77).contains(&p));
         let load = |on: bool| if on { 0.8 * BODY_WEIGHT } else { 0.0 };
         col(
             &format!("foot_{side}.grf.y"),
@@ -123,6 +125,28 @@ fn a_human_like_walk_measures_like_one() {
     assert!(!m.fell && m.time_survived > 7.9);
     assert!(m.similarity > 0.95, "S_kin {}", m.similarity);
     assert!((m.pelvis_vertical_excursion - 0.04).abs() < 1e-3);
+}
+
+#[test]
+fn toes_scuffing_in_swing_are_counted_as_brief_contacts_and_are_no_heel_strikes() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let clean = metrics(&synthetic_walk(1.2, 0.9, 8.0), &r, &[], 2.0, &[]).unwrap();
+    let scuff = Variant {
+        scuff: true,
+        ..Variant::default()
+    };
+    let scuffing = metrics(&variant_walk(1.2, 0.9, 8.0, scuff), &r, &[], 2.0, &[]).unwrap();
+    assert_eq!(clean.brief_foot_contacts, 0);
+    // one scuff per stride and foot: 0.9 strides/s over the 6 s window, about 5 per foot
+    assert!(
+        (10..=11).contains(&scuffing.brief_foot_contacts),
+        "{}",
+        scuffing.brief_foot_contacts
+    );
+    assert_eq!(
+        (scuffing.heel_strikes_right, scuffing.heel_strikes_left),
+        (clean.heel_strikes_right, clean.heel_strikes_left)
+    );
 }
 
 #[test]
