@@ -6,6 +6,12 @@
 //! scored over the scenario's own window, so an episode scores what `gait run` reports); the search
 //! works in the unit cube, x ∈ [0, 1]ⁿ ↦ lo + x·(hi − lo), candidates outside it are clipped for
 //! the run and pay a penalty proportional to their squared distance from it.
+//!
+//! Extra starts (`--also-start body=mid-stride-30-80.ssv`): each candidate also runs the scenario
+//! with that component's parameter set replaced (another start pose), and scores the mean over all
+//! its starts. A search from one start fits a trajectory from that state: the committed gait falls
+//! within a second from the other mid-stride starts and from ±10 % on most of its gains. The mean
+//! (not the minimum) keeps the progress on each start visible to the search.
 
 use crate::cmaes::Cmaes;
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};
@@ -125,6 +131,8 @@ pub struct Problem {
     pub fmu_dir: PathBuf,
     pub reference: Reference,
     pub base: Vec<(String, f64)>,
+    /// the base of each extra start (the scenario with one component's parameter set replaced)
+    pub extra_starts: Vec<ExtraStart>,
     pub dims: Vec<Dimension>,
     /// stop an episode at a fall (the search); off to time full episodes (benchmarks)
     pub early_stop: bool,
@@ -132,10 +140,22 @@ pub struct Problem {
     pub startup_seconds: std::sync::Mutex<f64>,
 }
 
-/// What one evaluation found.
+/// Another start of the scenario: `component` with the parameter set `file` instead of the
+/// scenario's, and the base settings that gives.
+pub struct ExtraStart {
+    pub component: String,
+    pub file: PathBuf,
+    pub base: Vec<(String, f64)>,
+}
+
+/// What one evaluation found: the metrics are those from the scenario's own start; the score is
+/// the mean over all starts.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Evaluation {
     pub score: f64,
+    /// the score from each start, the scenario's own first (absent in older checkpoints)
+    #[serde(default)]
+    pub start_scores: Vec<f64>,
     pub similarity: f64,
     pub survive: f64,
     pub speed: f64,
@@ -158,12 +178,25 @@ impl Problem {
             .collect()
     }
 
-    /// Run one episode with the searched values; stops early when the body falls.
+    /// Run the episode of every start with the searched values (each stops early when the body
+    /// falls); the score is their mean.
     pub fn evaluate(&self, system: System, x: &[f64]) -> Result<(Evaluation, System), String> {
+        let (mut ev, mut system) = self.episode(system, x, &self.base)?;
+        ev.start_scores = vec![ev.score];
+        for start in &self.extra_starts {
+            let (e, s) = self.episode(system, x, &start.base)?;
+            system = s;
+            ev.start_scores.push(e.score);
+        }
+        ev.score = ev.start_scores.iter().sum::<f64>() / ev.start_scores.len() as f64;
+        Ok((ev, system))
+    }
+
+    /// One episode on top of `base` with the searched values.
+    fn episode(&self, system: System, x: &[f64], base: &[(String, f64)]) -> Result<(Evaluation, System), String> {
         let values = self.values(x);
         let mut all: Vec<Setting> = Vec::new();
-        for (name, v) in self
-            .base
+        for (name, v) in base
             .iter()
             .cloned()
             .chain(self.dims.iter().map(|d| d.name.clone()).zip(values))
@@ -261,6 +294,7 @@ impl Problem {
         let s = Score::of(&gm, duration);
         let ev = Evaluation {
             score: s.total,
+            start_scores: Vec::new(),
             similarity: s.similarity,
             survive: s.survive,
             speed: s.speed,
@@ -283,6 +317,9 @@ pub struct Checkpoint {
     pub best: Option<(Vec<f64>, Evaluation)>,
     /// (generation, best score of the generation)
     pub history: Vec<(u64, f64)>,
+    /// the extra starts, `component=file` (absent in older checkpoints: none)
+    #[serde(default)]
+    pub extra_starts: Vec<String>,
 }
 
 impl Checkpoint {
@@ -368,23 +405,55 @@ pub fn problem(
     names: Option<Vec<String>>,
     bounds: &[(String, f64, f64)],
 ) -> Result<Problem, String> {
+    problem_with_starts(scenario, system_file, fmu_dir, reference, names, bounds, &[])
+}
+
+/// [`problem`] with extra starts: (component, parameter set file) each.
+pub fn problem_with_starts(
+    scenario: Scenario,
+    system_file: &Path,
+    fmu_dir: &Path,
+    reference: &Path,
+    names: Option<Vec<String>>,
+    bounds: &[(String, f64, f64)],
+    starts: &[(String, PathBuf)],
+) -> Result<Problem, String> {
     let system = System::load(&SystemStructure::read(system_file)?, fmu_dir)?;
     let base_settings = settings(&system, &scenario)?;
+    let named = |settings: &[Setting]| -> Vec<(String, f64)> {
+        settings
+            .iter()
+            .map(|(c, n, v)| (format!("{}.{n}", system.components[*c].name), *v))
+            .collect()
+    };
+    let mut extra_starts = Vec::new();
+    for (component, file) in starts {
+        if !scenario.parameters.contains_key(component) {
+            return Err(format!(
+                "--also-start {component}={}: the scenario gives no parameter set for {component:?} to replace",
+                file.display()
+            ));
+        }
+        let mut other = scenario.clone();
+        other.parameters.insert(component.clone(), file.clone());
+        extra_starts.push(ExtraStart {
+            component: component.clone(),
+            file: file.clone(),
+            base: named(&settings(&system, &other)?),
+        });
+    }
     let names = match names {
         Some(n) => n,
         None => cpg_parameters(&system)?,
     };
     let dims = dimensions(&system, &names, bounds, &base_settings)?;
-    let base = base_settings
-        .iter()
-        .map(|(c, n, v)| (format!("{}.{n}", system.components[*c].name), *v))
-        .collect();
     Ok(Problem {
         scenario,
         system_file: system_file.into(),
         fmu_dir: fmu_dir.into(),
         reference: Reference::read(reference)?,
-        base,
+        base: named(&base_settings),
+        extra_starts,
         dims,
         early_stop: true,
         startup_seconds: std::sync::Mutex::new(0.0),
@@ -486,11 +555,16 @@ pub fn search(
     std::fs::create_dir_all(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
     let ckpt_path = opts.out.join("checkpoint.json");
     let name = problem.scenario.name.clone();
+    let starts: Vec<String> = problem
+        .extra_starts
+        .iter()
+        .map(|s| format!("{}={}", s.component, s.file.display()))
+        .collect();
     let mut ck = if opts.resume {
         let ck = Checkpoint::read(&ckpt_path)?;
-        if ck.dims != problem.dims || ck.scenario != name {
+        if ck.dims != problem.dims || ck.scenario != name || ck.extra_starts != starts {
             return Err(format!(
-                "{}: the checkpoint searches other parameters or another scenario",
+                "{}: the checkpoint searches other parameters, another scenario or from other starts",
                 ckpt_path.display()
             ));
         }
@@ -509,6 +583,7 @@ pub fn search(
             es,
             best: None,
             history: Vec::new(),
+            extra_starts: starts,
         }
     };
     // fail now, not after the first generation, if the checkpoint cannot be written

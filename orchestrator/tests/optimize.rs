@@ -1,6 +1,8 @@
 //! `gait optimize` on the real coupled system and its bad input (needs the packaged FMUs).
 
-use orchestrator::optimize::{best_parameter_set, expand_parameter_files, problem, search, Problem, SearchOptions};
+use orchestrator::optimize::{
+    best_parameter_set, expand_parameter_files, problem, problem_with_starts, search, Problem, SearchOptions,
+};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -115,6 +117,54 @@ fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
     // the episode ran a second longer, but scores the same window
     assert_eq!(ev.mean_forward_speed, m.mean_forward_speed);
     assert_eq!(ev.score, m.score.total, "{ev:?} against {:?}", m.score);
+}
+
+#[test]
+fn extra_starts_score_the_mean_of_each_starts_own_episode() {
+    let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
+    sc.duration = 2.6;
+    let other = root().join("params/body/mid-stride-30-80.ssv");
+    let knee = Some(vec!["cpg.knee.w_m".to_string()]);
+    let score_of = |p: &Problem| {
+        let mut systems = vec![orchestrator::optimize::load_system(p).unwrap()];
+        let x = orchestrator::optimize::unit_start(&p.dims);
+        orchestrator::optimize::evaluate_all(p, &mut systems, &[x])
+            .remove(0)
+            .unwrap()
+    };
+    let own = score_of(&problem_for(sc.clone(), knee.clone(), &[]).unwrap());
+    let mut from_other = sc.clone();
+    from_other.parameters.insert("body".into(), other.clone());
+    let alone = score_of(&problem_for(from_other, knee.clone(), &[]).unwrap());
+    let both = score_of(
+        &problem_with_starts(
+            sc.clone(),
+            &root().join("system/SystemStructure.ssd"),
+            &fmu_dir(),
+            &reference(),
+            knee.clone(),
+            &[],
+            &[("body".into(), other.clone())],
+        )
+        .unwrap(),
+    );
+    assert_eq!(both.start_scores, vec![own.score, alone.score]);
+    assert_ne!(own.score, alone.score, "the starts differ");
+    assert_eq!(both.score, 0.5 * (own.score + alone.score));
+    // the other metrics are the scenario's own start's
+    assert_eq!(both.mean_forward_speed, own.mean_forward_speed);
+    let e = problem_with_starts(
+        sc,
+        &root().join("system/SystemStructure.ssd"),
+        &fmu_dir(),
+        &reference(),
+        knee,
+        &[],
+        &[("integrator".into(), other)],
+    )
+    .err()
+    .unwrap();
+    assert!(e.contains("integrator") && e.contains("no parameter set"), "{e}");
 }
 
 #[test]

@@ -71,6 +71,11 @@ enum Command {
         /// bounds overriding the model description's, `name=lo:hi` (repeatable)
         #[arg(long = "bound")]
         bounds: Vec<String>,
+        /// also score each candidate from another start: the scenario with this component's
+        /// parameter set replaced, `component=file.ssv` (repeatable; the score is the mean over
+        /// the scenario's own start and these)
+        #[arg(long = "also-start")]
+        also_start: Vec<String>,
         #[arg(long, default_value_t = 20)]
         generations: u64,
         /// population λ (default 4 + ⌊3 ln n⌋)
@@ -139,18 +144,20 @@ fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn optimize(
-    sc: Scenario,
-    system: &Path,
-    fmu_dir: &Path,
-    reference: &Path,
+/// What `gait optimize` searches, besides the scenario.
+struct SearchProblem<'a> {
+    system: &'a Path,
+    fmu_dir: &'a Path,
+    reference: &'a Path,
     params: Option<Vec<String>>,
-    bounds: &[(String, f64, f64)],
-    opts: orchestrator::optimize::SearchOptions,
-) -> Result<(), String> {
-    use orchestrator::optimize::{expand_parameter_files, problem, search};
-    let params = params.map(|p| expand_parameter_files(&p)).transpose()?;
-    let problem = problem(sc, system, fmu_dir, reference, params, bounds)?;
+    bounds: &'a [(String, f64, f64)],
+    starts: &'a [(String, PathBuf)],
+}
+
+fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
+    use orchestrator::optimize::{expand_parameter_files, problem_with_starts, search};
+    let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
+    let problem = problem_with_starts(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
     let lambda = opts
         .population
         .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
@@ -183,6 +190,12 @@ fn optimize(
                 this_generation,
                 ck.es.sigma
             );
+            let message = if ev.start_scores.len() > 1 {
+                let each: Vec<String> = ev.start_scores.iter().map(|s| format!("{s:.3}")).collect();
+                format!("{message}; by start {}", each.join(" / "))
+            } else {
+                message
+            };
             if log_lines {
                 println!("{message} [{:.0} s]", start.elapsed().as_secs_f64());
             }
@@ -332,6 +345,7 @@ fn real_main() -> Result<(), String> {
             scenario,
             params,
             bounds,
+            also_start,
             generations,
             population,
             sigma,
@@ -346,6 +360,13 @@ fn real_main() -> Result<(), String> {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&sc.name));
             let bounds = bounds.iter().map(|b| parse_bound(b)).collect::<Result<Vec<_>, _>>()?;
+            let starts = also_start
+                .iter()
+                .map(|s| match s.split_once('=') {
+                    Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok((c.to_string(), PathBuf::from(f))),
+                    _ => Err(format!("--also-start {s:?}: expected component=file.ssv")),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             let workers = workers
                 .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
                 .max(1);
@@ -358,7 +379,15 @@ fn real_main() -> Result<(), String> {
                 out,
                 resume,
             };
-            optimize(sc, &system, &fmu_dir, &reference, params, &bounds, opts)
+            let problem = SearchProblem {
+                system: &system,
+                fmu_dir: &fmu_dir,
+                reference: &reference,
+                params,
+                bounds: &bounds,
+                starts: &starts,
+            };
+            optimize(sc, problem, opts)
         }
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;
