@@ -18,6 +18,7 @@ fn main() -> Result<(), String> {
         &root.join("data/gait/kinematics_winter_normal_cadence.csv"),
         None,
         &[],
+        &[],
     )?;
     p.early_stop = false;
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());

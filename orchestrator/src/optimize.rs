@@ -396,20 +396,8 @@ pub fn load_system(problem: &Problem) -> Result<System, String> {
 }
 
 /// Build the problem of a scenario: its parameter sets and values as the base, the searched
-/// dimensions on top.
+/// dimensions on top, and the base of each extra start: (component, parameter set file).
 pub fn problem(
-    scenario: Scenario,
-    system_file: &Path,
-    fmu_dir: &Path,
-    reference: &Path,
-    names: Option<Vec<String>>,
-    bounds: &[(String, f64, f64)],
-) -> Result<Problem, String> {
-    problem_with_starts(scenario, system_file, fmu_dir, reference, names, bounds, &[])
-}
-
-/// [`problem`] with extra starts: (component, parameter set file) each.
-pub fn problem_with_starts(
     scenario: Scenario,
     system_file: &Path,
     fmu_dir: &Path,

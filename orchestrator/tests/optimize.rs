@@ -1,8 +1,6 @@
 //! `gait optimize` on the real coupled system and its bad input (needs the packaged FMUs).
 
-use orchestrator::optimize::{
-    best_parameter_set, expand_parameter_files, problem, problem_with_starts, search, Problem, SearchOptions,
-};
+use orchestrator::optimize::{best_parameter_set, expand_parameter_files, problem, search, Problem, SearchOptions};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::Scenario;
 use std::path::{Path, PathBuf};
@@ -39,6 +37,7 @@ fn problem_for(sc: Scenario, params: Option<Vec<String>>, bounds: &[(String, f64
         &reference(),
         params,
         bounds,
+        &[],
     )
 }
 
@@ -137,7 +136,7 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     from_other.parameters.insert("body".into(), other.clone());
     let alone = score_of(&problem_for(from_other, knee.clone(), &[]).unwrap());
     let both = score_of(
-        &problem_with_starts(
+        &problem(
             sc.clone(),
             &root().join("system/SystemStructure.ssd"),
             &fmu_dir(),
@@ -153,7 +152,7 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     assert_eq!(both.score, 0.5 * (own.score + alone.score));
     // the other metrics are the scenario's own start's
     assert_eq!(both.mean_forward_speed, own.mean_forward_speed);
-    let e = problem_with_starts(
+    let e = problem(
         sc,
         &root().join("system/SystemStructure.ssd"),
         &fmu_dir(),
@@ -217,6 +216,7 @@ fn bad_search_input_is_named() {
         &fmu_dir(),
         Path::new("/nope/ref.csv"),
         None,
+        &[],
         &[],
     )
     .err()

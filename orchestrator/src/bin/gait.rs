@@ -155,9 +155,9 @@ struct SearchProblem<'a> {
 }
 
 fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
-    use orchestrator::optimize::{expand_parameter_files, problem_with_starts, search};
+    use orchestrator::optimize::{expand_parameter_files, problem, search};
     let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
-    let problem = problem_with_starts(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
+    let problem = problem(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
     let lambda = opts
         .population
         .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
