@@ -11,7 +11,7 @@
 //!
 //! Without a complete right cycle S_kin is 0.
 
-use crate::plots::{heel_strikes, Signals};
+use crate::plots::{brief_contacts, heel_strikes, Signals};
 use serde::Serialize;
 use std::path::Path;
 
@@ -383,27 +383,24 @@ pub fn metrics(
         });
         m.pelvis_vertical_excursion = hi - lo;
     }
-    let strikes = |side: &str| -> Option<Vec<f64>> {
-        let (heel, toe) = (
+    let foot_forces = |side: &str| -> Option<(&[f64], &[f64])> {
+        Some((
             g(&format!("foot_{side}.heel.force"))?,
             g(&format!("foot_{side}.toe.force"))?,
-        );
-        Some(
-            heel_strikes(t, heel, toe, BODY_WEIGHT)
-                .into_iter()
-                .filter(|x| *x >= window_start)
-                .collect(),
-        )
+        ))
     };
-    let (sr, sl) = (strikes("r")?, strikes("l")?);
-    for side in ["r", "l"] {
-        let (heel, toe) = (
-            g(&format!("foot_{side}.heel.force"))?,
-            g(&format!("foot_{side}.toe.force"))?,
-        );
+    // per foot: its heel strikes and its brief contacts in the window
+    let foot_events = |side: &str| -> Option<(Vec<f64>, usize)> {
+        let (heel, toe) = foot_forces(side)?;
+        let strikes = heel_strikes(t, heel, toe, BODY_WEIGHT)
+            .into_iter()
+            .filter(|x| *x >= window_start)
+            .collect();
         let load: Vec<f64> = heel.iter().zip(toe).map(|(h, t)| h + t).collect();
-        m.brief_foot_contacts += brief_contacts(t, &load, BODY_WEIGHT, window_start);
-    }
+        Some((strikes, brief_contacts(t, &load, BODY_WEIGHT, window_start)))
+    };
+    let ((sr, brief_r), (sl, brief_l)) = (foot_events("r")?, foot_events("l")?);
+    m.brief_foot_contacts = brief_r + brief_l;
     m.heel_strikes_right = sr.len();
     m.heel_strikes_left = sl.len();
     let window = end - window_start;
@@ -432,10 +429,7 @@ pub fn metrics(
     // slip of the loaded contact points
     let mut slips = Vec::new();
     for side in ["r", "l"] {
-        let (heel_f, toe_f) = (
-            g(&format!("foot_{side}.heel.force"))?,
-            g(&format!("foot_{side}.toe.force"))?,
-        );
+        let (heel_f, toe_f) = foot_forces(side)?;
         let (heel_v, toe_v) = (
             g(&format!("foot_{side}.heel.contact_vx"))?,
             g(&format!("foot_{side}.toe.contact_vx"))?,
@@ -474,26 +468,6 @@ pub fn metrics(
     }
     m.score = Score::of(&m, end - t[0]);
     Some(m)
-}
-
-/// Contacts of one foot (its `load` over 5 % of body weight) that begin at or after `from` and
-/// end within [`crate::plots::MIN_SWING`]: shorter than any stance.
-fn brief_contacts(t: &[f64], load: &[f64], body_weight: f64, from: f64) -> usize {
-    let level = 0.05 * body_weight;
-    let mut began = None;
-    let mut count = 0;
-    for (i, (&ti, &f)) in t.iter().zip(load).enumerate() {
-        let on = f >= level;
-        let was = i > 0 && load[i - 1] >= level;
-        if on && !was {
-            began = Some(ti);
-        } else if !on && was {
-            if let Some(b) = began.take() {
-                count += (b >= from && ti - b < crate::plots::MIN_SWING) as usize;
-            }
-        }
-    }
-    count
 }
 
 /// The stride rate (strides per second and leg) at which g_steps is full: 3 per leg in 4 s.

@@ -9,9 +9,9 @@
 //!
 //! Extra starts (`--also-start body=mid-stride-30-80.ssv`): each candidate also runs the scenario
 //! with that component's parameter set replaced (another start pose), and scores the mean over all
-//! its starts. A search from one start fits a trajectory from that state: the committed gait falls
-//! within a second from the other mid-stride starts and from ±10 % on most of its gains. The mean
-//! (not the minimum) keeps the progress on each start visible to the search.
+//! its starts. A search from one start fits a trajectory from that state: `reflex-balance.ssv`,
+//! found from the 1 m/s start alone, fell from the same pose at 0.9 m/s (at 7.85 s) and at 1.2 m/s
+//! (at 1.6 s). The mean (not the minimum) keeps the progress on each start visible to the search.
 
 use crate::cmaes::Cmaes;
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};

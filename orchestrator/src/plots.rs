@@ -381,6 +381,26 @@ pub fn heel_strikes(time: &[f64], heel: &[f64], toe: &[f64], body_weight: f64) -
     strikes
 }
 
+/// Contacts of one foot (its `load` over 5 % of body weight) that begin at or after `from` and
+/// end within [`MIN_SWING`]: shorter than any stance.
+pub fn brief_contacts(t: &[f64], load: &[f64], body_weight: f64, from: f64) -> usize {
+    let level = 0.05 * body_weight;
+    let mut began = None;
+    let mut count = 0;
+    for (i, (&ti, &f)) in t.iter().zip(load).enumerate() {
+        let on = f >= level;
+        let was = i > 0 && load[i - 1] >= level;
+        if on && !was {
+            began = Some(ti);
+        } else if !on && was {
+            if let Some(b) = began.take() {
+                count += (b >= from && ti - b < MIN_SWING) as usize;
+            }
+        }
+    }
+    count
+}
+
 fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
     let deg = 180.0 / std::f64::consts::PI;
     let joints = ["hip", "knee", "ankle"];

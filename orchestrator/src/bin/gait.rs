@@ -143,7 +143,6 @@ fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
     Ok((name.trim().to_string(), lo, hi))
 }
 
-#[allow(clippy::too_many_arguments)]
 /// What `gait optimize` searches, besides the scenario.
 struct SearchProblem<'a> {
     system: &'a Path,
