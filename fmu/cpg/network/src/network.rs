@@ -469,7 +469,10 @@ impl Network {
                     let e = p.gain[c][x] * (cp.w_m * mn + reflex[c][x]);
                     o.excitation[side][c][x] = e.clamp(0.0, 1.0);
                     if (c, x) == (KNEE, FLEX) {
-                        o.bfsh_excitation[side] = (e + drive_bfsh[side]).clamp(0.0, 1.0);
+                        // BFSH is no gastrocnemius: it takes only the share bfsh_gas of the
+                        // group's reflex drive (1·r is r, so the default is the group's wiring)
+                        let own = p.gain[c][x] * (cp.w_m * mn + p.reflex.bfsh_gas * reflex[c][x]);
+                        o.bfsh_excitation[side] = (own + drive_bfsh[side]).clamp(0.0, 1.0);
                     }
                     sigma_sum += pair.sigma_s[x];
                 }

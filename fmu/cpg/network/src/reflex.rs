@@ -42,6 +42,11 @@
 //! the ankle and would lower the toe it should lift. Off at the default k_kp = k_kd = 0, where
 //! BFSH gets exactly its group's excitation (the seed's wiring).
 //!
+//! BFSH also gets only the share b (`reflex.bfsh_gas`) of its group's reflex drive R: the
+//! stance force feedback of the gastrocnemii and the prestimulation. Song & Geyer 2015 model
+//! BFSH as a muscle of its own, with no share in GAS's force feedback; at b = 1 (the default)
+//! it gets the group's, and the stance GAS feedback flexes the knee through BFSH too.
+//!
 //! The stumbling row is the elevating strategy of the stumbling corrective reaction (Forssberg
 //! 1979, "Stumbling corrective reaction: a phase-dependent compensatory reaction during
 //! locomotion", J Neurophysiol 42(4); in humans Eng, Winter & Patla 1994, "Strategies for
@@ -116,6 +121,9 @@ pub struct ReflexParams {
     pub swing_knee_release: f64,
     /// Elevating response k_st of a stumbling swing leg onto BFSH and TA.
     pub stumble_flexion: f64,
+    /// Share b of the knee-flexor group's reflex drive (GAS force feedback, prestimulation) that
+    /// BFSH also gets: 1 is the group's wiring, 0 a BFSH with its own reflexes only.
+    pub bfsh_gas: f64,
     /// Prestimulation S0 per `[cpg][half]`.
     pub prestim: [[f64; 2]; 4],
 }
@@ -156,6 +164,7 @@ impl Default for ReflexParams {
             swing_knee_angle: 1.0,
             swing_knee_release: 0.1,
             stumble_flexion: 0.0,
+            bfsh_gas: 1.0,
             // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
             prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
         }
@@ -164,7 +173,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 34] {
+    pub fn named(&self) -> [(&'static str, f64); 35] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -200,6 +209,7 @@ impl ReflexParams {
             ("reflex.swing_knee_angle", self.swing_knee_angle),
             ("reflex.swing_knee_release", self.swing_knee_release),
             ("reflex.stumble_flexion", self.stumble_flexion),
+            ("reflex.bfsh_gas", self.bfsh_gas),
         ]
     }
 
@@ -210,11 +220,13 @@ impl ReflexParams {
                 n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
                 n if SIGNED.contains(&n) => true,
                 "reflex.swing_knee_release" => x > 0.0,
+                "reflex.bfsh_gas" => (0.0..=1.0).contains(&x),
                 _ => x >= 0.0,
             };
             let rule = match name {
                 "reflex.gate_theta" | "reflex.swing_knee_release" => "> 0",
                 n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
+                "reflex.bfsh_gas" => "in [0, 1]",
                 n if SIGNED.contains(&n) => "finite",
                 _ => ">= 0",
             };

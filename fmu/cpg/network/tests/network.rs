@@ -598,6 +598,39 @@ fn the_swing_knee_law_drives_bfsh_of_the_swing_leg_alone() {
 }
 
 #[test]
+fn bfsh_takes_only_its_share_of_the_gastrocnemius_force_feedback() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.prestim = [[0.0; 2]; 4];
+    p.reflex.prestim[KNEE][FLEX] = 0.1;
+    p.cpg.iter_mut().for_each(|c| c.w_m = 0.0);
+    let mut i = right_foot_load(1.0);
+    i.force[RIGHT][KNEE][FLEX] = 0.5;
+    let run = |bfsh_gas: f64| {
+        let mut q = p;
+        q.reflex.bfsh_gas = bfsh_gas;
+        let mut net = Network::new(q, &i).unwrap();
+        for _ in 0..40 {
+            net.step(&i, 0.001).unwrap();
+        }
+        assert_eq!(net.stance(), [true, false]);
+        *net.outputs()
+    };
+    let (whole, half, none) = (run(1.0), run(0.5), run(0.0));
+    // the stance leg's group: prestimulation + G_gas·F_GAS = 0.1 + 1.1·0.5, whatever b is
+    let group = 0.1 + 1.1 * 0.5;
+    for o in [whole, half, none] {
+        assert!((o.excitation[RIGHT][KNEE][FLEX] - group).abs() < 1e-12);
+        assert_eq!(o.excitation, whole.excitation);
+    }
+    // BFSH: b of it (bit-identical to the group at b = 1); the swing leg's prestimulation alike
+    assert_eq!(whole.bfsh_excitation, [0, 1].map(|s| whole.excitation[s][KNEE][FLEX]));
+    assert!((half.bfsh_excitation[RIGHT] - 0.5 * group).abs() < 1e-12);
+    assert!((half.bfsh_excitation[LEFT] - 0.05).abs() < 1e-12);
+    assert_eq!(none.bfsh_excitation, [0.0, 0.0]);
+}
+
+#[test]
 fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
     let mut p = Params::default();
     p.reflex.enabled = true;
