@@ -826,6 +826,7 @@
     <ScalarVariable name="stance.swing_min" valueReference="277" description="minimum swing time before a load ends the swing; a load earlier is a stumble (0 = stance.dwell alone)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="1.0" unit="s"/></ScalarVariable>
     <ScalarVariable name="reflex.stumble_flexion" valueReference="278" description="stumbling corrective reaction: drive onto BFSH and TA of a swing leg loaded before stance.swing_min (0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="1.0"/></ScalarVariable>
     <ScalarVariable name="reflex.bfsh_gas" valueReference="279" description="share of the knee-flexor group's reflex drive (GAS force feedback, prestimulation) that BFSH also gets: 1 = the group's excitation plus the swing knee drive, 0 = BFSH has its own reflexes only (Song and Geyer 2015)" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
+    <ScalarVariable name="reflex.ta_swing_shift" valueReference="280" description="added to the tibialis anterior's length offset reflex.ta_offset in swing (0 = the same law in stance and swing, Geyer and Herr 2010)" causality="parameter" variability="tunable"><Real start="0.0" min="-0.5" max="0.5"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -131,6 +131,7 @@ pub fn params_from(v: &Values) -> Params {
             swing_knee_release: v.get(vr::REFLEX_SWING_KNEE_RELEASE),
             stumble_flexion: v.get(vr::REFLEX_STUMBLE_FLEXION),
             bfsh_gas: v.get(vr::REFLEX_BFSH_GAS),
+            ta_swing_shift: v.get(vr::REFLEX_TA_SWING_SHIFT),
             prestim: tables::PRESTIM.map(|c| c.map(|r| v.get(r))),
         },
         stance: StanceParams {

@@ -19,7 +19,7 @@
 //! | swing | HFL | G_hfl·[L_HFL − l_hfl]+ − G_ham_hfl·[L_HAM − l_ham]+ + k_lean·(λ − λ_ref) |
 //! | swing | GLU | G_glu·F_GLU |
 //! | swing | HAM | G_ham·F_HAM |
-//! | swing | TA | G_ta·[L_TA − l_ta]+ |
+//! | swing | TA | G_ta·[L_TA − (l_ta + Δl_ta)]+ |
 //! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
 //! | swing | BFSH only | [k_kp·(φ* − φ) − k_kd·φ̇]+ · clamp((α* − α)/δ, 0, 1) |
 //! | swing, stumbling | BFSH only, TA | + k_st |
@@ -124,6 +124,8 @@ pub struct ReflexParams {
     /// Share b of the knee-flexor group's reflex drive (GAS force feedback, prestimulation) that
     /// BFSH also gets: 1 is the group's wiring, 0 a BFSH with its own reflexes only.
     pub bfsh_gas: f64,
+    /// Added to TA's length offset l_ta in swing: Δl_ta.
+    pub ta_swing_shift: f64,
     /// Prestimulation S0 per `[cpg][half]`.
     pub prestim: [[f64; 2]; 4],
 }
@@ -165,6 +167,7 @@ impl Default for ReflexParams {
             swing_knee_release: 0.1,
             stumble_flexion: 0.0,
             bfsh_gas: 1.0,
+            ta_swing_shift: 0.0,
             // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
             prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
         }
@@ -173,7 +176,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 35] {
+    pub fn named(&self) -> [(&'static str, f64); 36] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -210,6 +213,7 @@ impl ReflexParams {
             ("reflex.swing_knee_release", self.swing_knee_release),
             ("reflex.stumble_flexion", self.stumble_flexion),
             ("reflex.bfsh_gas", self.bfsh_gas),
+            ("reflex.ta_swing_shift", self.ta_swing_shift),
         ]
     }
 
@@ -242,11 +246,12 @@ impl ReflexParams {
 }
 
 /// The reflex parameters of either sign (the others are gains, ≥ 0).
-const SIGNED: [&str; 4] = [
+const SIGNED: [&str; 5] = [
     "reflex.trunk_ref",
     "reflex.swing_angle",
     "reflex.swing_speed_gain",
     "reflex.swing_offset_gain",
+    "reflex.ta_swing_shift",
 ];
 
 /// The (CPG, half-centre) groups whose representative muscle's force the reflexes read:
@@ -303,7 +308,6 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
     let mut r = p.prestim;
     let mut bfsh = 0.0;
     let lean_error = s.lean - p.trunk_ref;
-    let ta_stretch = p.ta_length * pos(l[ANKLE][FLEX] - p.ta_offset);
     if s.stance {
         let load = s.load.clamp(0.0, 1.0);
         let pd = p.trunk_kp * lean_error + p.trunk_kd * s.lean_rate;
@@ -316,7 +320,7 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
             0.0
         };
         r[KNEE][EXT] += p.vas_force * f[KNEE][EXT] - hyperextension;
-        r[ANKLE][FLEX] += ta_stretch - p.sol_ta * f[ANKLE][EXT];
+        r[ANKLE][FLEX] += p.ta_length * pos(l[ANKLE][FLEX] - p.ta_offset) - p.sol_ta * f[ANKLE][EXT];
         r[HIP1][EXT] += pos(pd) * load;
         r[HIP2][EXT] += pos(pd) * load;
         r[HIP1][FLEX] += pos(-pd) * load;
@@ -331,7 +335,7 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
             + p.hfl_lean * lean_error;
         r[HIP1][EXT] += p.glu_force * f[HIP1][EXT];
         r[HIP2][EXT] += p.ham_force * f[HIP2][EXT];
-        r[ANKLE][FLEX] += ta_stretch;
+        r[ANKLE][FLEX] += p.ta_length * pos(l[ANKLE][FLEX] - (p.ta_offset + p.ta_swing_shift));
         // thigh angle to the vertical: hip flexion (thigh to pelvis) minus the forward lean
         let alpha = s.hip_angle - s.lean;
         let alpha_rate = s.hip_speed - s.lean_rate;
@@ -439,6 +443,27 @@ mod tests {
         let r = leg_drive(&p, &s).group;
         assert_eq!(r[ANKLE][EXT], 0.0);
         assert!((r[HIP1][FLEX] - (0.35 * 0.4 - 4.0 * 0.05)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_swing_shift_moves_only_the_swing_legs_tibialis_offset() {
+        let p = ReflexParams {
+            ta_swing_shift: 0.1,
+            ..gh()
+        };
+        // TA 0.29 past its offset 0.71: 0.19 past it in swing with the shift
+        let swing = leg_drive(&p, &quiet(false)).group;
+        assert!((swing[ANKLE][FLEX] - 1.1 * 0.19).abs() < 1e-12);
+        let mut others = swing;
+        others[ANKLE][FLEX] = leg_drive(&gh(), &quiet(false)).group[ANKLE][FLEX];
+        assert_eq!(others, leg_drive(&gh(), &quiet(false)).group);
+        assert_eq!(leg_drive(&p, &quiet(true)), leg_drive(&gh(), &quiet(true)));
+        // shifted past the stretch: silent
+        let far = ReflexParams {
+            ta_swing_shift: 0.3,
+            ..gh()
+        };
+        assert_eq!(leg_drive(&far, &quiet(false)).group[ANKLE][FLEX], 0.0);
     }
 
     #[test]
