@@ -551,6 +551,12 @@ fn mean_stride(strikes: &[f64]) -> Option<f64> {
 ///
 /// Standing still scores 0.01, any gait without alternating heel strikes at most 0.1, a
 /// human-like walk ≈ 1.
+///
+/// Under [`Objective::Similarity`] the score pays for S_kin alone within the normal gait's
+/// must-hold limits: g_slip is 1 up to 0.05 m/s, and g_must = h(v̄; 1.4 m/s, 0.1 m/s) ·
+/// h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
+/// 1/(1 + ((x − a)/s)²). Under the gait score a search trades S_kin for slip it need not lose
+/// (from 0.70 to 0.65 for slip 0.023 → 0.017 m/s), and nothing keeps it under 1.4 m/s.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
     pub total: f64,
@@ -562,10 +568,48 @@ pub struct Score {
     pub limits: f64,
     /// g_stop (1 without a freeze window)
     pub stop: f64,
+    /// g_must (1 under the gait score)
+    #[serde(skip)]
+    pub must_hold: f64,
+}
+
+/// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
+/// with the slip, speed and excursion factors turned into the normal gait's must-hold limits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Objective {
+    #[default]
+    Score,
+    Similarity,
+}
+
+impl std::str::FromStr for Objective {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Objective, String> {
+        match s {
+            "score" => Ok(Objective::Score),
+            "similarity" => Ok(Objective::Similarity),
+            _ => Err(format!("objective {s:?}: expected score or similarity")),
+        }
+    }
+}
+
+/// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
+fn hinge(x: f64, limit: f64, scale: f64) -> f64 {
+    if x <= limit {
+        1.0
+    } else {
+        1.0 / (1.0 + ((x - limit) / scale).powi(2))
+    }
 }
 
 impl Score {
     pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
+        Score::under(Objective::Score, m, run_duration)
+    }
+
+    /// The score a search with this objective maximizes.
+    pub fn under(objective: Objective, m: &GaitMetrics, run_duration: f64) -> Score {
         let alive = if m.fell {
             (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
         } else {
@@ -575,7 +619,13 @@ impl Score {
         let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
         let needed = (STRIDE_RATE * (m.window_end - m.window_start)).max(1.0);
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
-        let slip = 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2));
+        let (slip, must_hold) = match objective {
+            Objective::Score => (1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)), 1.0),
+            Objective::Similarity => (
+                hinge(m.stance_foot_slip, 0.05, 0.05),
+                hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02),
+            ),
+        };
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);
         let limits = 1.0 / (1.0 + (m.mean_limit_torque / 50.0).powi(2));
@@ -584,7 +634,8 @@ impl Score {
             .iter()
             .map(|t_stop| (STOP_WITHIN / t_stop).min(1.0).powi(4))
             .product();
-        let total = stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
+        let total =
+            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
         Score {
             total,
             similarity: m.similarity,
@@ -594,6 +645,7 @@ impl Score {
             slip,
             limits,
             stop,
+            must_hold,
         }
     }
 }

@@ -20,7 +20,7 @@
 
 use crate::cmaes::Cmaes;
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};
-use crate::metrics::{metrics, FallWatch, GaitMetrics, Reference, Score};
+use crate::metrics::{metrics, FallWatch, GaitMetrics, Objective, Reference, Score};
 use crate::plots::Signals;
 use crate::run::settings;
 use crate::scenario::Scenario;
@@ -142,6 +142,8 @@ pub struct Problem {
     pub dims: Vec<Dimension>,
     /// stop an episode at a fall (the search); off to time full episodes (benchmarks)
     pub early_stop: bool,
+    /// what each episode's score pays for (the gait score unless set)
+    pub objective: Objective,
     /// wall time spent building the masters (instantiation, initialization), for benchmarks
     pub startup_seconds: std::sync::Mutex<f64>,
 }
@@ -321,7 +323,7 @@ impl Problem {
             gm.fell = true;
             gm.time_survived = gm.time_survived.min(simulated);
         }
-        let s = Score::of(&gm, duration);
+        let s = Score::under(self.objective, &gm, duration);
         let ev = Evaluation {
             score: s.total,
             start_scores: Vec::new(),
@@ -350,6 +352,9 @@ pub struct Checkpoint {
     /// the extra starts, `component=file` (absent in older checkpoints: none)
     #[serde(default)]
     pub extra_starts: Vec<String>,
+    /// absent in older checkpoints: the gait score
+    #[serde(default)]
+    pub objective: Objective,
 }
 
 impl Checkpoint {
@@ -479,6 +484,7 @@ pub fn problem(
         extra_starts,
         dims,
         early_stop: true,
+        objective: Objective::Score,
         startup_seconds: std::sync::Mutex::new(0.0),
     })
 }
@@ -587,6 +593,14 @@ pub fn search(
                 ckpt_path.display()
             ));
         }
+        if ck.objective != problem.objective {
+            return Err(format!(
+                "{}: the checkpoint's objective is {:?}, not {:?}",
+                ckpt_path.display(),
+                ck.objective,
+                problem.objective
+            ));
+        }
         ck
     } else {
         if ckpt_path.exists() {
@@ -603,6 +617,7 @@ pub fn search(
             best: None,
             history: Vec::new(),
             extra_starts: starts,
+            objective: problem.objective,
         }
     };
     // fail now, not after the first generation, if the checkpoint cannot be written

@@ -1,6 +1,6 @@
 //! The gait metrics on a synthetic human-like walk made from the reference curves.
 
-use orchestrator::metrics::{metrics, read_emg_norms, Reference, BODY_WEIGHT};
+use orchestrator::metrics::{metrics, read_emg_norms, GaitMetrics, Objective, Reference, Score, BODY_WEIGHT};
 use orchestrator::plots::Signals;
 use std::path::Path;
 
@@ -299,6 +299,57 @@ fn a_freeze_scores_in_full_only_if_the_body_stops_within_two_seconds() {
     let no_freeze = metrics(&synthetic_walk(1.2, 0.9, 12.0), &r, &[], 2.0, &[]).unwrap();
     assert!(no_freeze.freeze_stop_times.is_empty());
     assert_eq!(no_freeze.score.stop, 1.0);
+}
+
+#[test]
+fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_hold_limits() {
+    // a stepping walk within every limit: 3 strides in a 4 s window, alternating, no fall
+    let walk = GaitMetrics {
+        window_start: 2.0,
+        window_end: 6.0,
+        mean_forward_speed: 1.2,
+        stride_count: 3.0,
+        alternating: true,
+        time_survived: 6.0,
+        stance_foot_slip: 0.03,
+        pelvis_vertical_excursion: 0.05,
+        similarity: 0.7,
+        ..GaitMetrics::default()
+    };
+    let of = |objective, m: &GaitMetrics| Score::under(objective, m, 6.0);
+    // the gait score pays for any slip, the similarity objective not under 0.05 m/s
+    assert_eq!(of(Objective::Score, &walk).slip, 1.0 / (1.0 + 0.6f64.powi(2)));
+    let inside = of(Objective::Similarity, &walk);
+    assert_eq!((inside.slip, inside.must_hold), (1.0, 1.0));
+    assert!((inside.total - (0.1 * 1.0 + 0.2 + 0.7 * 0.7) * of(Objective::Score, &walk).limits).abs() < 1e-12);
+    // past each limit by one scale: a factor 1/2
+    let past = |m: GaitMetrics| of(Objective::Similarity, &m).total / inside.total;
+    let slips = past(GaitMetrics {
+        stance_foot_slip: 0.1,
+        ..walk.clone()
+    });
+    let slip_term = 0.7 * 0.7 * 0.5 + 0.3;
+    assert!((slips - slip_term / 0.79).abs() < 1e-12, "{slips}");
+    assert!(
+        (past(GaitMetrics {
+            mean_forward_speed: 1.5,
+            ..walk.clone()
+        }) - 0.5)
+            .abs()
+            < 1e-12
+    );
+    assert!(
+        (past(GaitMetrics {
+            pelvis_vertical_excursion: 0.1,
+            ..walk.clone()
+        }) - 0.5)
+            .abs()
+            < 1e-12
+    );
+    // the gait score is that of the default objective
+    assert_eq!(of(Objective::Score, &walk).total, Score::of(&walk, 6.0).total);
+    assert_eq!("similarity".parse::<Objective>(), Ok(Objective::Similarity));
+    assert!("kinematic".parse::<Objective>().unwrap_err().contains("\"kinematic\""));
 }
 
 #[test]

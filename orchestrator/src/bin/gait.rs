@@ -85,6 +85,10 @@ enum Command {
         /// repeatable; its episode's score joins the mean)
         #[arg(long = "also-scenario")]
         also_scenario: Vec<String>,
+        /// what the search maximizes: `score` (the gait score) or `similarity` (the same, with
+        /// slip, speed and pelvis excursion counted only past the normal gait's must-hold limits)
+        #[arg(long, default_value = "score")]
+        objective: orchestrator::metrics::Objective,
         #[arg(long, default_value_t = 20)]
         generations: u64,
         /// population λ (default 4 + ⌊3 ln n⌋)
@@ -160,12 +164,14 @@ struct SearchProblem<'a> {
     params: Option<Vec<String>>,
     bounds: &'a [(String, f64, f64)],
     starts: &'a [Also],
+    objective: orchestrator::metrics::Objective,
 }
 
 fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
     use orchestrator::optimize::{expand_parameter_files, problem, search};
     let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
-    let problem = problem(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
+    let mut problem = problem(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
+    problem.objective = p.objective;
     let lambda = opts
         .population
         .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
@@ -359,6 +365,7 @@ fn real_main() -> Result<(), String> {
             bounds,
             also_start,
             also_scenario,
+            objective,
             generations,
             population,
             sigma,
@@ -403,6 +410,7 @@ fn real_main() -> Result<(), String> {
                 params,
                 bounds: &bounds,
                 starts: &starts,
+                objective,
             };
             optimize(sc, problem, opts)
         }
