@@ -109,6 +109,11 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     // an existing search is not silently restarted
     let e = search(&p, &opts(&dir.path().join("a"), 2, false), |_, _| ()).unwrap_err();
     assert!(e.contains("--resume"), "{e}");
+    // nor resumed under another objective
+    let mut q = short_problem(Some(PARAMS.iter().map(|s| s.to_string()).collect()), &[]).unwrap();
+    q.objective = orchestrator::metrics::Objective::Similarity;
+    let e = search(&q, &opts(&dir.path().join("a"), 3, true), |_, _| ()).unwrap_err();
+    assert!(e.contains("objective is Score, not Similarity"), "{e}");
 }
 
 #[test]
