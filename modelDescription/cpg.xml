@@ -827,6 +827,7 @@
     <ScalarVariable name="reflex.stumble_flexion" valueReference="278" description="stumbling corrective reaction: drive onto BFSH and TA of a swing leg loaded before stance.swing_min (0 = off)" causality="parameter" variability="tunable"><Real start="0.0" min="0.0" max="1.0"/></ScalarVariable>
     <ScalarVariable name="reflex.bfsh_gas" valueReference="279" description="share of the knee-flexor group's reflex drive (GAS force feedback, prestimulation) that BFSH also gets: 1 = the group's excitation plus the swing knee drive, 0 = BFSH has its own reflexes only (Song and Geyer 2015)" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
     <ScalarVariable name="reflex.ta_swing_shift" valueReference="280" description="added to the tibialis anterior's length offset reflex.ta_offset in swing (0 = the same law in stance and swing, Geyer and Herr 2010)" causality="parameter" variability="tunable"><Real start="0.0" min="-0.5" max="0.5"/></ScalarVariable>
+    <ScalarVariable name="reflex.vas_swing" valueReference="281" description="share of the vasti's prestimulation prestim.knee.ext left in swing (1 = the same in stance and swing, Geyer and Herr 2010; human vasti are silent through most of the swing)" causality="parameter" variability="tunable"><Real start="1.0" min="0.0" max="1.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

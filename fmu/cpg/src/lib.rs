@@ -132,6 +132,7 @@ pub fn params_from(v: &Values) -> Params {
             stumble_flexion: v.get(vr::REFLEX_STUMBLE_FLEXION),
             bfsh_gas: v.get(vr::REFLEX_BFSH_GAS),
             ta_swing_shift: v.get(vr::REFLEX_TA_SWING_SHIFT),
+            vas_swing: v.get(vr::REFLEX_VAS_SWING),
             prestim: tables::PRESTIM.map(|c| c.map(|r| v.get(r))),
         },
         stance: StanceParams {

@@ -20,6 +20,7 @@
 //! | swing | GLU | G_glu·F_GLU |
 //! | swing | HAM | G_ham·F_HAM |
 //! | swing | TA | G_ta·[L_TA − (l_ta + Δl_ta)]+ |
+//! | swing | VAS | s_vas·S0 (the prestimulation below, not the whole of it) |
 //! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
 //! | swing | BFSH only | [k_kp·(φ* − φ) − k_kd·φ̇]+ · clamp((α* − α)/δ, 0, 1) |
 //! | swing, stumbling | BFSH only, TA | + k_st |
@@ -126,6 +127,8 @@ pub struct ReflexParams {
     pub bfsh_gas: f64,
     /// Added to TA's length offset l_ta in swing: Δl_ta.
     pub ta_swing_shift: f64,
+    /// Share s_vas of VAS's prestimulation left in swing.
+    pub vas_swing: f64,
     /// Prestimulation S0 per `[cpg][half]`.
     pub prestim: [[f64; 2]; 4],
 }
@@ -168,6 +171,7 @@ impl Default for ReflexParams {
             stumble_flexion: 0.0,
             bfsh_gas: 1.0,
             ta_swing_shift: 0.0,
+            vas_swing: 1.0,
             // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
             prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
         }
@@ -176,7 +180,7 @@ impl Default for ReflexParams {
 
 impl ReflexParams {
     /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 36] {
+    pub fn named(&self) -> [(&'static str, f64); 37] {
         [
             ("reflex.gate_theta", self.gate_theta),
             ("reflex.delay.hip", self.delay[0]),
@@ -214,6 +218,7 @@ impl ReflexParams {
             ("reflex.stumble_flexion", self.stumble_flexion),
             ("reflex.bfsh_gas", self.bfsh_gas),
             ("reflex.ta_swing_shift", self.ta_swing_shift),
+            ("reflex.vas_swing", self.vas_swing),
         ]
     }
 
@@ -224,13 +229,13 @@ impl ReflexParams {
                 n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
                 n if SIGNED.contains(&n) => true,
                 "reflex.swing_knee_release" => x > 0.0,
-                "reflex.bfsh_gas" => (0.0..=1.0).contains(&x),
+                "reflex.bfsh_gas" | "reflex.vas_swing" => (0.0..=1.0).contains(&x),
                 _ => x >= 0.0,
             };
             let rule = match name {
                 "reflex.gate_theta" | "reflex.swing_knee_release" => "> 0",
                 n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
-                "reflex.bfsh_gas" => "in [0, 1]",
+                "reflex.bfsh_gas" | "reflex.vas_swing" => "in [0, 1]",
                 n if SIGNED.contains(&n) => "finite",
                 _ => ">= 0",
             };
@@ -330,6 +335,7 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
             r[HIP1][EXT] -= p.swing_init;
         }
     } else {
+        r[KNEE][EXT] *= p.vas_swing;
         r[HIP1][FLEX] += p.hfl_length * pos(l[HIP1][FLEX] - p.hfl_offset)
             - p.ham_hfl * pos(l[HIP2][EXT] - p.ham_offset)
             + p.hfl_lean * lean_error;
@@ -464,6 +470,27 @@ mod tests {
             ..gh()
         };
         assert_eq!(leg_drive(&far, &quiet(false)).group[ANKLE][FLEX], 0.0);
+    }
+
+    #[test]
+    fn the_vasti_keep_only_their_swing_share_of_the_prestimulation_in_swing() {
+        let p = ReflexParams {
+            vas_swing: 0.25,
+            ..ReflexParams::default()
+        };
+        let mut stance = quiet(true);
+        stance.knee_speed = 1.0;
+        // stance: S0 + G_vas·F (not extending: no hyperextension term), whatever the share
+        stance.force[KNEE][EXT] = 0.2;
+        let r = leg_drive(&p, &stance).group[KNEE][EXT];
+        assert!((r - (0.09 + 1.15 * 0.2)).abs() < 1e-12, "{r}");
+        assert_eq!(leg_drive(&p, &stance), leg_drive(&ReflexParams::default(), &stance));
+        // swing: a quarter of S0; the other groups as before
+        let swing = leg_drive(&p, &quiet(false)).group;
+        assert!((swing[KNEE][EXT] - 0.25 * 0.09).abs() < 1e-12);
+        let mut others = swing;
+        others[KNEE][EXT] = 0.09;
+        assert_eq!(others, leg_drive(&ReflexParams::default(), &quiet(false)).group);
     }
 
     #[test]
