@@ -20,7 +20,7 @@
 //! | swing | GLU | G_glu·F_GLU |
 //! | swing | HAM | G_ham·F_HAM |
 //! | swing | TA | G_ta·[L_TA − (l_ta + Δl_ta)]+ |
-//! | swing | VAS | s_vas·S0 (the prestimulation below, not the whole of it) |
+//! | swing | VAS | (1 − (1 − s_vas)·fade)·S0: s_vas of the prestimulation below until the BFSH row's fade releases the knee |
 //! | swing | HFL, GLU | ±u: [u]+ onto HFL, [−u]+ onto GLU, u = k_sp·(α* − α) − k_sd·α̇ |
 //! | swing | BFSH only | [k_kp·(φ* − φ) − k_kd·φ̇]+ · clamp((α* − α)/δ, 0, 1) |
 //! | swing, stumbling | BFSH only, TA | + k_st |
@@ -335,7 +335,6 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
             r[HIP1][EXT] -= p.swing_init;
         }
     } else {
-        r[KNEE][EXT] *= p.vas_swing;
         r[HIP1][FLEX] += p.hfl_length * pos(l[HIP1][FLEX] - p.hfl_offset)
             - p.ham_hfl * pos(l[HIP2][EXT] - p.ham_offset)
             + p.hfl_lean * lean_error;
@@ -350,6 +349,8 @@ pub fn leg_drive(p: &ReflexParams, s: &LegSignals) -> LegDrive {
         r[HIP1][FLEX] += pos(u);
         r[HIP1][EXT] += pos(-u);
         let fade = ((target - alpha) / p.swing_knee_release).clamp(0.0, 1.0);
+        // the vasti come back as the knee is released for the heel strike (1·S0 at s_vas = 1)
+        r[KNEE][EXT] *= 1.0 - (1.0 - p.vas_swing) * fade;
         bfsh = fade * pos(p.swing_knee_kp * (p.swing_knee_angle - s.knee_angle) - p.swing_knee_kd * s.knee_speed);
         if s.stumble {
             bfsh += p.stumble_flexion;
@@ -485,12 +486,20 @@ mod tests {
         let r = leg_drive(&p, &stance).group[KNEE][EXT];
         assert!((r - (0.09 + 1.15 * 0.2)).abs() < 1e-12, "{r}");
         assert_eq!(leg_drive(&p, &stance), leg_drive(&ReflexParams::default(), &stance));
-        // swing: a quarter of S0; the other groups as before
+        // early swing (the thigh far behind its placement target): a quarter of S0; the other
+        // groups as before
         let swing = leg_drive(&p, &quiet(false)).group;
         assert!((swing[KNEE][EXT] - 0.25 * 0.09).abs() < 1e-12);
         let mut others = swing;
         others[KNEE][EXT] = 0.09;
         assert_eq!(others, leg_drive(&ReflexParams::default(), &quiet(false)).group);
+        // halfway into the release (0.05 of its 0.1 rad before the target 0.45): 5/8 of S0;
+        // at the target the whole of it, for the heel strike
+        let mut late = quiet(false);
+        late.hip_angle = 0.4 + late.lean;
+        assert!((leg_drive(&p, &late).group[KNEE][EXT] - 0.625 * 0.09).abs() < 1e-12);
+        late.hip_angle = 0.45 + late.lean;
+        assert!((leg_drive(&p, &late).group[KNEE][EXT] - 0.09).abs() < 1e-12);
     }
 
     #[test]
