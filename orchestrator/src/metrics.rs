@@ -553,8 +553,8 @@ fn mean_stride(strikes: &[f64]) -> Option<f64> {
 /// human-like walk ≈ 1.
 ///
 /// Under [`Objective::Similarity`] the score pays for S_kin alone within the normal gait's
-/// must-hold limits: g_slip is 1 up to 0.05 m/s, and g_must = h(v̄; 1.4 m/s, 0.1 m/s) ·
-/// h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
+/// must-hold limits: g_slip is 1 up to 0.05 m/s, and (in a run without a freeze window)
+/// g_must = h(v̄; 1.4 m/s, 0.1 m/s) · h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
 /// 1/(1 + ((x − a)/s)²). Under the gait score a search trades S_kin for slip it need not lose
 /// (from 0.70 to 0.65 for slip 0.023 → 0.017 m/s), and nothing keeps it under 1.4 m/s.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -621,10 +621,13 @@ impl Score {
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let (slip, must_hold) = match objective {
             Objective::Score => (1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)), 1.0),
-            Objective::Similarity => (
+            // the speed and excursion limits are the normal gait's: a freeze's window holds a
+            // stop and the body hanging lower in the harness
+            Objective::Similarity if m.freeze_stop_times.is_empty() => (
                 hinge(m.stance_foot_slip, 0.05, 0.05),
                 hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02),
             ),
+            Objective::Similarity => (hinge(m.stance_foot_slip, 0.05, 0.05), 1.0),
         };
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);

@@ -346,6 +346,14 @@ fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_h
             .abs()
             < 1e-12
     );
+    // a run with a freeze window keeps only the slip limit: it stops, and hangs in the harness
+    let frozen = GaitMetrics {
+        mean_forward_speed: 1.5,
+        pelvis_vertical_excursion: 0.1,
+        freeze_stop_times: vec![1.5],
+        ..walk.clone()
+    };
+    assert_eq!(of(Objective::Similarity, &frozen).must_hold, 1.0);
     // the gait score is that of the default objective
     assert_eq!(of(Objective::Score, &walk).total, Score::of(&walk, 6.0).total);
     assert_eq!("similarity".parse::<Objective>(), Ok(Objective::Similarity));
