@@ -51,7 +51,7 @@ fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
 }
 
 #[test]
-#[ignore = "issue 6 open: the committed gait misses these targets (numbers in the README); run with --ignored"]
+#[ignore = "issue 6 open: passes on its own parameter set, with gaits fragile enough that another machine could move them (README); run with --ignored"]
 fn normal_walks_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
@@ -91,7 +91,7 @@ fn normal_walks_like_the_seed() {
 }
 
 #[test]
-#[ignore = "issue 6 open: the committed gait misses these targets (numbers in the README); run with --ignored"]
+#[ignore = "issue 6 open: passes on its own parameter set, with gaits fragile enough that another machine could move them (README); run with --ignored"]
 fn freezing_stops_and_restarts_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let s = run_scenario("freezing", None);
