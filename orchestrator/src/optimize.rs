@@ -144,6 +144,8 @@ pub struct Problem {
     pub early_stop: bool,
     /// what each episode's score pays for (the gait score unless set)
     pub objective: Objective,
+    /// how the episodes' scores make one (their mean unless set)
+    pub combine: Combine,
     /// wall time spent building the masters (instantiation, initialization), for benchmarks
     pub startup_seconds: std::sync::Mutex<f64>,
 }
@@ -215,7 +217,7 @@ impl Problem {
             system = s;
             ev.start_scores.push(e.score);
         }
-        ev.score = ev.start_scores.iter().sum::<f64>() / ev.start_scores.len() as f64;
+        ev.score = self.combine.of(&ev.start_scores);
         Ok((ev, system))
     }
 
@@ -355,6 +357,43 @@ pub struct Checkpoint {
     /// absent in older checkpoints: the gait score
     #[serde(default)]
     pub objective: Objective,
+    /// absent in older checkpoints: the mean
+    #[serde(default)]
+    pub combine: Combine,
+}
+
+/// How a candidate's episode scores make its score (`gait optimize --combine`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Combine {
+    /// the arithmetic mean: one episode's gain can pay for another's loss
+    #[default]
+    Mean,
+    /// the geometric mean (each score floored at 1e-9): a relative gain counts the same in every
+    /// episode, so a freeze scoring 0.003 is not drowned by a walk scoring 0.8 (under the mean
+    /// a search saw no difference between its candidates' freezes, all hanging in the harness)
+    Geometric,
+}
+
+impl Combine {
+    pub fn of(self, scores: &[f64]) -> f64 {
+        let n = scores.len() as f64;
+        match self {
+            Combine::Mean => scores.iter().sum::<f64>() / n,
+            Combine::Geometric => (scores.iter().map(|s| s.max(1e-9).ln()).sum::<f64>() / n).exp(),
+        }
+    }
+}
+
+impl std::str::FromStr for Combine {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Combine, String> {
+        match s {
+            "mean" => Ok(Combine::Mean),
+            "geometric" => Ok(Combine::Geometric),
+            _ => Err(format!("combine {s:?}: expected mean or geometric")),
+        }
+    }
 }
 
 impl Checkpoint {
@@ -485,6 +524,7 @@ pub fn problem(
         dims,
         early_stop: true,
         objective: Objective::Score,
+        combine: Combine::Mean,
         startup_seconds: std::sync::Mutex::new(0.0),
     })
 }
@@ -593,12 +633,14 @@ pub fn search(
                 ckpt_path.display()
             ));
         }
-        if ck.objective != problem.objective {
+        if ck.objective != problem.objective || ck.combine != problem.combine {
             return Err(format!(
-                "{}: the checkpoint's objective is {:?}, not {:?}",
+                "{}: the checkpoint's objective is {:?} ({:?}), not {:?} ({:?})",
                 ckpt_path.display(),
                 ck.objective,
-                problem.objective
+                ck.combine,
+                problem.objective,
+                problem.combine
             ));
         }
         ck
@@ -618,6 +660,7 @@ pub fn search(
             history: Vec::new(),
             extra_starts: starts,
             objective: problem.objective,
+            combine: problem.combine,
         }
     };
     // fail now, not after the first generation, if the checkpoint cannot be written

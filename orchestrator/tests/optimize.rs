@@ -113,7 +113,7 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     let mut q = short_problem(Some(PARAMS.iter().map(|s| s.to_string()).collect()), &[]).unwrap();
     q.objective = orchestrator::metrics::Objective::Similarity;
     let e = search(&q, &opts(&dir.path().join("a"), 3, true), |_, _| ()).unwrap_err();
-    assert!(e.contains("objective is Score, not Similarity"), "{e}");
+    assert!(e.contains("objective is Score (Mean), not Similarity (Mean)"), "{e}");
 }
 
 #[test]
@@ -170,6 +170,17 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     assert_eq!(both.start_scores, vec![own.score, alone.score]);
     assert_ne!(own.score, alone.score, "the starts differ");
     assert_eq!(both.score, 0.5 * (own.score + alone.score));
+    // the geometric mean of the same episodes (a zero floored at 1e-9)
+    use orchestrator::optimize::Combine;
+    let geometric = Combine::Geometric.of(&both.start_scores);
+    assert!((geometric - (own.score.max(1e-9) * alone.score.max(1e-9)).sqrt()).abs() < 1e-12 * geometric.max(1e-9));
+    assert!(geometric <= both.score, "no more than the mean");
+    assert_eq!(
+        Combine::Geometric.of(&[0.8, 0.0]),
+        (0.8f64.ln() / 2.0 + 1e-9f64.ln() / 2.0).exp()
+    );
+    assert_eq!("geometric".parse::<Combine>(), Ok(Combine::Geometric));
+    assert!("product".parse::<Combine>().unwrap_err().contains("\"product\""));
     // the other metrics are the scenario's own start's
     assert_eq!(both.mean_forward_speed, own.mean_forward_speed);
     // the same start written as a scenario of its own scores the same episode

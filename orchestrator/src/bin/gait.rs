@@ -89,6 +89,10 @@ enum Command {
         /// slip, speed and pelvis excursion counted only past the normal gait's must-hold limits)
         #[arg(long, default_value = "score")]
         objective: orchestrator::metrics::Objective,
+        /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
+        /// same in every episode)
+        #[arg(long, default_value = "mean")]
+        combine: orchestrator::optimize::Combine,
         #[arg(long, default_value_t = 20)]
         generations: u64,
         /// population λ (default 4 + ⌊3 ln n⌋)
@@ -165,6 +169,7 @@ struct SearchProblem<'a> {
     bounds: &'a [(String, f64, f64)],
     starts: &'a [Also],
     objective: orchestrator::metrics::Objective,
+    combine: orchestrator::optimize::Combine,
 }
 
 fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
@@ -172,6 +177,7 @@ fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::Search
     let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
     let mut problem = problem(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
     problem.objective = p.objective;
+    problem.combine = p.combine;
     let lambda = opts
         .population
         .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
@@ -366,6 +372,7 @@ fn real_main() -> Result<(), String> {
             also_start,
             also_scenario,
             objective,
+            combine,
             generations,
             population,
             sigma,
@@ -411,6 +418,7 @@ fn real_main() -> Result<(), String> {
                 bounds: &bounds,
                 starts: &starts,
                 objective,
+                combine,
             };
             optimize(sc, problem, opts)
         }
