@@ -575,23 +575,12 @@ pub struct Score {
 
 /// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
 /// with the slip, speed and excursion factors turned into the normal gait's must-hold limits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Objective {
     #[default]
     Score,
     Similarity,
-}
-
-impl std::str::FromStr for Objective {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Objective, String> {
-        match s {
-            "score" => Ok(Objective::Score),
-            "similarity" => Ok(Objective::Similarity),
-            _ => Err(format!("objective {s:?}: expected score or similarity")),
-        }
-    }
 }
 
 /// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).

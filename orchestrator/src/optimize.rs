@@ -363,7 +363,7 @@ pub struct Checkpoint {
 }
 
 /// How a candidate's episode scores make its score (`gait optimize --combine`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Combine {
     /// the arithmetic mean: one episode's gain can pay for another's loss
@@ -381,17 +381,6 @@ impl Combine {
         match self {
             Combine::Mean => scores.iter().sum::<f64>() / n,
             Combine::Geometric => (scores.iter().map(|s| s.max(1e-9).ln()).sum::<f64>() / n).exp(),
-        }
-    }
-}
-
-impl std::str::FromStr for Combine {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Combine, String> {
-        match s {
-            "mean" => Ok(Combine::Mean),
-            "geometric" => Ok(Combine::Geometric),
-            _ => Err(format!("combine {s:?}: expected mean or geometric")),
         }
     }
 }

@@ -356,8 +356,9 @@ fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_h
     assert_eq!(of(Objective::Similarity, &frozen).must_hold, 1.0);
     // the gait score is that of the default objective
     assert_eq!(of(Objective::Score, &walk).total, Score::of(&walk, 6.0).total);
-    assert_eq!("similarity".parse::<Objective>(), Ok(Objective::Similarity));
-    assert!("kinematic".parse::<Objective>().unwrap_err().contains("\"kinematic\""));
+    use clap::ValueEnum;
+    assert_eq!(Objective::from_str("similarity", false), Ok(Objective::Similarity));
+    assert!(Objective::from_str("kinematic", false).is_err());
 }
 
 #[test]

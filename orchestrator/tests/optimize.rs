@@ -179,8 +179,9 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
         Combine::Geometric.of(&[0.8, 0.0]),
         (0.8f64.ln() / 2.0 + 1e-9f64.ln() / 2.0).exp()
     );
-    assert_eq!("geometric".parse::<Combine>(), Ok(Combine::Geometric));
-    assert!("product".parse::<Combine>().unwrap_err().contains("\"product\""));
+    use clap::ValueEnum;
+    assert_eq!(Combine::from_str("geometric", false), Ok(Combine::Geometric));
+    assert!(Combine::from_str("product", false).is_err());
     // the other metrics are the scenario's own start's
     assert_eq!(both.mean_forward_speed, own.mean_forward_speed);
     // the same start written as a scenario of its own scores the same episode

@@ -87,11 +87,11 @@ enum Command {
         also_scenario: Vec<String>,
         /// what the search maximizes: `score` (the gait score) or `similarity` (the same, with
         /// slip, speed and pelvis excursion counted only past the normal gait's must-hold limits)
-        #[arg(long, default_value = "score")]
+        #[arg(long, value_enum, default_value = "score")]
         objective: orchestrator::metrics::Objective,
         /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
         /// same in every episode)
-        #[arg(long, default_value = "mean")]
+        #[arg(long, value_enum, default_value = "mean")]
         combine: orchestrator::optimize::Combine,
         #[arg(long, default_value_t = 20)]
         generations: u64,
