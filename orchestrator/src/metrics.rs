@@ -608,15 +608,16 @@ impl Score {
         let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
         let needed = (STRIDE_RATE * (m.window_end - m.window_start)).max(1.0);
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
-        let (slip, must_hold) = match objective {
-            Objective::Score => (1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)), 1.0),
-            // the speed and excursion limits are the normal gait's: a freeze's window holds a
-            // stop and the body hanging lower in the harness
-            Objective::Similarity if m.freeze_stop_times.is_empty() => (
-                hinge(m.stance_foot_slip, 0.05, 0.05),
-                hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02),
-            ),
-            Objective::Similarity => (hinge(m.stance_foot_slip, 0.05, 0.05), 1.0),
+        let slip = match objective {
+            Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)),
+            Objective::Similarity => hinge(m.stance_foot_slip, 0.05, 0.05),
+        };
+        // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
+        // and the body hanging lower in the harness
+        let must_hold = if objective == Objective::Similarity && m.freeze_stop_times.is_empty() {
+            hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02)
+        } else {
+            1.0
         };
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);
