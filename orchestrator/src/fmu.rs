@@ -130,9 +130,14 @@ impl Fmu {
             .prefix(&format!("fmu-{name}-"))
             .tempdir()
             .map_err(|e| load_error(&shown, format!("cannot make a temporary folder: {e}")))?;
-        archive
-            .extract(dir.path())
-            .map_err(|e| load_error(&shown, format!("cannot extract: {e}")))?;
+        // name the folder: a full temporary disk shows here as a bare "i/o error"
+        archive.extract(dir.path()).map_err(|e| {
+            let cause = match &e {
+                zip::result::ZipError::Io(io) => io.to_string(),
+                other => other.to_string(),
+            };
+            load_error(&shown, format!("cannot extract into {}: {cause}", dir.path().display()))
+        })?;
         let description = fmi2_model_description::read(&dir.path().join("modelDescription.xml"))
             .map_err(|e| load_error(&shown, e.to_string()))?;
         let cs = description
