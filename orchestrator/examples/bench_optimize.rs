@@ -19,6 +19,7 @@ fn main() -> Result<(), String> {
         None,
         &[],
         &[],
+        &[],
     )?;
     p.early_stop = false;
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());

@@ -294,6 +294,9 @@ pub struct GaitMetrics {
     /// for each freeze window, how long after its start the body stopped ([`time_to_stop`]; the
     /// window's length if it did not), s: the score's g_stop
     pub freeze_stop_times: Vec<f64>,
+    /// each freeze window's stop and restart (reported apart, as `gait run`'s `freezing`)
+    #[serde(skip)]
+    pub freezes: Vec<FreezeMetrics>,
     /// the gated score (see [`Score`])
     pub score: Score,
 }
@@ -479,6 +482,7 @@ pub fn metrics(
             .iter()
             .map(|&(on, off)| time_to_stop(t, &speed, on, off).unwrap_or(off - on))
             .collect();
+        m.freezes = holds.iter().filter_map(|&w| freeze_metrics(s, w)).collect();
     }
     m.score = Score::of(&m, end - t[0]);
     Some(m)
@@ -557,6 +561,11 @@ fn mean_stride(strikes: &[f64]) -> Option<f64> {
 /// g_must = h(v̄; 1.4 m/s, 0.1 m/s) · h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
 /// 1/(1 + ((x − a)/s)²). Under the gait score a search trades S_kin for slip it need not lose
 /// (from 0.70 to 0.65 for slip 0.023 → 0.017 m/s), and nothing keeps it under 1.4 m/s.
+///
+/// Under [`Objective::MustHold`] a run without a freeze window scores as under
+/// [`Objective::Similarity`]; a run with one scores its freezing must-holds alone, each with a
+/// margin ([`freeze_must_hold`]): 1 when all hold, so that walk × freeze (`--combine geometric`)
+/// ranks candidates by the walk once the freeze holds.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
     pub total: f64,
@@ -576,11 +585,47 @@ pub struct Score {
 /// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
 /// with the slip, speed and excursion factors turned into the normal gait's must-hold limits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum Objective {
+    /// the gait score
     #[default]
     Score,
+    /// the same, with slip, speed and pelvis excursion counted only past the normal gait's
+    /// must-hold limits
     Similarity,
+    /// the walk as under `similarity`; a freeze by its must-holds alone (1 when they hold with
+    /// a margin)
+    MustHold,
+}
+
+/// The freezing must-holds as a score in [0, 1] (see [`Objective::MustHold`]): the product of
+/// - survival: 1 without a fall, else 0.1 · (t_survived / duration)³ (as the gait score's);
+/// - per window, the stop: h(t_stop; 1.9 s, 0.2 s), t_stop the window's length if the body never
+///   stops (the seed stops within 2 s);
+/// - per window, the silence: h(mean excitation; 0.04, 0.01) (must be ≤ 0.05);
+/// - the restart: h(−v̄; −0.8 m/s, 0.2 m/s), v̄ the mean speed over the run's last 3 s (must be
+///   ≥ 0.7 m/s over 9–12 s);
+///
+/// with h the one-sided hinge of [`Score`]. The margins (1.9 s, 0.04, 0.8 m/s) are there because a
+/// set found at the limit itself stopped 20 ms inside it, which another start or machine can undo.
+/// 0 for a freeze window without the CPG's signals.
+pub fn freeze_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
+    if m.freezes.len() != m.freeze_stop_times.len() {
+        return 0.0;
+    }
+    let survive = if m.fell {
+        0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
+    } else {
+        1.0
+    };
+    let windows: f64 = m
+        .freezes
+        .iter()
+        .zip(&m.freeze_stop_times)
+        .map(|(f, &t_stop)| hinge(t_stop, 1.9, 0.2) * hinge(f.mean_excitation_in_window, 0.04, 0.01))
+        .product();
+    let restart = m.freezes.last().map_or(0.0, |f| hinge(-f.final_speed, -0.8, 0.2));
+    survive * windows * restart
 }
 
 /// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
@@ -610,11 +655,11 @@ impl Score {
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = match objective {
             Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)),
-            Objective::Similarity => hinge(m.stance_foot_slip, 0.05, 0.05),
+            Objective::Similarity | Objective::MustHold => hinge(m.stance_foot_slip, 0.05, 0.05),
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
         // and the body hanging lower in the harness
-        let must_hold = if objective == Objective::Similarity && m.freeze_stop_times.is_empty() {
+        let must_hold = if objective != Objective::Score && m.freeze_stop_times.is_empty() {
             hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02)
         } else {
             1.0
@@ -627,8 +672,11 @@ impl Score {
             .iter()
             .map(|t_stop| (STOP_WITHIN / t_stop).min(1.0).powi(4))
             .product();
-        let total =
-            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity);
+        let total = if objective == Objective::MustHold && !m.freeze_stop_times.is_empty() {
+            freeze_must_hold(m, run_duration)
+        } else {
+            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
+        };
         Score {
             total,
             similarity: m.similarity,

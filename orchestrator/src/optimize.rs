@@ -139,6 +139,9 @@ pub struct Problem {
     /// the base of each extra start (the scenario with one component's parameter set replaced,
     /// or another scenario)
     pub extra_starts: Vec<ExtraStart>,
+    /// parameter sets replacing the scenarios' own in every episode (`--start component=file`),
+    /// as the checkpoint records them
+    pub start_sets: Vec<String>,
     pub dims: Vec<Dimension>,
     /// stop an episode at a fall (the search); off to time full episodes (benchmarks)
     pub early_stop: bool,
@@ -165,6 +168,18 @@ pub enum Also {
     Start { component: String, file: PathBuf },
     /// another scenario file
     Scenario(PathBuf),
+    /// the scenario itself with every searched value v scaled to v·(1 ± `size`), the signs the
+    /// `index`-th fixed draw ([`perturbation_signs`]): a gait that falls when its values move a
+    /// little scores little here (a margin nothing else pays for)
+    Perturbed { index: u64, size: f64 },
+}
+
+/// The signs (±1, one per searched value) of the `index`-th perturbation: a fixed draw, so that
+/// every candidate, generation and rerun meets the same perturbations.
+pub fn perturbation_signs(index: u64, n: usize) -> Vec<f64> {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x9e37_79b9_7f4a_7c15 ^ index);
+    (0..n).map(|_| if rng.gen_bool(0.5) { 1.0 } else { -1.0 }).collect()
 }
 
 impl std::fmt::Display for Also {
@@ -173,6 +188,7 @@ impl std::fmt::Display for Also {
         match self {
             Also::Start { component, file } => write!(f, "{component}={}", file.display()),
             Also::Scenario(file) => write!(f, "scenario:{}", file.display()),
+            Also::Perturbed { index, size } => write!(f, "perturbed:{index}:{size}"),
         }
     }
 }
@@ -210,10 +226,19 @@ impl Problem {
     /// Run the episode of every start with the searched values (each stops early when the body
     /// falls); the score is their mean.
     pub fn evaluate(&self, system: System, x: &[f64]) -> Result<(Evaluation, System), String> {
-        let (mut ev, mut system) = self.episode(system, x, &self.scenario, &self.base)?;
+        let values = self.values(x);
+        let (mut ev, mut system) = self.episode(system, &values, &self.scenario, &self.base)?;
         ev.start_scores = vec![ev.score];
         for start in &self.extra_starts {
-            let (e, s) = self.episode(system, x, &start.scenario, &start.base)?;
+            let moved;
+            let values = match start.what {
+                Also::Perturbed { index, size } => {
+                    moved = self.perturbed(&values, index, size);
+                    &moved
+                }
+                _ => &values,
+            };
+            let (e, s) = self.episode(system, values, &start.scenario, &start.base)?;
             system = s;
             ev.start_scores.push(e.score);
         }
@@ -221,20 +246,31 @@ impl Problem {
         Ok((ev, system))
     }
 
+    /// The searched `values` each scaled by 1 ± `size` (the signs of [`perturbation_signs`]),
+    /// kept within their bounds.
+    pub fn perturbed(&self, values: &[f64], index: u64, size: f64) -> Vec<f64> {
+        let signs = perturbation_signs(index, values.len());
+        values
+            .iter()
+            .zip(&signs)
+            .zip(&self.dims)
+            .map(|((v, s), d)| (v * (1.0 + s * size)).clamp(d.lo, d.hi))
+            .collect()
+    }
+
     /// One episode of `sc` on top of `base` with the searched values.
     fn episode(
         &self,
         system: System,
-        x: &[f64],
+        values: &[f64],
         sc: &Scenario,
         base: &[(String, f64)],
     ) -> Result<(Evaluation, System), String> {
-        let values = self.values(x);
         let mut all: Vec<Setting> = Vec::new();
         for (name, v) in base
             .iter()
             .cloned()
-            .chain(self.dims.iter().map(|d| d.name.clone()).zip(values))
+            .chain(self.dims.iter().map(|d| d.name.clone()).zip(values.iter().copied()))
         {
             let (c, vr) = system.resolve(&name)?;
             all.push((
@@ -354,6 +390,9 @@ pub struct Checkpoint {
     /// the extra starts, `component=file` (absent in older checkpoints: none)
     #[serde(default)]
     pub extra_starts: Vec<String>,
+    /// the sets replacing the scenarios' own, `component=file` (absent in older checkpoints: none)
+    #[serde(default)]
+    pub start_sets: Vec<String>,
     /// absent in older checkpoints: the gait score
     #[serde(default)]
     pub objective: Objective,
@@ -460,16 +499,34 @@ pub fn load_system(problem: &Problem) -> Result<System, String> {
 
 /// Build the problem of a scenario: its parameter sets and values as the base, the searched
 /// dimensions on top, and the base of each extra episode ([`Also`]: another start or scenario).
+/// Each of `start_sets` (`component`, file) replaces that component's parameter set in the
+/// scenario and in every extra scenario: the search starts from it everywhere.
+#[allow(clippy::too_many_arguments)]
 pub fn problem(
-    scenario: Scenario,
+    mut scenario: Scenario,
     system_file: &Path,
     fmu_dir: &Path,
     reference: &Path,
     names: Option<Vec<String>>,
     bounds: &[(String, f64, f64)],
     starts: &[Also],
+    start_sets: &[(String, PathBuf)],
 ) -> Result<Problem, String> {
     let system = System::load(&SystemStructure::read(system_file)?, fmu_dir)?;
+    let replace = |sc: &mut Scenario| -> Result<(), String> {
+        for (component, file) in start_sets {
+            if !sc.parameters.contains_key(component) {
+                return Err(format!(
+                    "--start {component}={}: scenario {:?} gives no parameter set for {component:?} to replace",
+                    file.display(),
+                    sc.name
+                ));
+            }
+            sc.parameters.insert(component.clone(), file.clone());
+        }
+        Ok(())
+    };
+    replace(&mut scenario)?;
     let base_settings = settings(&system, &scenario)?;
     let named = |settings: &[Setting]| -> Vec<(String, f64)> {
         settings
@@ -490,7 +547,19 @@ pub fn problem(
                 other.parameters.insert(component.clone(), file.clone());
                 other
             }
-            Also::Scenario(file) => Scenario::read(file).map_err(|e| format!("--also-scenario: {e}"))?,
+            Also::Scenario(file) => {
+                let mut other = Scenario::read(file).map_err(|e| format!("--also-scenario: {e}"))?;
+                replace(&mut other)?;
+                other
+            }
+            Also::Perturbed { size, .. } => {
+                if !(size.is_finite() && *size > 0.0 && *size < 1.0) {
+                    return Err(format!(
+                        "--also-perturbed {size}: expected a share in (0, 1), e.g. 0.01"
+                    ));
+                }
+                scenario.clone()
+            }
         };
         extra_starts.push(ExtraStart {
             what: what.clone(),
@@ -510,6 +579,7 @@ pub fn problem(
         reference: Reference::read(reference)?,
         base: named(&base_settings),
         extra_starts,
+        start_sets: start_sets.iter().map(|(c, f)| format!("{c}={}", f.display())).collect(),
         dims,
         early_stop: true,
         objective: Objective::Score,
@@ -616,7 +686,11 @@ pub fn search(
     let starts: Vec<String> = problem.extra_starts.iter().map(|s| s.what.to_string()).collect();
     let mut ck = if opts.resume {
         let ck = Checkpoint::read(&ckpt_path)?;
-        if ck.dims != problem.dims || ck.scenario != name || ck.extra_starts != starts {
+        if ck.dims != problem.dims
+            || ck.scenario != name
+            || ck.extra_starts != starts
+            || ck.start_sets != problem.start_sets
+        {
             return Err(format!(
                 "{}: the checkpoint searches other parameters, another scenario or from other starts",
                 ckpt_path.display()
@@ -648,6 +722,7 @@ pub fn search(
             best: None,
             history: Vec::new(),
             extra_starts: starts,
+            start_sets: problem.start_sets.clone(),
             objective: problem.objective,
             combine: problem.combine,
         }

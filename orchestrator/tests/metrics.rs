@@ -1,6 +1,8 @@
 //! The gait metrics on a synthetic human-like walk made from the reference curves.
 
-use orchestrator::metrics::{metrics, read_emg_norms, GaitMetrics, Objective, Reference, Score, BODY_WEIGHT};
+use orchestrator::metrics::{
+    metrics, read_emg_norms, FreezeMetrics, GaitMetrics, Objective, Reference, Score, BODY_WEIGHT,
+};
 use orchestrator::plots::Signals;
 use std::path::Path;
 
@@ -359,6 +361,66 @@ fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_h
     use clap::ValueEnum;
     assert_eq!(Objective::from_str("similarity", false), Ok(Objective::Similarity));
     assert!(Objective::from_str("kinematic", false).is_err());
+}
+
+#[test]
+fn the_must_hold_objective_scores_a_freeze_by_its_checks_alone() {
+    let walk = GaitMetrics {
+        window_start: 2.0,
+        window_end: 12.0,
+        mean_forward_speed: 0.6,
+        stride_count: 3.0,
+        alternating: true,
+        time_survived: 12.0,
+        similarity: 0.7,
+        ..GaitMetrics::default()
+    };
+    let holding = FreezeMetrics {
+        window: (3.0, 7.0),
+        mean_excitation_in_window: 0.03,
+        time_to_stop: Some(1.8),
+        final_speed: 1.0,
+        ..FreezeMetrics::default()
+    };
+    let frozen = |stop: f64, f: FreezeMetrics| GaitMetrics {
+        freeze_stop_times: vec![stop],
+        freezes: vec![f],
+        ..walk.clone()
+    };
+    let of = |m: &GaitMetrics| Score::under(Objective::MustHold, m, 13.0).total;
+    // every check held with its margin: 1, whatever the walk around it
+    assert_eq!(of(&frozen(1.8, holding.clone())), 1.0);
+    // each one a scale past its margin: a factor 1/2
+    assert!((of(&frozen(2.1, holding.clone())) - 0.5).abs() < 1e-12);
+    let loud = FreezeMetrics {
+        mean_excitation_in_window: 0.05,
+        ..holding.clone()
+    };
+    assert!((of(&frozen(1.8, loud)) - 0.5).abs() < 1e-12);
+    let hanging = FreezeMetrics {
+        final_speed: 0.6,
+        ..holding.clone()
+    };
+    assert!((of(&frozen(1.8, hanging)) - 0.5).abs() < 1e-12);
+    // a fall at 6.5 s of 13: 0.1 · (1/2)³
+    let fell = GaitMetrics {
+        fell: true,
+        time_survived: 6.5,
+        ..frozen(1.8, holding.clone())
+    };
+    assert!((of(&fell) - 0.0125).abs() < 1e-12);
+    // a freeze window without the CPG's signals holds nothing
+    assert_eq!(
+        of(&GaitMetrics {
+            freeze_stop_times: vec![1.8],
+            ..walk.clone()
+        }),
+        0.0
+    );
+    // a walk scores as under the similarity objective
+    assert_eq!(of(&walk), Score::under(Objective::Similarity, &walk, 13.0).total);
+    use clap::ValueEnum;
+    assert_eq!(Objective::from_str("must-hold", false), Ok(Objective::MustHold));
 }
 
 #[test]

@@ -21,13 +21,17 @@ fn reference() -> PathBuf {
     root().join("data/gait/kinematics_winter_normal_cadence.csv")
 }
 
-fn short_problem(params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> Result<Problem, String> {
-    let sc = Scenario::parse(
+/// A 1 s scenario on the default set.
+fn short_scenario() -> Scenario {
+    Scenario::parse(
         "name = 'short'\nduration = 1.0\n[parameters]\ncpg = '../params/cpg/default.ssv'",
         &root().join("scenarios"),
     )
-    .unwrap();
-    problem_for(sc, params, bounds)
+    .unwrap()
+}
+
+fn short_problem(params: Option<Vec<String>>, bounds: &[(String, f64, f64)]) -> Result<Problem, String> {
+    problem_for(short_scenario(), params, bounds)
 }
 
 /// The search problem of a scenario on the committed system and reference.
@@ -50,6 +54,7 @@ fn problem_for_also(
         params,
         bounds,
         also,
+        &[],
     )
 }
 
@@ -164,6 +169,7 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
                 component: "body".into(),
                 file: other.clone(),
             }],
+            &[],
         )
         .unwrap(),
     );
@@ -198,7 +204,8 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
         Some(&0.1),
         "the scenario's settings, copied"
     );
-    let with_scenario = score_of(&problem_for_also(sc.clone(), knee.clone(), &[], &[Also::Scenario(file)]).unwrap());
+    let with_scenario =
+        score_of(&problem_for_also(sc.clone(), knee.clone(), &[], &[Also::Scenario(file.clone())]).unwrap());
     assert_eq!(with_scenario.start_scores, vec![own.score, alone.score]);
     let e = problem_for_also(
         sc.clone(),
@@ -210,20 +217,43 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     .unwrap();
     assert!(e.contains("--also-scenario") && e.contains("nope.toml"), "{e}");
     let e = problem(
-        sc,
+        sc.clone(),
         &root().join("system/SystemStructure.ssd"),
         &fmu_dir(),
         &reference(),
-        knee,
+        knee.clone(),
         &[],
         &[Also::Start {
             component: "integrator".into(),
-            file: other,
+            file: other.clone(),
         }],
+        &[],
     )
     .err()
     .unwrap();
     assert!(e.contains("integrator") && e.contains("no parameter set"), "{e}");
+    // --start replaces the set in the scenario and in every extra scenario: both episodes then
+    // run from the other posture, and each scores what that start alone scores
+    let from = |sets: &[(String, PathBuf)]| {
+        problem(
+            sc.clone(),
+            &root().join("system/SystemStructure.ssd"),
+            &fmu_dir(),
+            &reference(),
+            knee.clone(),
+            &[],
+            &[Also::Scenario(file.clone())],
+            sets,
+        )
+    };
+    let started = from(&[("body".into(), other.clone())]).unwrap();
+    assert_eq!(started.start_sets, vec![format!("body={}", other.display())]);
+    assert_eq!(score_of(&started).start_scores, vec![alone.score, alone.score]);
+    let e = from(&[("integrator".into(), other.clone())]).err().unwrap();
+    assert!(
+        e.contains("--start integrator=") && e.contains("no parameter set"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -276,6 +306,7 @@ fn bad_search_input_is_named() {
         &fmu_dir(),
         Path::new("/nope/ref.csv"),
         None,
+        &[],
         &[],
         &[],
     )
@@ -333,4 +364,57 @@ fn parameter_files_expand_in_place() {
     );
     let e = expand_parameter_files(&["@/nope/p.txt".to_string()]).unwrap_err();
     assert!(e.contains("/nope/p.txt"), "{e}");
+}
+
+#[test]
+fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
+    let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
+    sc.duration = 2.6;
+    // bounds 0:1, so that a value is its point of the unit cube exactly
+    let names = vec!["cpg.ankle.w_m".to_string(), "cpg.reflex.vas_swing".to_string()];
+    let bounds = [
+        ("cpg.ankle.w_m".to_string(), 0.0, 1.0),
+        ("cpg.reflex.vas_swing".to_string(), 0.0, 1.0),
+    ];
+    let p = problem_for_also(
+        sc.clone(),
+        Some(names.clone()),
+        &bounds,
+        &[Also::Perturbed { index: 0, size: 0.05 }],
+    )
+    .unwrap();
+    let x = orchestrator::optimize::unit_start(&p.dims);
+    let v = p.values(&x);
+    let moved = p.perturbed(&v, 0, 0.05);
+    let signs = orchestrator::optimize::perturbation_signs(0, 2);
+    for k in 0..2 {
+        assert_eq!(moved[k], v[k] * (1.0 + signs[k] * 0.05));
+    }
+    // the draws are fixed, and differ between indices
+    assert_eq!(signs, orchestrator::optimize::perturbation_signs(0, 2));
+    let many = |i| orchestrator::optimize::perturbation_signs(i, 32);
+    assert_ne!(many(0), many(1));
+    assert!(many(0).iter().any(|s| *s > 0.0) && many(0).iter().any(|s| *s < 0.0));
+    let eval = |p: &Problem, x: &[f64]| {
+        let mut systems = vec![orchestrator::optimize::load_system(p).unwrap()];
+        orchestrator::optimize::evaluate_all(p, &mut systems, &[x.to_vec()])
+            .remove(0)
+            .unwrap()
+    };
+    let both = eval(&p, &x);
+    // the perturbed episode scores what the scenario scores at the moved values
+    let alone = problem_for(sc, Some(names), &bounds).unwrap();
+    let at_moved = eval(&alone, &moved);
+    assert_eq!(both.start_scores, vec![eval(&alone, &x).score, at_moved.score]);
+    assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait");
+    for bad in [0.0, 1.0, f64::NAN] {
+        let e = short_problem_also(&[Also::Perturbed { index: 0, size: bad }])
+            .err()
+            .unwrap();
+        assert!(e.contains("--also-perturbed") && e.contains("(0, 1)"), "{e}");
+    }
+}
+
+fn short_problem_also(also: &[Also]) -> Result<Problem, String> {
+    problem_for_also(short_scenario(), Some(vec!["cpg.knee.w_m".into()]), &[], also)
 }

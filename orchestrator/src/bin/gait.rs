@@ -85,8 +85,15 @@ enum Command {
         /// repeatable; its episode's score joins the mean)
         #[arg(long = "also-scenario")]
         also_scenario: Vec<String>,
-        /// what the search maximizes: `score` (the gait score) or `similarity` (the same, with
-        /// slip, speed and pelvis excursion counted only past the normal gait's must-hold limits)
+        /// also score each candidate in the scenario with every searched value v moved to
+        /// v·(1 ± SIZE), the signs a fixed random draw (repeatable: the k-th gets the k-th draw)
+        #[arg(long = "also-perturbed", value_name = "SIZE")]
+        also_perturbed: Vec<f64>,
+        /// start from this parameter set instead of the scenarios' own, in every episode (the
+        /// scenario's, its --also-scenario ones'), `component=file.ssv` (repeatable)
+        #[arg(long = "start")]
+        start: Vec<String>,
+        /// what the search maximizes
         #[arg(long, value_enum, default_value = "score")]
         objective: orchestrator::metrics::Objective,
         /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
@@ -168,6 +175,7 @@ struct SearchProblem<'a> {
     params: Option<Vec<String>>,
     bounds: &'a [(String, f64, f64)],
     starts: &'a [Also],
+    start_sets: &'a [(String, PathBuf)],
     objective: orchestrator::metrics::Objective,
     combine: orchestrator::optimize::Combine,
 }
@@ -175,7 +183,16 @@ struct SearchProblem<'a> {
 fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
     use orchestrator::optimize::{expand_parameter_files, problem, search};
     let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
-    let mut problem = problem(sc, p.system, p.fmu_dir, p.reference, params, p.bounds, p.starts)?;
+    let mut problem = problem(
+        sc,
+        p.system,
+        p.fmu_dir,
+        p.reference,
+        params,
+        p.bounds,
+        p.starts,
+        p.start_sets,
+    )?;
     problem.objective = p.objective;
     problem.combine = p.combine;
     let lambda = opts
@@ -371,6 +388,8 @@ fn real_main() -> Result<(), String> {
             bounds,
             also_start,
             also_scenario,
+            also_perturbed,
+            start,
             objective,
             combine,
             generations,
@@ -387,17 +406,24 @@ fn real_main() -> Result<(), String> {
             let sc = Scenario::read(&scenario_path(&scenario))?;
             let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&sc.name));
             let bounds = bounds.iter().map(|b| parse_bound(b)).collect::<Result<Vec<_>, _>>()?;
+            let component_file = |option: &str, s: &str| match s.split_once('=') {
+                Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok((c.to_string(), PathBuf::from(f))),
+                _ => Err(format!("{option} {s:?}: expected component=file.ssv")),
+            };
             let mut starts = also_start
                 .iter()
-                .map(|s| match s.split_once('=') {
-                    Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok(Also::Start {
-                        component: c.to_string(),
-                        file: PathBuf::from(f),
-                    }),
-                    _ => Err(format!("--also-start {s:?}: expected component=file.ssv")),
-                })
+                .map(|s| component_file("--also-start", s).map(|(component, file)| Also::Start { component, file }))
+                .collect::<Result<Vec<_>, _>>()?;
+            let start_sets = start
+                .iter()
+                .map(|s| component_file("--start", s))
                 .collect::<Result<Vec<_>, _>>()?;
             starts.extend(also_scenario.iter().map(|s| Also::Scenario(scenario_path(s))));
+            starts.extend(
+                (0u64..)
+                    .zip(&also_perturbed)
+                    .map(|(index, &size)| Also::Perturbed { index, size }),
+            );
             let workers = workers
                 .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
                 .max(1);
@@ -417,6 +443,7 @@ fn real_main() -> Result<(), String> {
                 params,
                 bounds: &bounds,
                 starts: &starts,
+                start_sets: &start_sets,
                 objective,
                 combine,
             };
