@@ -168,10 +168,10 @@ pub enum Also {
     Start { component: String, file: PathBuf },
     /// another scenario file
     Scenario(PathBuf),
-    /// the scenario itself with every searched value v scaled to v·(1 ± `size`), the signs the
-    /// `index`-th fixed draw ([`perturbation_signs`]): a gait that falls when its values move a
-    /// little scores little here (a margin nothing else pays for)
-    Perturbed { index: u64, size: f64 },
+    /// the scenario itself (or the other scenario `of`) with every searched value v scaled to
+    /// v·(1 ± `size`), the signs the `index`-th fixed draw ([`perturbation_signs`]): a gait that
+    /// falls when its values move a little scores little here (a margin nothing else pays for)
+    Perturbed { index: u64, size: f64, of: Option<PathBuf> },
 }
 
 /// The signs (±1, one per searched value) of the `index`-th perturbation: a fixed draw, so that
@@ -188,7 +188,12 @@ impl std::fmt::Display for Also {
         match self {
             Also::Start { component, file } => write!(f, "{component}={}", file.display()),
             Also::Scenario(file) => write!(f, "scenario:{}", file.display()),
-            Also::Perturbed { index, size } => write!(f, "perturbed:{index}:{size}"),
+            Also::Perturbed { index, size, of: None } => write!(f, "perturbed:{index}:{size}"),
+            Also::Perturbed {
+                index,
+                size,
+                of: Some(file),
+            } => write!(f, "perturbed:{index}:{size}:{}", file.display()),
         }
     }
 }
@@ -232,7 +237,7 @@ impl Problem {
         for start in &self.extra_starts {
             let moved;
             let values = match start.what {
-                Also::Perturbed { index, size } => {
+                Also::Perturbed { index, size, .. } => {
                     moved = self.perturbed(&values, index, size);
                     &moved
                 }
@@ -552,13 +557,20 @@ pub fn problem(
                 replace(&mut other)?;
                 other
             }
-            Also::Perturbed { size, .. } => {
+            Also::Perturbed { size, of, .. } => {
                 if !(size.is_finite() && *size > 0.0 && *size < 1.0) {
                     return Err(format!(
                         "--also-perturbed {size}: expected a share in (0, 1), e.g. 0.01"
                     ));
                 }
-                scenario.clone()
+                match of {
+                    None => scenario.clone(),
+                    Some(file) => {
+                        let mut other = Scenario::read(file).map_err(|e| format!("--also-perturbed: {e}"))?;
+                        replace(&mut other)?;
+                        other
+                    }
+                }
             }
         };
         extra_starts.push(ExtraStart {

@@ -380,7 +380,11 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
         sc.clone(),
         Some(names.clone()),
         &bounds,
-        &[Also::Perturbed { index: 0, size: 0.05 }],
+        &[Also::Perturbed {
+            index: 0,
+            size: 0.05,
+            of: None,
+        }],
     )
     .unwrap();
     let x = orchestrator::optimize::unit_start(&p.dims);
@@ -403,14 +407,33 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     };
     let both = eval(&p, &x);
     // the perturbed episode scores what the scenario scores at the moved values
-    let alone = problem_for(sc, Some(names), &bounds).unwrap();
+    let alone = problem_for(sc.clone(), Some(names.clone()), &bounds).unwrap();
     let at_moved = eval(&alone, &moved);
     assert_eq!(both.start_scores, vec![eval(&alone, &x).score, at_moved.score]);
     assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait");
+    // the same draw on another scenario: that scenario at the moved values
+    let normal = root().join("scenarios/normal.toml");
+    let q = problem_for_also(
+        sc.clone(),
+        Some(names.clone()),
+        &bounds,
+        &[Also::Perturbed {
+            index: 0,
+            size: 0.05,
+            of: Some(normal.clone()),
+        }],
+    )
+    .unwrap();
+    let whole = problem_for(Scenario::read(&normal).unwrap(), Some(names.clone()), &bounds).unwrap();
+    assert_eq!(eval(&q, &x).start_scores[1], eval(&whole, &moved).score);
     for bad in [0.0, 1.0, f64::NAN] {
-        let e = short_problem_also(&[Also::Perturbed { index: 0, size: bad }])
-            .err()
-            .unwrap();
+        let e = short_problem_also(&[Also::Perturbed {
+            index: 0,
+            size: bad,
+            of: None,
+        }])
+        .err()
+        .unwrap();
         assert!(e.contains("--also-perturbed") && e.contains("(0, 1)"), "{e}");
     }
 }

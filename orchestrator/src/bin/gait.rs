@@ -85,8 +85,9 @@ enum Command {
         /// repeatable; its episode's score joins the mean)
         #[arg(long = "also-scenario")]
         also_scenario: Vec<String>,
-        /// also score each candidate in the scenario with every searched value v moved to
-        /// v·(1 ± SIZE), the signs a fixed random draw (repeatable: the k-th gets the k-th draw)
+        /// also score each candidate's episodes (the scenario's and each --also-scenario's) with
+        /// every searched value v moved to v·(1 ± SIZE), the signs a fixed random draw
+        /// (repeatable: the k-th gets the k-th draw)
         #[arg(long = "also-perturbed", value_name = "SIZE")]
         also_perturbed: Vec<f64>,
         /// start from this parameter set instead of the scenarios' own, in every episode (the
@@ -418,12 +419,17 @@ fn real_main() -> Result<(), String> {
                 .iter()
                 .map(|s| component_file("--start", s))
                 .collect::<Result<Vec<_>, _>>()?;
-            starts.extend(also_scenario.iter().map(|s| Also::Scenario(scenario_path(s))));
-            starts.extend(
-                (0u64..)
-                    .zip(&also_perturbed)
-                    .map(|(index, &size)| Also::Perturbed { index, size }),
-            );
+            let others: Vec<PathBuf> = also_scenario.iter().map(|s| scenario_path(s)).collect();
+            starts.extend(others.iter().cloned().map(Also::Scenario));
+            // each draw moves every episode: the scenario's and each other scenario's
+            for (index, &size) in (0u64..).zip(&also_perturbed) {
+                starts.push(Also::Perturbed { index, size, of: None });
+                starts.extend(others.iter().map(|file| Also::Perturbed {
+                    index,
+                    size,
+                    of: Some(file.clone()),
+                }));
+            }
             let workers = workers
                 .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
                 .max(1);
