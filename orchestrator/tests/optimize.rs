@@ -46,6 +46,17 @@ fn problem_for_also(
     bounds: &[(String, f64, f64)],
     also: &[Also],
 ) -> Result<Problem, String> {
+    problem_from(sc, params, bounds, also, &[])
+}
+
+/// The same from the sets `start_sets` (`--start`).
+fn problem_from(
+    sc: Scenario,
+    params: Option<Vec<String>>,
+    bounds: &[(String, f64, f64)],
+    also: &[Also],
+    start_sets: &[(String, PathBuf)],
+) -> Result<Problem, String> {
     problem(
         sc,
         &root().join("system/SystemStructure.ssd"),
@@ -54,7 +65,7 @@ fn problem_for_also(
         params,
         bounds,
         also,
-        &[],
+        start_sets,
     )
 }
 
@@ -158,18 +169,14 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     from_other.parameters.insert("body".into(), other.clone());
     let alone = score_of(&problem_for(from_other, knee.clone(), &[]).unwrap());
     let both = score_of(
-        &problem(
+        &problem_for_also(
             sc.clone(),
-            &root().join("system/SystemStructure.ssd"),
-            &fmu_dir(),
-            &reference(),
             knee.clone(),
             &[],
             &[Also::Start {
                 component: "body".into(),
                 file: other.clone(),
             }],
-            &[],
         )
         .unwrap(),
     );
@@ -216,36 +223,22 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     .err()
     .unwrap();
     assert!(e.contains("--also-scenario") && e.contains("nope.toml"), "{e}");
-    let e = problem(
+    let e = problem_for_also(
         sc.clone(),
-        &root().join("system/SystemStructure.ssd"),
-        &fmu_dir(),
-        &reference(),
         knee.clone(),
         &[],
         &[Also::Start {
             component: "integrator".into(),
             file: other.clone(),
         }],
-        &[],
     )
     .err()
     .unwrap();
     assert!(e.contains("integrator") && e.contains("no parameter set"), "{e}");
     // --start replaces the set in the scenario and in every extra scenario: both episodes then
     // run from the other posture, and each scores what that start alone scores
-    let from = |sets: &[(String, PathBuf)]| {
-        problem(
-            sc.clone(),
-            &root().join("system/SystemStructure.ssd"),
-            &fmu_dir(),
-            &reference(),
-            knee.clone(),
-            &[],
-            &[Also::Scenario(file.clone())],
-            sets,
-        )
-    };
+    let from =
+        |sets: &[(String, PathBuf)]| problem_from(sc.clone(), knee.clone(), &[], &[Also::Scenario(file.clone())], sets);
     let started = from(&[("body".into(), other.clone())]).unwrap();
     assert_eq!(started.start_sets, vec![format!("body={}", other.display())]);
     assert_eq!(score_of(&started).start_scores, vec![alone.score, alone.score]);
@@ -376,17 +369,21 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
         ("cpg.ankle.w_m".to_string(), 0.0, 1.0),
         ("cpg.reflex.vas_swing".to_string(), 0.0, 1.0),
     ];
-    let p = problem_for_also(
-        sc.clone(),
-        Some(names.clone()),
-        &bounds,
-        &[Also::Perturbed {
-            index: 0,
-            size: 0.05,
-            of: None,
-        }],
-    )
-    .unwrap();
+    // the scenario with the 0-th 5 % draw on `of` (the scenario itself without)
+    let perturbing = |of: Option<PathBuf>| {
+        problem_for_also(
+            sc.clone(),
+            Some(names.clone()),
+            &bounds,
+            &[Also::Perturbed {
+                index: 0,
+                size: 0.05,
+                of,
+            }],
+        )
+        .unwrap()
+    };
+    let p = perturbing(None);
     let x = orchestrator::optimize::unit_start(&p.dims);
     let v = p.values(&x);
     let moved = p.perturbed(&v, 0, 0.05);
@@ -413,17 +410,7 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait");
     // the same draw on another scenario: that scenario at the moved values
     let normal = root().join("scenarios/normal.toml");
-    let q = problem_for_also(
-        sc.clone(),
-        Some(names.clone()),
-        &bounds,
-        &[Also::Perturbed {
-            index: 0,
-            size: 0.05,
-            of: Some(normal.clone()),
-        }],
-    )
-    .unwrap();
+    let q = perturbing(Some(normal.clone()));
     let whole = problem_for(Scenario::read(&normal).unwrap(), Some(names.clone()), &bounds).unwrap();
     assert_eq!(eval(&q, &x).start_scores[1], eval(&whole, &moved).score);
     for bad in [0.0, 1.0, f64::NAN] {
