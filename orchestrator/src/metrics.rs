@@ -565,7 +565,8 @@ fn mean_stride(strikes: &[f64]) -> Option<f64> {
 /// Under [`Objective::MustHold`] a run without a freeze window scores as under
 /// [`Objective::Similarity`]; a run with one scores its freezing must-holds alone, each with a
 /// margin ([`freeze_must_hold`]): 1 when all hold, so that walk × freeze (`--combine geometric`)
-/// ranks candidates by the walk once the freeze holds.
+/// ranks candidates by the walk once the freeze holds. Under [`Objective::Checks`] a walk too
+/// scores its must-holds alone ([`walk_must_hold`]).
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Score {
     pub total: f64,
@@ -596,6 +597,28 @@ pub enum Objective {
     /// the walk as under `similarity`; a freeze by its must-holds alone (1 when they hold with
     /// a margin)
     MustHold,
+    /// every run by its must-holds alone, the walk's ([`walk_must_hold`]) as the freeze's: 1
+    /// when a candidate passes every check with a margin (a search for one set that does both)
+    Checks,
+}
+
+/// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
+/// of survival (as in [`freeze_must_hold`]), g_steps (the score's: strides and alternation),
+/// h(v̄; 1.4, 0.1) · h(−v̄; −0.8, 0.1), h(slip; 0.045, 0.01), h(−S_kin; −0.76, 0.02),
+/// h(excursion; 7.5 cm, 1 cm) and h(harness share; 0.25, 0.05), each limit a little inside the
+/// must-hold's (S_kin ≥ 0.75, slip < 0.05 m/s, excursion ≤ 8 cm, harness < 30 %).
+pub fn walk_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
+    let s = Score::of(m, run_duration);
+    let survive = if m.fell { s.survive } else { 1.0 };
+    let v = m.mean_forward_speed;
+    survive
+        * s.steps
+        * hinge(v, 1.4, 0.1)
+        * hinge(-v, -0.8, 0.1)
+        * hinge(m.stance_foot_slip, 0.045, 0.01)
+        * hinge(-m.similarity, -0.76, 0.02)
+        * hinge(m.pelvis_vertical_excursion, 0.075, 0.01)
+        * hinge(m.mean_harness_share_of_body_weight, 0.25, 0.05)
 }
 
 /// The freezing must-holds as a score in [0, 1] (see [`Objective::MustHold`]): the product of
@@ -655,7 +678,7 @@ impl Score {
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = match objective {
             Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)),
-            Objective::Similarity | Objective::MustHold => hinge(m.stance_foot_slip, 0.05, 0.05),
+            Objective::Similarity | Objective::MustHold | Objective::Checks => hinge(m.stance_foot_slip, 0.05, 0.05),
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
         // and the body hanging lower in the harness
@@ -672,8 +695,11 @@ impl Score {
             .iter()
             .map(|t_stop| (STOP_WITHIN / t_stop).min(1.0).powi(4))
             .product();
-        let total = if objective == Objective::MustHold && !m.freeze_stop_times.is_empty() {
+        let freezing = !m.freeze_stop_times.is_empty();
+        let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, run_duration)
+        } else if objective == Objective::Checks {
+            walk_must_hold(m, run_duration)
         } else {
             must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
         };

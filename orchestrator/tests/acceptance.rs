@@ -51,7 +51,7 @@ fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
 }
 
 #[test]
-#[ignore = "issue 6 open: passes on its own parameter set, with gaits fragile enough that another machine could move them (README); run with --ignored"]
+#[ignore = "issue 6 open: passes on its own parameter set (not freezing's), and kinematics-10.ssv falls in 4 of 8 runs with its values moved ±0.3 % (README); run with --ignored"]
 fn normal_walks_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
@@ -90,8 +90,9 @@ fn normal_walks_like_the_seed() {
     );
 }
 
+/// Not ignored: `robust-freeze.ssv` holds these checks with every searched value moved ±0.3 %
+/// (8 of 8 random draws) and with any one moved ±1 %, and stops 86 ms inside its limit.
 #[test]
-#[ignore = "issue 6 open: passes on its own parameter set, with gaits fragile enough that another machine could move them (README); run with --ignored"]
 fn freezing_stops_and_restarts_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let s = run_scenario("freezing", None);

@@ -424,6 +424,99 @@ fn the_must_hold_objective_scores_a_freeze_by_its_checks_alone() {
 }
 
 #[test]
+fn the_checks_objective_scores_a_walk_by_its_must_holds_alone() {
+    // a walk inside every limit with a margin: 3 strides in the 4 s window, alternating
+    let walk = GaitMetrics {
+        window_start: 2.0,
+        window_end: 6.0,
+        mean_forward_speed: 1.2,
+        stride_count: 3.0,
+        alternating: true,
+        time_survived: 6.0,
+        stance_foot_slip: 0.03,
+        pelvis_vertical_excursion: 0.05,
+        mean_harness_share_of_body_weight: 0.1,
+        similarity: 0.78,
+        ..GaitMetrics::default()
+    };
+    let of = |m: &GaitMetrics| Score::under(Objective::Checks, m, 7.0).total;
+    assert_eq!(of(&walk), 1.0);
+    // a better S_kin buys nothing more
+    assert_eq!(
+        of(&GaitMetrics {
+            similarity: 0.9,
+            ..walk.clone()
+        }),
+        1.0
+    );
+    // each check one scale past its margin: a factor 1/2
+    let half = |m: GaitMetrics| assert!((of(&m) - 0.5).abs() < 1e-12, "{m:?}: {}", of(&m));
+    half(GaitMetrics {
+        similarity: 0.74,
+        ..walk.clone()
+    });
+    half(GaitMetrics {
+        mean_forward_speed: 1.5,
+        ..walk.clone()
+    });
+    half(GaitMetrics {
+        mean_forward_speed: 0.7,
+        ..walk.clone()
+    });
+    half(GaitMetrics {
+        stance_foot_slip: 0.055,
+        ..walk.clone()
+    });
+    half(GaitMetrics {
+        pelvis_vertical_excursion: 0.085,
+        ..walk.clone()
+    });
+    half(GaitMetrics {
+        mean_harness_share_of_body_weight: 0.3,
+        ..walk.clone()
+    });
+    // too few strides, or not alternating: g_steps
+    let steps = Score::of(
+        &GaitMetrics {
+            alternating: false,
+            ..walk.clone()
+        },
+        7.0,
+    )
+    .steps;
+    assert_eq!(
+        of(&GaitMetrics {
+            alternating: false,
+            ..walk.clone()
+        }),
+        steps
+    );
+    assert!(steps < 0.5);
+    // a fall: the gait score's survival
+    let fell = GaitMetrics {
+        fell: true,
+        time_survived: 3.5,
+        ..walk.clone()
+    };
+    assert!((of(&fell) - 0.1 * 0.125).abs() < 1e-12);
+    // a freeze scores its checks as under must-hold
+    let frozen = GaitMetrics {
+        freeze_stop_times: vec![1.8],
+        freezes: vec![FreezeMetrics {
+            window: (3.0, 7.0),
+            mean_excitation_in_window: 0.03,
+            time_to_stop: Some(1.8),
+            final_speed: 0.6,
+            ..FreezeMetrics::default()
+        }],
+        ..walk.clone()
+    };
+    assert_eq!(of(&frozen), Score::under(Objective::MustHold, &frozen, 7.0).total);
+    use clap::ValueEnum;
+    assert_eq!(Objective::from_str("checks", false), Ok(Objective::Checks));
+}
+
+#[test]
 fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
     use orchestrator::metrics::FallWatch;
     let bw = BODY_WEIGHT;
