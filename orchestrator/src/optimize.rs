@@ -417,6 +417,11 @@ pub enum Combine {
     /// episode, so a freeze scoring 0.003 is not drowned by a walk scoring 0.8 (under the mean
     /// a search saw no difference between its candidates' freezes, all hanging in the harness)
     Geometric,
+    /// the first episode's score times (1 + the mean of the others)/2: the others rank only
+    /// candidates whose first episode holds (a search from a walk that must keep it while it
+    /// learns the freeze; under the geometric mean the freeze's gain from 1e-4 to 1 paid for
+    /// any walk)
+    Primary,
 }
 
 impl Combine {
@@ -425,6 +430,11 @@ impl Combine {
         match self {
             Combine::Mean => scores.iter().sum::<f64>() / n,
             Combine::Geometric => (scores.iter().map(|s| s.max(1e-9).ln()).sum::<f64>() / n).exp(),
+            Combine::Primary => match scores.split_first() {
+                Some((first, [])) => *first,
+                Some((first, rest)) => first * 0.5 * (1.0 + rest.iter().sum::<f64>() / rest.len() as f64),
+                None => 0.0,
+            },
         }
     }
 }

@@ -192,8 +192,16 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
         Combine::Geometric.of(&[0.8, 0.0]),
         (0.8f64.ln() / 2.0 + 1e-9f64.ln() / 2.0).exp()
     );
+    // the first episode first: the others add at most as much again, and only through it
+    assert_eq!(
+        Combine::Primary.of(&both.start_scores),
+        own.score * 0.5 * (1.0 + alone.score)
+    );
+    assert_eq!(Combine::Primary.of(&[0.8]), 0.8);
+    assert!(Combine::Primary.of(&[1.0, 1e-4]) > Combine::Primary.of(&[0.02, 1.0]));
     use clap::ValueEnum;
     assert_eq!(Combine::from_str("geometric", false), Ok(Combine::Geometric));
+    assert_eq!(Combine::from_str("primary", false), Ok(Combine::Primary));
     assert!(Combine::from_str("product", false).is_err());
     // the other metrics are the scenario's own start's
     assert_eq!(both.mean_forward_speed, own.mean_forward_speed);

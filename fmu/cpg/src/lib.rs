@@ -142,6 +142,8 @@ pub fn params_from(v: &Values) -> Params {
             swing_min: v.get(vr::STANCE_SWING_MIN),
             reset: v.flag(vr::RESET_ENABLED),
             reset_phase: v.get(vr::RESET_PHASE),
+            reset_contra: v.flag(vr::RESET_CONTRA),
+            keep_one: v.flag(vr::STANCE_KEEP_ONE),
         },
         gain: tables::GAIN.map(|c| c.map(|r| v.get(r))),
     }

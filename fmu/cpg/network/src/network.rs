@@ -221,6 +221,8 @@ pub struct Network {
     cycle: Option<LimitCycle>,
     /// The RG state each CPG is reset to at a touchdown (`None`: damped RG, no reset).
     reset_to: Option<[PairState; 4]>,
+    /// The same half a period later: a touchdown's just after the other leg's (`reset.contra`).
+    reset_contra_to: Option<[PairState; 4]>,
     /// Stance/swing per side.
     legs: [LegPhase; 2],
     /// Time since construction (s).
@@ -256,10 +258,18 @@ impl Network {
                 sensors::load(s, inputs.toe_force[side]),
             ]
         });
-        let reset_to = cycle.as_ref().map(|cycle| {
-            [0, 1, 2, 3]
-                .map(|c| rhythm::state_at_phase(&params.rg, cycle, params.cpg[c].phase + params.stance.reset_phase))
-        });
+        let reset_at = |shift: f64| {
+            cycle.as_ref().map(|cycle| {
+                [0, 1, 2, 3].map(|c| {
+                    rhythm::state_at_phase(
+                        &params.rg,
+                        cycle,
+                        params.cpg[c].phase + params.stance.reset_phase + shift,
+                    )
+                })
+            })
+        };
+        let (reset_to, reset_contra_to) = (reset_at(0.0), reset_at(0.5));
         let legs = [0, 1].map(|side| LegPhase::initial(&params.stance, load[side][0] + load[side][1]));
         let mut net = Network {
             params,
@@ -267,6 +277,7 @@ impl Network {
             load,
             cycle,
             reset_to,
+            reset_contra_to,
             legs,
             time: 0.0,
             last_step: 0.0,
@@ -337,8 +348,14 @@ impl Network {
         self.time += dt;
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
-            let touchdown = self.legs[side].update(&p.stance, load, self.time);
-            if let (true, true, Some(reset)) = (touchdown, p.stance.reset, &self.reset_to) {
+            let other_stance = self.legs[1 - side].stance;
+            let touchdown = self.legs[side].update(&p.stance, load, self.time, other_stance);
+            // a touchdown just after the other leg's (both feet loaded at once) is the second of
+            // the pair: half a period on, with `reset.contra`
+            let other = self.legs[1 - side];
+            let second = p.stance.reset_contra && other.stance && self.time - other.since < p.stance.dwell;
+            let to = if second { &self.reset_contra_to } else { &self.reset_to };
+            if let (true, true, Some(reset)) = (touchdown, p.stance.reset, to) {
                 for (pair, to) in self.rg[side].iter_mut().zip(reset) {
                     pair.v = to.v;
                     pair.q = to.q;

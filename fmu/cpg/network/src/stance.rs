@@ -18,6 +18,20 @@
 //! entrainment of locomotor rhythm (Duysens & Pearson 1980 for load receptors; in robot
 //! controllers Aoi & Tsuchiya 2005, "Locomotion control of a biped robot using nonlinear
 //! oscillators", Autonomous Robots 19).
+//!
+//! With `reset.contra` a leg that touches down within `stance.dwell` of the other leg's touchdown
+//! (both feet loaded at once, as when the silent body hanging in the harness settles onto them)
+//! is reset half a period past its touchdown state: the interlimb antiphase that coupling between
+//! the legs' oscillators keeps in Aoi & Tsuchiya's controller (and in Taga 1995, "A model of the
+//! neuro-musculo-skeletal system for human locomotion", Biol Cybern 73). Without it both are reset
+//! into one phase and stay in it: at the restart both legs swing at once. A walk never loads both
+//! feet within the dwell (the trailing leg has stood for the whole single support), so it runs
+//! exactly as without the switch.
+//!
+//! With `stance.keep_one` a stance leg lifts off only while the other leg stands, as in Geyer &
+//! Herr 2010, whose swing phase begins as the other leg takes the load (double support). When the
+//! muscles come back after a freeze the body rises in the harness and both feet unload at once;
+//! without the rule both legs then swing, and the swing reflexes flex both hips together.
 
 use crate::params::{check, ParamError};
 use serde::{Deserialize, Serialize};
@@ -36,6 +50,11 @@ pub struct StanceParams {
     pub reset: bool,
     /// Touchdown phase (fraction of a period) added to each CPG's phase.
     pub reset_phase: f64,
+    /// A leg touching down within `dwell` of the other leg's touchdown is reset half a period
+    /// past its touchdown state.
+    pub reset_contra: bool,
+    /// A stance leg lifts off only while the other leg is in stance: one of them always stands.
+    pub keep_one: bool,
 }
 
 impl Default for StanceParams {
@@ -47,6 +66,8 @@ impl Default for StanceParams {
             swing_min: 0.0,
             reset: false,
             reset_phase: 0.0,
+            reset_contra: false,
+            keep_one: false,
         }
     }
 }
@@ -91,8 +112,9 @@ impl LegPhase {
         }
     }
 
-    /// Update at time `t` with the leg's filtered load; true at a touchdown.
-    pub fn update(&mut self, p: &StanceParams, load: f64, t: f64) -> bool {
+    /// Update at time `t` with the leg's filtered load and whether the other leg is in stance;
+    /// true at a touchdown.
+    pub fn update(&mut self, p: &StanceParams, load: f64, t: f64, other_stance: bool) -> bool {
         let min = if self.stance { p.dwell } else { p.dwell.max(p.swing_min) };
         let early = t - self.since < min;
         self.stumble = early && !self.stance && load > p.load_on;
@@ -100,7 +122,7 @@ impl LegPhase {
             return false;
         }
         let switch = if self.stance {
-            load < p.load_off
+            load < p.load_off && (other_stance || !p.keep_one)
         } else {
             load > p.load_on
         };
@@ -121,17 +143,17 @@ mod tests {
         let p = StanceParams::default();
         let mut leg = LegPhase::initial(&p, 0.0);
         assert!(!leg.stance);
-        assert!(leg.update(&p, 0.5, 1.0), "touchdown");
+        assert!(leg.update(&p, 0.5, 1.0, true), "touchdown");
         // a bounce within the dwell time does not lift the leg off
-        assert!(!leg.update(&p, 0.0, 1.1));
+        assert!(!leg.update(&p, 0.0, 1.1, true));
         assert!(leg.stance);
         // between the thresholds nothing changes
-        assert!(!leg.update(&p, 0.07, 1.2));
+        assert!(!leg.update(&p, 0.07, 1.2, true));
         assert!(leg.stance);
-        assert!(!leg.update(&p, 0.0, 1.2));
+        assert!(!leg.update(&p, 0.0, 1.2, true));
         assert!(!leg.stance, "lift-off");
-        assert!(!leg.update(&p, 0.5, 1.3), "dwell after lift-off");
-        assert!(leg.update(&p, 0.5, 1.36));
+        assert!(!leg.update(&p, 0.5, 1.3, true), "dwell after lift-off");
+        assert!(leg.update(&p, 0.5, 1.36, true));
     }
 
     #[test]
@@ -141,20 +163,39 @@ mod tests {
             ..StanceParams::default()
         };
         let mut leg = LegPhase::initial(&p, 0.5);
-        assert!(!leg.update(&p, 0.0, 1.0), "lift-off");
+        assert!(!leg.update(&p, 0.0, 1.0, true), "lift-off");
         assert!(!leg.stance && !leg.stumble);
         // past the dwell time but before swing_min: the toes catch the ground
-        assert!(!leg.update(&p, 0.5, 1.2));
+        assert!(!leg.update(&p, 0.5, 1.2, true));
         assert!(!leg.stance && leg.stumble);
-        assert!(!leg.update(&p, 0.0, 1.25));
+        assert!(!leg.update(&p, 0.0, 1.25, true));
         assert!(!leg.stumble, "clear of the ground again");
         // once swing_min has passed, a load is the touchdown
-        assert!(leg.update(&p, 0.5, 1.31));
+        assert!(leg.update(&p, 0.5, 1.31, true));
         assert!(leg.stance && !leg.stumble);
         // without swing_min the same load at 0.2 s is a touchdown
         let p = StanceParams::default();
         let mut leg = LegPhase::initial(&p, 0.5);
-        leg.update(&p, 0.0, 1.0);
-        assert!(leg.update(&p, 0.5, 1.2));
+        leg.update(&p, 0.0, 1.0, true);
+        assert!(leg.update(&p, 0.5, 1.2, true));
+    }
+
+    #[test]
+    fn with_keep_one_a_leg_lifts_off_only_while_the_other_stands() {
+        for keep_one in [false, true] {
+            let p = StanceParams {
+                keep_one,
+                ..StanceParams::default()
+            };
+            let mut leg = LegPhase::initial(&p, 0.5);
+            // unloaded while the other leg swings: it stays in stance under the rule
+            leg.update(&p, 0.0, 1.0, false);
+            assert_eq!(leg.stance, keep_one);
+            // and lifts off as soon as the other stands
+            leg.update(&p, 0.0, 1.001, true);
+            assert!(!leg.stance);
+            // touchdowns are not held back
+            assert!(leg.update(&p, 0.5, 1.2, false));
+        }
     }
 }

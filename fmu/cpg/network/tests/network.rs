@@ -472,6 +472,48 @@ fn touchdown_resets_the_legs_phases_only_when_switched_on() {
     }
 }
 
+/// Both feet loaded by `load`·BW.
+fn both_feet_load(load: f64) -> Inputs {
+    let bw = SensorParams::default().body_weight;
+    Inputs {
+        heel_force: [0.5 * load * bw; 2],
+        toe_force: [0.5 * load * bw; 2],
+        ..Inputs::default()
+    }
+}
+
+#[test]
+fn legs_loaded_at_once_keep_their_antiphase_only_with_the_contralateral_reset() {
+    for contra in [false, true] {
+        let p = params_with(|p| {
+            p.stance.reset = true;
+            p.stance.reset_phase = 0.25;
+            p.stance.reset_contra = contra;
+        });
+        let mut net = Network::new(p, &both_feet_load(0.0)).unwrap();
+        let cycle = *net.limit_cycle().unwrap();
+        for _ in 0..700 {
+            net.step(&both_feet_load(0.0), 0.001).unwrap();
+        }
+        // both feet touch down in the same step (a body hanging in the harness)
+        net.step(&both_feet_load(1.0), 0.02).unwrap();
+        assert_eq!(net.stance(), [true, true]);
+        let at = |shift: f64| rhythm::state_at_phase(&p.rg, &cycle, p.cpg[HIP1].phase + 0.25 + shift);
+        let (right, left) = (*net.rg_state(RIGHT, HIP1), *net.rg_state(LEFT, HIP1));
+        if contra {
+            // the right leg touched down first and was reset to its touchdown state, the left
+            // one in the same step half a period on: antiphase
+            let (td, half) = (at(0.0), at(0.5));
+            assert_eq!((right.v, right.q), (td.v, td.q));
+            assert_eq!((left.v, left.q), (half.v, half.q));
+            assert!((right.v[0] - left.v[0]).abs() > 0.1);
+        } else {
+            // each was reset to the same touchdown state: one phase from now on
+            assert_eq!((right.v, right.q), (left.v, left.q));
+        }
+    }
+}
+
 #[test]
 fn a_load_early_in_the_swing_is_a_stumble_met_by_knee_flexion_and_dorsiflexion() {
     let run = |stumble_flexion: f64| {
