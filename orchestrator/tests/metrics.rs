@@ -303,10 +303,9 @@ fn a_freeze_scores_in_full_only_if_the_body_stops_within_two_seconds() {
     assert_eq!(no_freeze.score.stop, 1.0);
 }
 
-#[test]
-fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_hold_limits() {
-    // a stepping walk within every limit: 3 strides in a 4 s window, alternating, no fall
-    let walk = GaitMetrics {
+/// A stepping walk within every limit: 3 strides in a 4 s window, alternating, no fall.
+fn walk_within_limits() -> GaitMetrics {
+    GaitMetrics {
         window_start: 2.0,
         window_end: 6.0,
         mean_forward_speed: 1.2,
@@ -317,7 +316,12 @@ fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_h
         pelvis_vertical_excursion: 0.05,
         similarity: 0.7,
         ..GaitMetrics::default()
-    };
+    }
+}
+
+#[test]
+fn the_similarity_objective_counts_slip_speed_and_excursion_only_past_the_must_hold_limits() {
+    let walk = walk_within_limits();
     let of = |objective, m: &GaitMetrics| Score::under(objective, m, 6.0);
     // the gait score pays for any slip, the similarity objective not under 0.05 m/s
     assert_eq!(of(Objective::Score, &walk).slip, 1.0 / (1.0 + 0.6f64.powi(2)));
@@ -425,19 +429,11 @@ fn the_must_hold_objective_scores_a_freeze_by_its_checks_alone() {
 
 #[test]
 fn the_checks_objective_scores_a_walk_by_its_must_holds_alone() {
-    // a walk inside every limit with a margin: 3 strides in the 4 s window, alternating
+    // a walk inside every limit with a margin
     let walk = GaitMetrics {
-        window_start: 2.0,
-        window_end: 6.0,
-        mean_forward_speed: 1.2,
-        stride_count: 3.0,
-        alternating: true,
-        time_survived: 6.0,
-        stance_foot_slip: 0.03,
-        pelvis_vertical_excursion: 0.05,
         mean_harness_share_of_body_weight: 0.1,
         similarity: 0.78,
-        ..GaitMetrics::default()
+        ..walk_within_limits()
     };
     let of = |m: &GaitMetrics| Score::under(Objective::Checks, m, 7.0).total;
     assert_eq!(of(&walk), 1.0);

@@ -426,14 +426,29 @@ fn bad_parameters_and_inputs_are_named() {
     assert!(net.step(&Inputs::default(), -1.0).is_err());
 }
 
-/// Inputs with the right foot loaded by `load`·BW (heel and toe halves), the left unloaded.
-fn right_foot_load(load: f64) -> Inputs {
+/// Inputs with the feet loaded by `right`·BW and `left`·BW (heel and toe halves).
+fn feet_load(right: f64, left: f64) -> Inputs {
     let bw = SensorParams::default().body_weight;
     Inputs {
-        heel_force: [0.5 * load * bw, 0.0],
-        toe_force: [0.5 * load * bw, 0.0],
+        heel_force: [0.5 * right * bw, 0.5 * left * bw],
+        toe_force: [0.5 * right * bw, 0.5 * left * bw],
         ..Inputs::default()
     }
+}
+
+/// The right foot loaded by `load`·BW, the left unloaded.
+fn right_foot_load(load: f64) -> Inputs {
+    feet_load(load, 0.0)
+}
+
+/// A network whose legs have swung unloaded for 0.7 s (the rhythm running freely), and its cycle.
+fn swinging_freely(p: Params) -> (Network, rhythm::LimitCycle) {
+    let mut net = Network::new(p, &feet_load(0.0, 0.0)).unwrap();
+    let cycle = *net.limit_cycle().unwrap();
+    for _ in 0..700 {
+        net.step(&feet_load(0.0, 0.0), 0.001).unwrap();
+    }
+    (net, cycle)
 }
 
 #[test]
@@ -443,12 +458,7 @@ fn touchdown_resets_the_legs_phases_only_when_switched_on() {
             p.stance.reset = reset;
             p.stance.reset_phase = 0.25;
         });
-        let mut net = Network::new(p, &right_foot_load(0.0)).unwrap();
-        let cycle = *net.limit_cycle().unwrap();
-        // swing for a while: the rhythm runs freely
-        for _ in 0..700 {
-            net.step(&right_foot_load(0.0), 0.001).unwrap();
-        }
+        let (mut net, cycle) = swinging_freely(p);
         assert_eq!(net.stance(), [false, false]);
         let left_before = *net.rg_state(LEFT, HIP1);
         let free = {
@@ -472,16 +482,6 @@ fn touchdown_resets_the_legs_phases_only_when_switched_on() {
     }
 }
 
-/// Both feet loaded by `load`·BW.
-fn both_feet_load(load: f64) -> Inputs {
-    let bw = SensorParams::default().body_weight;
-    Inputs {
-        heel_force: [0.5 * load * bw; 2],
-        toe_force: [0.5 * load * bw; 2],
-        ..Inputs::default()
-    }
-}
-
 #[test]
 fn legs_loaded_at_once_keep_their_antiphase_only_with_the_contralateral_reset() {
     for contra in [false, true] {
@@ -490,13 +490,9 @@ fn legs_loaded_at_once_keep_their_antiphase_only_with_the_contralateral_reset() 
             p.stance.reset_phase = 0.25;
             p.stance.reset_contra = contra;
         });
-        let mut net = Network::new(p, &both_feet_load(0.0)).unwrap();
-        let cycle = *net.limit_cycle().unwrap();
-        for _ in 0..700 {
-            net.step(&both_feet_load(0.0), 0.001).unwrap();
-        }
+        let (mut net, cycle) = swinging_freely(p);
         // both feet touch down in the same step (a body hanging in the harness)
-        net.step(&both_feet_load(1.0), 0.02).unwrap();
+        net.step(&feet_load(1.0, 1.0), 0.02).unwrap();
         assert_eq!(net.stance(), [true, true]);
         let at = |shift: f64| rhythm::state_at_phase(&p.rg, &cycle, p.cpg[HIP1].phase + 0.25 + shift);
         let (right, left) = (*net.rg_state(RIGHT, HIP1), *net.rg_state(LEFT, HIP1));
