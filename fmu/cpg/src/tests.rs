@@ -145,14 +145,16 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
         reference.iter().flatten().all(|x| x.is_finite()),
         "an output is not written"
     );
-    // thresholds and the stumble reflex, which needs a lift-off and a load within the swing:
-    // their wiring is checked in `stance_thresholds_reach_the_network`
+    // thresholds, the stumble reflex (it needs a lift-off and a load within the swing) and the
+    // keep-one rule (both feet unloaded at once after a stance): their wiring is checked in
+    // `stance_thresholds_reach_the_network`, their effect in the network's tests
     let thresholds = [
         "stance.load_on",
         "stance.load_off",
         "stance.dwell",
         "stance.swing_min",
         "reflex.stumble_flexion",
+        "stance.keep_one",
     ];
     for var in MODEL
         .variables
@@ -187,10 +189,13 @@ fn stance_thresholds_reach_the_network() {
     v.set(vr::STANCE_DWELL, 0.11);
     v.set(vr::STANCE_SWING_MIN, 0.27);
     v.set(vr::REFLEX_STUMBLE_FLEXION, 0.23);
+    assert!(!params_from(&v).stance.keep_one);
+    v.set(vr::STANCE_KEEP_ONE, 1.0);
     let p = params_from(&v);
     let s = p.stance;
     assert_eq!((s.load_on, s.load_off, s.dwell, s.swing_min), (0.31, 0.21, 0.11, 0.27));
     assert_eq!(p.reflex.stumble_flexion, 0.23);
+    assert!(s.keep_one);
 }
 
 #[test]
