@@ -50,8 +50,10 @@ fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
     sel.iter().sum::<f64>() / sel.len() as f64
 }
 
+/// Not ignored: `robust-walk.ssv` holds these checks with every searched value moved ±0.3 %
+/// (8 of 8 random draws) and, but for one S_kin, with any one moved ±1 %; its S_kin margin is
+/// small (0.756 against 0.75). Issue 6 is still open: `freezing` runs another set.
 #[test]
-#[ignore = "issue 6 open: passes on its own parameter set (not freezing's), and kinematics-10.ssv falls in 4 of 8 runs with its values moved ±0.3 % (README); run with --ignored"]
 fn normal_walks_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
     let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
