@@ -603,16 +603,14 @@ pub enum Objective {
 }
 
 /// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
-/// of survival (as in [`freeze_must_hold`]), g_steps (the score's: strides and alternation),
+/// of the score's `survive` and g_`steps` (strides and alternation),
 /// h(v̄; 1.4, 0.1) · h(−v̄; −0.8, 0.1), h(slip; 0.045, 0.01), h(−S_kin; −0.76, 0.02),
 /// h(excursion; 7.5 cm, 1 cm) and h(harness share; 0.25, 0.05), each limit a little inside the
 /// must-hold's (S_kin ≥ 0.75, slip < 0.05 m/s, excursion ≤ 8 cm, harness < 30 %).
-pub fn walk_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
-    let s = Score::of(m, run_duration);
-    let survive = if m.fell { s.survive } else { 1.0 };
+pub fn walk_must_hold(m: &GaitMetrics, survive: f64, steps: f64) -> f64 {
     let v = m.mean_forward_speed;
     survive
-        * s.steps
+        * steps
         * hinge(v, 1.4, 0.1)
         * hinge(-v, -0.8, 0.1)
         * hinge(m.stance_foot_slip, 0.045, 0.01)
@@ -622,7 +620,7 @@ pub fn walk_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
 }
 
 /// The freezing must-holds as a score in [0, 1] (see [`Objective::MustHold`]): the product of
-/// - survival: 1 without a fall, else 0.1 · (t_survived / duration)³ (as the gait score's);
+/// - the score's `survive`: 1 without a fall, else 0.1 · (t_survived / duration)³;
 /// - per window, the stop: h(t_stop; 1.9 s, 0.2 s), t_stop the window's length if the body never
 ///   stops (the seed stops within 2 s);
 /// - per window, the silence: h(mean excitation; 0.04, 0.01) (must be ≤ 0.05);
@@ -632,15 +630,10 @@ pub fn walk_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
 /// with h the one-sided hinge of [`Score`]. The margins (1.9 s, 0.04, 0.8 m/s) are there because a
 /// set found at the limit itself stopped 20 ms inside it, which another start or machine can undo.
 /// 0 for a freeze window without the CPG's signals.
-pub fn freeze_must_hold(m: &GaitMetrics, run_duration: f64) -> f64 {
+pub fn freeze_must_hold(m: &GaitMetrics, survive: f64) -> f64 {
     if m.freezes.len() != m.freeze_stop_times.len() {
         return 0.0;
     }
-    let survive = if m.fell {
-        0.1 * (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
-    } else {
-        1.0
-    };
     let windows: f64 = m
         .freezes
         .iter()
@@ -697,9 +690,9 @@ impl Score {
             .product();
         let freezing = !m.freeze_stop_times.is_empty();
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
-            freeze_must_hold(m, run_duration)
+            freeze_must_hold(m, survive)
         } else if objective == Objective::Checks {
-            walk_must_hold(m, run_duration)
+            walk_must_hold(m, survive, steps)
         } else {
             must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
         };

@@ -542,6 +542,12 @@ pub fn problem(
         Ok(())
     };
     replace(&mut scenario)?;
+    // another scenario of the search, its `--start` sets replaced too
+    let read_other = |file: &Path, option: &str| -> Result<Scenario, String> {
+        let mut other = Scenario::read(file).map_err(|e| format!("{option}: {e}"))?;
+        replace(&mut other)?;
+        Ok(other)
+    };
     let base_settings = settings(&system, &scenario)?;
     let named = |settings: &[Setting]| -> Vec<(String, f64)> {
         settings
@@ -562,11 +568,7 @@ pub fn problem(
                 other.parameters.insert(component.clone(), file.clone());
                 other
             }
-            Also::Scenario(file) => {
-                let mut other = Scenario::read(file).map_err(|e| format!("--also-scenario: {e}"))?;
-                replace(&mut other)?;
-                other
-            }
+            Also::Scenario(file) => read_other(file, "--also-scenario")?,
             Also::Perturbed { size, of, .. } => {
                 if !(size.is_finite() && *size > 0.0 && *size < 1.0) {
                     return Err(format!(
@@ -575,11 +577,7 @@ pub fn problem(
                 }
                 match of {
                     None => scenario.clone(),
-                    Some(file) => {
-                        let mut other = Scenario::read(file).map_err(|e| format!("--also-perturbed: {e}"))?;
-                        replace(&mut other)?;
-                        other
-                    }
+                    Some(file) => read_other(file, "--also-perturbed")?,
                 }
             }
         };

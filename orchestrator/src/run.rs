@@ -224,10 +224,14 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     let window = scoring_window_start(scenario);
     let windows = freeze_windows(scenario);
     let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window, &windows);
-    let freezing = windows
-        .iter()
-        .filter_map(|w| crate::metrics::freeze_metrics(&recorded, *w))
-        .collect();
+    // the gait metrics hold them already; a run without the body's signals has none of those
+    let freezing = match &metrics {
+        Some(m) => m.freezes.clone(),
+        None => windows
+            .iter()
+            .filter_map(|w| crate::metrics::freeze_metrics(&recorded, *w))
+            .collect(),
+    };
     let summary = Summary {
         scenario: scenario.name.clone(),
         system: opts.system.display().to_string(),

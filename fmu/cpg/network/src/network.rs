@@ -348,11 +348,10 @@ impl Network {
         self.time += dt;
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
-            let other_stance = self.legs[1 - side].stance;
-            let touchdown = self.legs[side].update(&p.stance, load, self.time, other_stance);
+            let other = self.legs[1 - side];
+            let touchdown = self.legs[side].update(&p.stance, load, self.time, other.stance);
             // a touchdown just after the other leg's (both feet loaded at once) is the second of
             // the pair: half a period on, with `reset.contra`
-            let other = self.legs[1 - side];
             let second = p.stance.reset_contra && other.stance && self.time - other.since < p.stance.dwell;
             let to = if second { &self.reset_contra_to } else { &self.reset_to };
             if let (true, true, Some(reset)) = (touchdown, p.stance.reset, to) {
