@@ -50,9 +50,22 @@ fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
     sel.iter().sum::<f64>() / sel.len() as f64
 }
 
-/// Not ignored: `robust-walk.ssv` holds these checks with every searched value moved ±0.3 %
-/// (8 of 8 random draws) and, but for one S_kin, with any one moved ±1 %; its S_kin margin is
-/// small (0.756 against 0.75). Issue 6 is still open: `freezing` runs another set.
+/// The seed ran both experiments with one controller: `normal` and `freezing` name the same CPG
+/// parameter set, and neither sets a CPG value on top of it (only θMLR's schedule differs).
+#[test]
+fn both_experiments_run_one_cpg_parameter_set() {
+    let read = |name: &str| Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap();
+    let (walk, freeze) = (read("normal"), read("freezing"));
+    let set = |s: &Scenario| s.parameters["cpg"].canonicalize().unwrap();
+    assert_eq!(set(&walk), set(&freeze));
+    for s in [&walk, &freeze] {
+        let cpg: Vec<&String> = s.set.keys().filter(|k| k.starts_with("cpg.")).collect();
+        assert!(cpg.is_empty(), "{} sets {cpg:?}", s.name);
+    }
+}
+
+/// `walk-freeze.ssv` holds these checks with every searched value moved ±0.3 % (8 of 8 random
+/// draws) and S_kin 0.765 against 0.75.
 #[test]
 fn normal_walks_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
@@ -92,8 +105,8 @@ fn normal_walks_like_the_seed() {
     );
 }
 
-/// Not ignored: `robust-freeze.ssv` holds these checks with every searched value moved ±0.3 %
-/// (8 of 8 random draws) and with any one moved ±1 %, and stops 86 ms inside its limit.
+/// The same set (`both_experiments_run_one_cpg_parameter_set`) holds these checks with every
+/// searched value moved ±0.3 % (8 of 8 random draws), in the harness whose trolley brakes.
 #[test]
 fn freezing_stops_and_restarts_like_the_seed() {
     let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();

@@ -370,7 +370,8 @@ fn parameter_files_expand_in_place() {
 #[test]
 fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
-    sc.duration = 2.6;
+    // long enough for S_kin: in 2.6 s (3.6 s episodes) S_kin is 0 and both runs score the same gates
+    sc.duration = 4.0;
     // bounds 0:1, so that a value is its point of the unit cube exactly
     let names = vec!["cpg.ankle.w_m".to_string(), "cpg.reflex.vas_swing".to_string()];
     let bounds = [
@@ -415,7 +416,7 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     let alone = problem_for(sc.clone(), Some(names.clone()), &bounds).unwrap();
     let at_moved = eval(&alone, &moved);
     assert_eq!(both.start_scores, vec![eval(&alone, &x).score, at_moved.score]);
-    assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait");
+    assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait: {:?}", both.start_scores);
     // the same draw on another scenario: that scenario at the moved values
     let normal = root().join("scenarios/normal.toml");
     let q = perturbing(Some(normal.clone()));

@@ -64,6 +64,7 @@ pub fn body_params(v: &Values) -> BodyParams {
             stiffness: v.get(vr::HARNESS_STIFFNESS),
             damping: v.get(vr::HARNESS_DAMPING),
             rest_height: 0.0,
+            trolley_friction: v.get(vr::HARNESS_TROLLEY_FRICTION),
         },
         limits: LimitParams {
             enabled: flag(v, vr::LIMITS_ENABLED),

@@ -28,6 +28,8 @@ pub struct HarnessParams {
     pub damping: f64,
     /// Height (m) of the attachment point below which the harness pulls.
     pub rest_height: f64,
+    /// Trolley rolling resistance: horizontal braking up to this × the harness force.
+    pub trolley_friction: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -69,6 +71,7 @@ impl Default for BodyParams {
                 stiffness: 2000.0,
                 damping: 1000.0,
                 rest_height: 1.3,
+                trolley_friction: 0.0,
             },
             limits: LimitParams {
                 enabled: true,
@@ -439,12 +442,15 @@ impl BodyModel {
         let h = &self.params.harness;
         if h.enabled {
             let p = pose.point(PELVIS, HARNESS_IN_PELVIS);
-            let vy = velocity(PELVIS, p)[1];
+            let [vx, vy] = velocity(PELVIS, p);
             if p[1] < h.rest_height {
                 let f = (h.stiffness * (h.rest_height - p[1]) - h.damping * vy).max(0.0);
-                apply(gen, PELVIS, p, [0.0, f]);
+                let brake = h.trolley_friction * f;
+                let fx = -brake * (vx / TROLLEY_SPEED).tanh();
+                apply(gen, PELVIS, p, [fx, f]);
                 if let (Some(l), true) = (lin.as_deref_mut(), f > 0.0) {
-                    l.add_point_damping(&pose.jacobian(PELVIS, p), [[0.0, 0.0], [0.0, -h.damping]]);
+                    let slope_x = -brake / TROLLEY_SPEED / (vx / TROLLEY_SPEED).cosh().powi(2);
+                    l.add_point_damping(&pose.jacobian(PELVIS, p), [[slope_x, 0.0], [0.0, -h.damping]]);
                 }
                 if let Some(rep) = report.as_deref_mut() {
                     rep.harness_force = f;
@@ -603,6 +609,11 @@ impl BodyModel {
         self.pose(q).point(PELVIS, HARNESS_IN_PELVIS)[1]
     }
 }
+
+/// Speed (m/s) over which the trolley's rolling resistance is regularized: smooth for the
+/// linearly implicit step (its slope μ·T/0.05 goes into the damping), and a hanging body
+/// creeps at most at a few mm/s.
+const TROLLEY_SPEED: f64 = 0.05;
 
 /// The harness pulls vertically at the upper trunk (shoulder height, pelvis frame), above the
 /// trunk's centre of mass, so that a body hanging in it is held upright like a pendulum.
