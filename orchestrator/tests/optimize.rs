@@ -416,7 +416,11 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     let alone = problem_for(sc.clone(), Some(names.clone()), &bounds).unwrap();
     let at_moved = eval(&alone, &moved);
     assert_eq!(both.start_scores, vec![eval(&alone, &x).score, at_moved.score]);
-    assert_ne!(both.start_scores[0], both.start_scores[1], "5 % moves the gait: {:?}", both.start_scores);
+    assert_ne!(
+        both.start_scores[0], both.start_scores[1],
+        "5 % moves the gait: {:?}",
+        both.start_scores
+    );
     // the same draw on another scenario: that scenario at the moved values
     let normal = root().join("scenarios/normal.toml");
     let q = perturbing(Some(normal.clone()));

@@ -118,6 +118,12 @@ fn restored_state_continues_bit_exactly_in_a_fresh_instance() {
     // the default fixed step and an error-controlled method (whose step size is part of the state)
     restore_continues_bit_exactly(&[]);
     restore_continues_bit_exactly(&[(vr::INTEGRATOR_METHOD, 0.0)]);
+    // a taut harness whose trolley brakes (the freezing scenario's)
+    restore_continues_bit_exactly(&[
+        (vr::HARNESS_DROP, -0.05),
+        (vr::HARNESS_STIFFNESS, 20000.0),
+        (vr::HARNESS_TROLLEY_FRICTION, 0.3),
+    ]);
 }
 
 fn restore_continues_bit_exactly(settings: &[(u32, f64)]) {
