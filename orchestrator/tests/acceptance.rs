@@ -13,9 +13,13 @@ fn root() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
 }
 
+fn committed_scenario(name: &str) -> Scenario {
+    Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap()
+}
+
 /// Run a committed scenario, optionally longer than written; the recorded signals.
 fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
-    let mut sc = Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap();
+    let mut sc = committed_scenario(name);
     if let Some(d) = duration {
         sc.duration = d;
     }
@@ -54,8 +58,7 @@ fn mean_between(s: &Signals, name: &str, a: f64, b: f64) -> f64 {
 /// parameter set, and neither sets a CPG value on top of it (only θMLR's schedule differs).
 #[test]
 fn both_experiments_run_one_cpg_parameter_set() {
-    let read = |name: &str| Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap();
-    let (walk, freeze) = (read("normal"), read("freezing"));
+    let (walk, freeze) = (committed_scenario("normal"), committed_scenario("freezing"));
     let set = |s: &Scenario| s.parameters["cpg"].canonicalize().unwrap();
     assert_eq!(set(&walk), set(&freeze));
     for s in [&walk, &freeze] {

@@ -446,10 +446,11 @@ impl BodyModel {
             if p[1] < h.rest_height {
                 let f = (h.stiffness * (h.rest_height - p[1]) - h.damping * vy).max(0.0);
                 let brake = h.trolley_friction * f;
-                let fx = -brake * (vx / TROLLEY_SPEED).tanh();
+                let rolling = vx / TROLLEY_SPEED;
+                let fx = -brake * rolling.tanh();
                 apply(gen, PELVIS, p, [fx, f]);
                 if let (Some(l), true) = (lin.as_deref_mut(), f > 0.0) {
-                    let slope_x = -brake / TROLLEY_SPEED / (vx / TROLLEY_SPEED).cosh().powi(2);
+                    let slope_x = -brake / TROLLEY_SPEED / rolling.cosh().powi(2);
                     l.add_point_damping(&pose.jacobian(PELVIS, p), [[slope_x, 0.0], [0.0, -h.damping]]);
                 }
                 if let Some(rep) = report.as_deref_mut() {

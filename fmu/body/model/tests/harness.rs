@@ -36,10 +36,12 @@ fn moving(vx: f64) -> [f64; NQ] {
 
 #[test]
 fn a_taut_harness_brakes_with_mu_times_its_force_and_a_slack_one_not_at_all() {
+    let (free, q) = hanging(0.0, 0.05);
+    let (braked, _) = hanging(MU, 0.05);
+    let (free_slack, q_slack) = hanging(0.0, -0.05);
+    let (braked_slack, _) = hanging(MU, -0.05);
     for vx in [-1.0, -0.02, 0.0, 0.01, 0.05, 0.3, 1.5] {
         let u = moving(vx);
-        let (free, q) = hanging(0.0, 0.05);
-        let (braked, _) = hanging(MU, 0.05);
         let (g0, t0) = gen_and_harness(&free, &q, &u);
         let (g1, t1) = gen_and_harness(&braked, &q, &u);
         assert_eq!(t0, t1, "the friction leaves the vertical force alone");
@@ -54,10 +56,8 @@ fn a_taut_harness_brakes_with_mu_times_its_force_and_a_slack_one_not_at_all() {
         assert!(fx.abs() <= MU * t1 + 1e-9, "never more than μ·T");
         assert_eq!(g1[TY], g0[TY], "the vertical generalized force is unchanged at vx {vx}");
 
-        let (free_slack, q) = hanging(0.0, -0.05);
-        let (braked_slack, _) = hanging(MU, -0.05);
-        let (s0, ts) = gen_and_harness(&free_slack, &q, &u);
-        let (s1, _) = gen_and_harness(&braked_slack, &q, &u);
+        let (s0, ts) = gen_and_harness(&free_slack, &q_slack, &u);
+        let (s1, _) = gen_and_harness(&braked_slack, &q_slack, &u);
         assert_eq!(ts, 0.0);
         assert_eq!(s0, s1, "slack: no braking at vx {vx}");
     }
