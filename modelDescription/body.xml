@@ -22,6 +22,7 @@
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="s/m"><BaseUnit s="1" m="-1"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="initialization, resets, state save and restore"/>
@@ -461,6 +462,7 @@
     <!-- 427 --><ScalarVariable name="foot_l.heel.contact_vx" valueReference="426" description="forward velocity of the contact point (lowest point) of the heel sphere while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- 428 --><ScalarVariable name="foot_l.toe.contact_vx" valueReference="427" description="forward velocity of the contact point (lowest point) of the two toe spheres (normal-force weighted) while it touches the floor, 0 otherwise: its slip, without the rolling of the sphere centre" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- 429 --><ScalarVariable name="harness.trolley_friction" valueReference="428" description="rolling-resistance coefficient of the trolley the harness rope hangs from: while the harness pulls with force T it brakes the attachment horizontally with up to this × T (regularized over 0.05 m/s); 0 = a frictionless trolley" causality="parameter" variability="fixed"><Real start="0.0" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 430 --><ScalarVariable name="body.mass" valueReference="429" description="total mass of the body's segments; the weight that ground and harness forces are judged against is this × 9.80665 m/s²" causality="calculatedParameter" variability="fixed" initial="calculated"><Real unit="kg"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1142,6 +1144,7 @@
       <Unknown index="426"/>
       <Unknown index="427"/>
       <Unknown index="428"/>
+      <Unknown index="430"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

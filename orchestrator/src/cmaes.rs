@@ -40,8 +40,11 @@ pub struct Cmaes {
     /// the standard normal samples of the last `ask`, needed by `tell`
     last_z: Vec<Vec<f64>>,
     pub best_x: Vec<f64>,
+    /// +∞ until the first `tell`
+    #[serde(with = "crate::json_float")]
     pub best_f: f64,
     /// fitness values of the last generations (for the stopping test)
+    #[serde(with = "crate::json_float::vec")]
     history: Vec<f64>,
 }
 
@@ -54,12 +57,17 @@ pub enum Stop {
     StepTolerance(f64),
 }
 
+/// Hansen's default population for `n` dimensions: 4 + ⌊3 ln n⌋.
+pub fn default_population(n: usize) -> usize {
+    4 + (3.0 * (n.max(1) as f64).ln()).floor() as usize
+}
+
 impl Cmaes {
-    /// Start at `x0` with step size `sigma0`; λ defaults to 4 + ⌊3 ln n⌋.
+    /// Start at `x0` with step size `sigma0`; λ defaults to [`default_population`].
     pub fn new(x0: Vec<f64>, sigma0: f64, seed: u64, lambda: Option<usize>) -> Cmaes {
         let n = x0.len();
         let nf = n as f64;
-        let lambda = lambda.unwrap_or(4 + (3.0 * nf.ln()).floor() as usize).max(2);
+        let lambda = lambda.unwrap_or_else(|| default_population(n)).max(2);
         let mu = lambda / 2;
         let raw: Vec<f64> = (0..mu)
             .map(|i| (mu as f64 + 0.5).ln() - ((i + 1) as f64).ln())

@@ -4,6 +4,7 @@
 
 pub mod cmaes;
 pub mod fmu;
+pub mod json_float;
 pub mod master;
 pub mod metrics;
 pub mod motion;
@@ -15,3 +16,4 @@ pub mod ssd;
 pub mod ssp;
 pub mod ssv;
 pub mod system;
+pub mod values;

@@ -213,6 +213,21 @@ impl Master {
             .collect()
     }
 
+    /// The body's weight: its FMU's `body.mass` × standard gravity, when the system has a
+    /// component `body` that says its mass (the metrics judge loads against it, so that they
+    /// follow a scaled body).
+    pub fn body_weight(&mut self) -> Option<f64> {
+        let c = self.system.component("body")?;
+        let vr = self.system.components[c]
+            .fmu
+            .description()
+            .variable("body.mass")?
+            .value_reference;
+        let mut mass = [0.0];
+        self.instances[c].get_real(&[vr], &mut mass).ok()?;
+        Some(mass[0] * crate::metrics::STANDARD_GRAVITY)
+    }
+
     pub fn instance(&mut self, c: usize) -> &mut Instance {
         &mut self.instances[c]
     }

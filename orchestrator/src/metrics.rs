@@ -16,8 +16,8 @@ use serde::Serialize;
 use std::path::Path;
 
 pub const N: usize = 100;
-/// Body weight of the model (75.337 kg).
-pub const BODY_WEIGHT: f64 = 738.8;
+/// g₀ (m/s²): a body's weight is its mass times this, whatever gravity a run simulates.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
 const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
 /// The human reference: per joint (hip, knee, ankle) the mean over one cycle, N points, degrees.
@@ -314,8 +314,14 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 /// body weight on average over the last 0.5 s, except within `holds` (and 1 s after each): the
 /// windows where the descending command freezes the gait and the harness is meant to hold the
 /// silent body (the seed's freezing of gait). Returns the sample index.
-pub fn first_fall(t: &[f64], pelvis_height: &[f64], harness: &[f64], holds: &[(f64, f64)]) -> Option<usize> {
-    let mut watch = FallWatch::new(pelvis_height.first().copied()?, holds);
+pub fn first_fall(
+    t: &[f64],
+    pelvis_height: &[f64],
+    harness: &[f64],
+    holds: &[(f64, f64)],
+    body_weight: f64,
+) -> Option<usize> {
+    let mut watch = FallWatch::new(pelvis_height.first().copied()?, holds, body_weight);
     (0..t.len()).find(|&i| watch.push(t[i], pelvis_height[i], harness[i]))
 }
 
@@ -326,19 +332,22 @@ pub struct FallWatch {
     sum: f64,
     first: Option<f64>,
     holds: Vec<(f64, f64)>,
+    /// N: more than half of it on the harness for 0.5 s is a fall
+    body_weight: f64,
 }
 
 /// How long after a hold window the harness may still carry the body (getting up again).
 pub const HOLD_RECOVERY: f64 = 1.0;
 
 impl FallWatch {
-    pub fn new(start_height: f64, holds: &[(f64, f64)]) -> FallWatch {
+    pub fn new(start_height: f64, holds: &[(f64, f64)], body_weight: f64) -> FallWatch {
         FallWatch {
             start_height,
             window: std::collections::VecDeque::new(),
             sum: 0.0,
             first: None,
             holds: holds.to_vec(),
+            body_weight,
         }
     }
 
@@ -354,7 +363,7 @@ impl FallWatch {
         let carried = self.sum / self.window.len() as f64;
         let full_window = t - first >= 0.5 - 1e-9;
         let held = self.holds.iter().any(|(a, b)| t >= *a && t < b + HOLD_RECOVERY);
-        pelvis_height < 0.7 * self.start_height || (full_window && !held && carried > 0.5 * BODY_WEIGHT)
+        pelvis_height < 0.7 * self.start_height || (full_window && !held && carried > 0.5 * self.body_weight)
     }
 }
 
@@ -369,6 +378,8 @@ pub fn metrics(
     let t = &s.time;
     let g = |n: &str| s.get(&format!("body.{n}"));
     let (tx, ty) = (g("pelvis.tx")?, g("pelvis.ty")?);
+    // loads are judged against the weight of the body that ran (it follows a mass scale)
+    let body_weight = s.body_weight?;
     let end = *t.last()?;
     let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= window_start - 1e-12).collect();
     let mut m = GaitMetrics {
@@ -378,11 +389,11 @@ pub fn metrics(
     };
     // falls: pelvis below 70 % of its start height, or the harness carrying most of the weight
     let harness = g("harness.force")?;
-    let fall_at = first_fall(t, ty, harness, holds);
+    let fall_at = first_fall(t, ty, harness, holds, body_weight);
     m.fell = fall_at.is_some();
     m.time_survived = fall_at.map_or(end - t[0], |i| t[i] - t[0]);
     m.peak_harness_force = harness.iter().cloned().fold(0.0, f64::max);
-    m.mean_harness_share_of_body_weight = mean(idx.iter().map(|&i| harness[i])) / BODY_WEIGHT;
+    m.mean_harness_share_of_body_weight = mean(idx.iter().map(|&i| harness[i])) / body_weight;
     if let (Some(&a), Some(&b)) = (idx.first(), idx.last()) {
         if t[b] > t[a] {
             m.mean_forward_speed = (tx[b] - tx[a]) / (t[b] - t[a]);
@@ -402,12 +413,12 @@ pub fn metrics(
     // per foot: its heel strikes and its brief contacts in the window
     let foot_events = |side: &str| -> Option<(Vec<f64>, usize)> {
         let (heel, toe) = foot_forces(side)?;
-        let strikes = heel_strikes(t, heel, toe, BODY_WEIGHT)
+        let strikes = heel_strikes(t, heel, toe, body_weight)
             .into_iter()
             .filter(|x| *x >= window_start)
             .collect();
         let load: Vec<f64> = heel.iter().zip(toe).map(|(h, t)| h + t).collect();
-        Some((strikes, brief_contacts(t, &load, BODY_WEIGHT, window_start)))
+        Some((strikes, brief_contacts(t, &load, body_weight, window_start)))
     };
     let ((sr, brief_r), (sl, brief_l)) = (foot_events("r")?, foot_events("l")?);
     m.brief_foot_contacts = brief_r + brief_l;
@@ -431,7 +442,7 @@ pub fn metrics(
     // stance and double support from the foot loads
     let load = |side: &str| g(&format!("foot_{side}.grf.y"));
     let (lr, ll) = (load("r")?, load("l")?);
-    let on = 0.05 * BODY_WEIGHT;
+    let on = 0.05 * body_weight;
     if !idx.is_empty() && m.stride_time.is_some() {
         m.stance_percent = Some(100.0 * mean(idx.iter().map(|&i| (lr[i] > on) as u8 as f64)));
         m.double_support_percent = Some(100.0 * mean(idx.iter().map(|&i| (lr[i] > on && ll[i] > on) as u8 as f64)));

@@ -202,19 +202,27 @@ impl std::fmt::Display for Also {
 /// the mean over all starts.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Evaluation {
+    #[serde(with = "crate::json_float")]
     pub score: f64,
     /// the score from each start, the scenario's own first (absent in older checkpoints)
-    #[serde(default)]
+    #[serde(default, with = "crate::json_float::vec")]
     pub start_scores: Vec<f64>,
+    #[serde(with = "crate::json_float")]
     pub similarity: f64,
+    #[serde(with = "crate::json_float")]
     pub survive: f64,
+    #[serde(with = "crate::json_float")]
     pub speed: f64,
+    #[serde(with = "crate::json_float")]
     pub steps: f64,
+    #[serde(with = "crate::json_float")]
     pub slip: f64,
     /// the joint-limit factor of the score (absent in checkpoints of older searches)
-    #[serde(default)]
+    #[serde(default, with = "crate::json_float")]
     pub limits: f64,
+    #[serde(with = "crate::json_float")]
     pub mean_forward_speed: f64,
+    #[serde(with = "crate::json_float")]
     pub simulated: f64,
 }
 
@@ -286,7 +294,9 @@ impl Problem {
                 v,
             ));
         }
-        let duration = sc.duration + 1.0;
+        // one second more, in whole steps: the last step must end on the grid, not past the stop
+        let extra_steps = (1.0 / sc.step - 1e-9).ceil() as usize;
+        let duration = sc.duration + extra_steps as f64 * sc.step;
         let config = MasterConfig {
             start: sc.start,
             step: sc.step,
@@ -324,8 +334,9 @@ impl Problem {
         };
         record(&m, &mut cols, &mut time);
         let holds = crate::run::freeze_windows(sc);
-        let mut watch = FallWatch::new(m.outputs(body)[ty], &holds);
-        let steps = (duration / sc.step - 1e-9).ceil() as usize;
+        let body_weight = m.body_weight().ok_or("the body says no body.mass")?;
+        let mut watch = FallWatch::new(m.outputs(body)[ty], &holds, body_weight);
+        let steps = sc.steps() + extra_steps;
         // the gait is scored over the scenario's own window, as `gait run` reports it; the extra
         // second only checks that the gait does not end in a fall, so it is not recorded
         let scored_until = sc.start + sc.duration + 1e-9;
@@ -346,7 +357,8 @@ impl Problem {
             }
         }
         let simulated = m.time() - sc.start;
-        let signals = Signals::from_columns(time, names.into_iter().zip(cols).collect());
+        let signals =
+            Signals::from_columns(time, names.into_iter().zip(cols).collect()).with_body_weight(Some(body_weight));
         let mut gm: GaitMetrics = metrics(
             &signals,
             &self.reference,
@@ -404,6 +416,20 @@ pub struct Checkpoint {
     /// absent in older checkpoints: the mean
     #[serde(default)]
     pub combine: Combine,
+    /// the settings the search was started with, checked on `--resume` (absent in older
+    /// checkpoints: not checked)
+    #[serde(default)]
+    pub settings: Option<SearchSettings>,
+}
+
+/// What a search was started with besides its problem: a resumed search must use the same.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchSettings {
+    pub seed: u64,
+    /// the initial step size
+    pub sigma: f64,
+    /// λ
+    pub population: usize,
 }
 
 /// How a candidate's episode scores make its score (`gait optimize --combine`).
@@ -440,11 +466,17 @@ impl Combine {
 }
 
 impl Checkpoint {
+    /// Write atomically (a temporary file, synced, renamed over the old one), so that a kill at
+    /// any moment leaves either the previous checkpoint or this one; refused if it would not read
+    /// back to the same values.
     pub fn write(&self, path: &Path) -> Result<(), String> {
-        let tmp = path.with_extension("partial");
         let json = serde_json::to_string(self).map_err(|e| e.to_string())?;
-        std::fs::write(&tmp, json).map_err(|e| format!("cannot write the checkpoint {}: {e}", tmp.display()))?;
-        std::fs::rename(&tmp, path).map_err(|e| format!("cannot write the checkpoint {}: {e}", path.display()))
+        let back: Checkpoint = serde_json::from_str(&json)
+            .map_err(|e| format!("the checkpoint would not read back ({e}); not written"))?;
+        if serde_json::to_string(&back).map_err(|e| e.to_string())? != json {
+            return Err("the checkpoint would not read back to the same values; not written".into());
+        }
+        write_atomically(path, json.as_bytes()).map_err(|e| format!("cannot write the checkpoint: {e}"))
     }
 
     pub fn read(path: &Path) -> Result<Checkpoint, String> {
@@ -452,6 +484,79 @@ impl Checkpoint {
             std::fs::read_to_string(path).map_err(|e| format!("cannot read the checkpoint {}: {e}", path.display()))?;
         serde_json::from_str(&text).map_err(|e| format!("checkpoint {}: {e}", path.display()))
     }
+
+    /// What a resumed search would change: one line for each difference (empty: it resumes).
+    pub fn differences(&self, fresh: &Checkpoint) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut differ = |what: &str, then: String, now: String| {
+            if then != now {
+                out.push(format!("{what}: {then} in the checkpoint, {now} now"));
+            }
+        };
+        differ(
+            "scenario",
+            format!("{:?}", self.scenario),
+            format!("{:?}", fresh.scenario),
+        );
+        let names = |c: &Checkpoint| c.dims.iter().map(|d| d.name.clone()).collect::<Vec<_>>();
+        if names(self) != names(fresh) {
+            differ(
+                "searched parameters",
+                format!("{:?}", names(self)),
+                format!("{:?}", names(fresh)),
+            );
+        } else {
+            for (a, b) in self.dims.iter().zip(&fresh.dims) {
+                differ(
+                    &format!("{} (bounds and start)", a.name),
+                    format!("[{}, {}] from {}", a.lo, a.hi, a.start),
+                    format!("[{}, {}] from {}", b.lo, b.hi, b.start),
+                );
+            }
+        }
+        differ(
+            "extra episodes",
+            format!("{:?}", self.extra_starts),
+            format!("{:?}", fresh.extra_starts),
+        );
+        differ(
+            "--start sets",
+            format!("{:?}", self.start_sets),
+            format!("{:?}", fresh.start_sets),
+        );
+        differ(
+            "objective",
+            format!("{:?}", self.objective),
+            format!("{:?}", fresh.objective),
+        );
+        differ(
+            "combination",
+            format!("{:?}", self.combine),
+            format!("{:?}", fresh.combine),
+        );
+        if let (Some(a), Some(b)) = (&self.settings, &fresh.settings) {
+            differ("--seed", a.seed.to_string(), b.seed.to_string());
+            differ("--sigma", a.sigma.to_string(), b.sigma.to_string());
+            differ("--population", a.population.to_string(), b.population.to_string());
+        }
+        out
+    }
+}
+
+/// Replace `path` with `bytes` so that a reader (or a kill) sees the old file or the new one,
+/// never a part: a temporary file beside it, synced to disk, renamed over it.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.partial"));
+    let mut f = std::fs::File::create(&tmp)?;
+    f.write_all(bytes)?;
+    f.sync_all()?;
+    drop(f);
+    std::fs::rename(&tmp, path)
 }
 
 /// Evaluate a generation on `workers` threads, each with its own system (FMU instances); the
@@ -628,10 +733,7 @@ pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &
             }
         }
     }
-    ParameterSet {
-        name: name.into(),
-        values,
-    }
+    ParameterSet::of_numbers(name, values)
 }
 
 /// The components whose parameters the search varies: `cpg` always (its set is the search's
@@ -653,7 +755,7 @@ fn write_best_sets(problem: &Problem, ck: &Checkpoint, out: &Path) -> Result<(),
         for component in searched_components(problem) {
             let set = best_parameter_set(problem, x, &component, &format!("optimized-{}", problem.scenario.name));
             let file = best_set_file(&component);
-            std::fs::write(out.join(&file), set.to_xml()).map_err(|e| format!("writing {file}: {e}"))?;
+            write_atomically(&out.join(&file), set.to_xml().as_bytes()).map_err(|e| format!("writing {file}: {e}"))?;
         }
     }
     Ok(())
@@ -693,6 +795,29 @@ pub struct SearchOptions {
     pub resume: bool,
 }
 
+impl SearchOptions {
+    /// Refuse settings CMA-ES cannot run with, naming the value.
+    pub fn check(&self) -> Result<(), String> {
+        if let Some(p) = self.population {
+            if p < 2 {
+                return Err(format!(
+                    "--population {p}: CMA-ES needs at least 2 candidates per generation"
+                ));
+            }
+        }
+        if !(self.sigma.is_finite() && self.sigma > 0.0 && self.sigma <= 1.0) {
+            return Err(format!(
+                "--sigma {}: the step size is a share of each parameter's range, in (0, 1]",
+                self.sigma
+            ));
+        }
+        if self.workers == 0 {
+            return Err("--workers 0: at least one worker is needed".into());
+        }
+        Ok(())
+    }
+}
+
 /// Run (or resume) a search; `progress` sees the checkpoint after every generation and that
 /// generation's evaluations. Returns the final checkpoint.
 pub fn search(
@@ -700,30 +825,48 @@ pub fn search(
     opts: &SearchOptions,
     mut progress: impl FnMut(&Checkpoint, &[Result<Evaluation, String>]),
 ) -> Result<Checkpoint, String> {
-    std::fs::create_dir_all(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+    opts.check()?;
     let ckpt_path = opts.out.join("checkpoint.json");
-    let name = problem.scenario.name.clone();
     let starts: Vec<String> = problem.extra_starts.iter().map(|s| s.what.to_string()).collect();
+    let population = opts
+        .population
+        .unwrap_or_else(|| crate::cmaes::default_population(problem.dims.len()));
+    let fresh = Checkpoint {
+        scenario: problem.scenario.name.clone(),
+        dims: problem.dims.clone(),
+        es: Cmaes::new(unit_start(&problem.dims), opts.sigma, opts.seed, Some(population)),
+        best: None,
+        history: Vec::new(),
+        extra_starts: starts,
+        start_sets: problem.start_sets.clone(),
+        objective: problem.objective,
+        combine: problem.combine,
+        settings: Some(SearchSettings {
+            seed: opts.seed,
+            sigma: opts.sigma,
+            population,
+        }),
+    };
     let mut ck = if opts.resume {
-        let ck = Checkpoint::read(&ckpt_path)?;
-        if ck.dims != problem.dims
-            || ck.scenario != name
-            || ck.extra_starts != starts
-            || ck.start_sets != problem.start_sets
-        {
+        if !opts.out.is_dir() {
             return Err(format!(
-                "{}: the checkpoint searches other parameters, another scenario or from other starts",
-                ckpt_path.display()
+                "--resume: {} does not exist: nothing to resume (run without --resume to start a search there)",
+                opts.out.display()
             ));
         }
-        if ck.objective != problem.objective || ck.combine != problem.combine {
+        if !ckpt_path.exists() {
             return Err(format!(
-                "{}: the checkpoint's objective is {:?} ({:?}), not {:?} ({:?})",
+                "--resume: {} holds no checkpoint.json: nothing to resume (run without --resume to start a search there)",
+                opts.out.display()
+            ));
+        }
+        let ck = Checkpoint::read(&ckpt_path)?;
+        let differences = ck.differences(&fresh);
+        if !differences.is_empty() {
+            return Err(format!(
+                "--resume: {} was searched with other settings:\n  {}",
                 ckpt_path.display(),
-                ck.objective,
-                ck.combine,
-                problem.objective,
-                problem.combine
+                differences.join("\n  ")
             ));
         }
         ck
@@ -734,18 +877,8 @@ pub fn search(
                 ckpt_path.display()
             ));
         }
-        let es = Cmaes::new(unit_start(&problem.dims), opts.sigma, opts.seed, opts.population);
-        Checkpoint {
-            scenario: name.clone(),
-            dims: problem.dims.clone(),
-            es,
-            best: None,
-            history: Vec::new(),
-            extra_starts: starts,
-            start_sets: problem.start_sets.clone(),
-            objective: problem.objective,
-            combine: problem.combine,
-        }
+        std::fs::create_dir_all(&opts.out).map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+        fresh
     };
     // fail now, not after the first generation, if the checkpoint cannot be written
     ck.write(&ckpt_path)?;
@@ -756,10 +889,15 @@ pub fn search(
         // the start itself competes, so that a search never hands back worse than it was given
         // (it does not enter CMA-ES: the sampled generations are the same with or without it)
         let start = unit_start(&problem.dims);
-        if let Some(Ok(ev)) = evaluate_all(problem, &mut systems, std::slice::from_ref(&start)).pop() {
-            ck.best = Some((start, ev));
-            ck.write(&ckpt_path)?;
-            write_best_sets(problem, &ck, &opts.out)?;
+        match evaluate_all(problem, &mut systems, std::slice::from_ref(&start)).pop() {
+            Some(Ok(ev)) => {
+                ck.best = Some((start, ev));
+                ck.write(&ckpt_path)?;
+                write_best_sets(problem, &ck, &opts.out)?;
+            }
+            // a start that cannot even be set up makes every candidate fail the same way
+            Some(Err(e)) => return Err(format!("the start values cannot be evaluated: {e}")),
+            None => {}
         }
     }
     while ck.es.generation < opts.generations {
@@ -795,5 +933,6 @@ fn write_history(ck: &Checkpoint, out: &Path) -> Result<(), String> {
     let history: Vec<String> = std::iter::once("generation,best_score".to_string())
         .chain(ck.history.iter().map(|(g, s)| format!("{g},{s}")))
         .collect();
-    std::fs::write(out.join("history.csv"), history.join("\n") + "\n").map_err(|e| format!("writing history.csv: {e}"))
+    write_atomically(&out.join("history.csv"), (history.join("\n") + "\n").as_bytes())
+        .map_err(|e| format!("writing history.csv: {e}"))
 }

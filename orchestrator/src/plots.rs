@@ -12,11 +12,19 @@ use std::path::{Path, PathBuf};
 pub struct Signals {
     pub time: Vec<f64>,
     columns: HashMap<String, Vec<f64>>,
+    /// the weight of the body that made them (N), where known: the metrics need it
+    pub body_weight: Option<f64>,
 }
 
 impl Signals {
+    /// Read a run's `signals.csv`. A last row without its line end (a run killed while
+    /// writing) is left out: every row read is whole.
     pub fn read(path: &Path) -> Result<Signals, String> {
-        let mut r = csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let mut bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        if let Some(end) = bytes.iter().rposition(|&b| b == b'\n') {
+            bytes.truncate(end + 1);
+        }
+        let mut r = csv::Reader::from_reader(bytes.as_slice());
         let names: Vec<String> = r
             .headers()
             .map_err(|e| e.to_string())?
@@ -34,7 +42,18 @@ impl Signals {
         Ok(Signals {
             time,
             columns: names.into_iter().zip(cols).collect(),
+            body_weight: None,
         })
+    }
+
+    /// A run folder's signals, with the body weight its `summary.json` records.
+    pub fn read_run(folder: &Path) -> Result<Signals, String> {
+        let signals = Signals::read(&folder.join("signals.csv"))?;
+        let summary: serde_json::Value = std::fs::read_to_string(folder.join("summary.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str(&t).ok())
+            .unwrap_or_default();
+        Ok(signals.with_body_weight(summary["body_weight"].as_f64()))
     }
 
     /// Signals made in memory (tests, synthetic trajectories).
@@ -42,7 +61,13 @@ impl Signals {
         Signals {
             time,
             columns: columns.into_iter().collect(),
+            body_weight: None,
         }
+    }
+
+    /// The same signals, made by a body of this weight (N).
+    pub fn with_body_weight(self, body_weight: Option<f64>) -> Signals {
+        Signals { body_weight, ..self }
     }
 
     pub fn get(&self, name: &str) -> Option<&[f64]> {
@@ -55,6 +80,7 @@ impl Signals {
         Signals {
             time: self.time[..n].to_vec(),
             columns: self.columns.iter().map(|(k, v)| (k.clone(), v[..n].to_vec())).collect(),
+            body_weight: self.body_weight,
         }
     }
 }

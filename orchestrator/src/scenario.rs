@@ -12,6 +12,7 @@
 //! points = [[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]
 //! ```
 
+use crate::values::Written;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -90,23 +91,27 @@ pub struct Scenario {
     #[serde(default)]
     pub parameters: BTreeMap<String, PathBuf>,
     /// `component.parameter` → value, applied after the parameter sets (a Boolean parameter
-    /// takes `true`/`false` or 1/0)
+    /// takes `true`/`false` or 1/0; checked against the variable's type when applied)
     #[serde(default, deserialize_with = "numbers_or_flags")]
-    pub set: BTreeMap<String, f64>,
+    pub set: BTreeMap<String, Written>,
     #[serde(default, rename = "schedule")]
     pub schedules: Vec<Schedule>,
 }
+
+/// The most communication steps a scenario may take (11.6 days at 1 ms): beyond it the step
+/// count would not fit the counters, and no run is meant to be that long.
+const MAX_STEPS: f64 = 1e9;
 
 fn default_step() -> f64 {
     1e-3
 }
 
-/// `[set]` values: numbers, or `true`/`false` for Boolean parameters (as 1/0, the value the
-/// master writes to an FMU's Boolean).
-fn numbers_or_flags<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<String, f64>, D::Error> {
+/// `[set]` values: numbers (integers kept as such), or `true`/`false` for Boolean parameters.
+fn numbers_or_flags<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<String, Written>, D::Error> {
     #[derive(Deserialize)]
     #[serde(untagged)]
     enum Value {
+        Integer(i64),
         Number(f64),
         Flag(bool),
     }
@@ -114,8 +119,9 @@ fn numbers_or_flags<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<S
     Ok(raw
         .into_iter()
         .map(|(k, v)| match v {
-            Value::Number(x) => (k, x),
-            Value::Flag(b) => (k, if b { 1.0 } else { 0.0 }),
+            Value::Integer(x) => (k, Written::Integer(x as f64)),
+            Value::Number(x) => (k, Written::Number(x)),
+            Value::Flag(b) => (k, Written::Flag(b)),
         })
         .collect())
 }
@@ -129,6 +135,25 @@ impl Scenario {
         if !(s.step.is_finite() && s.step > 0.0 && s.step <= s.duration) {
             return Err(format!("step {} must be > 0 and at most the duration", s.step));
         }
+        // the run ends on its grid: a step that does not divide the duration would overshoot
+        // the stop time at the last step (and the FMUs refuse that)
+        let n = (s.duration / s.step).round();
+        if n > MAX_STEPS {
+            return Err(format!(
+                "duration {} over step {} gives {n:e} steps: at most {MAX_STEPS:e}",
+                s.duration, s.step
+            ));
+        }
+        if (n * s.step - s.duration).abs() > 1e-9 * s.duration.max(1.0) {
+            return Err(format!(
+                "step {} does not divide the duration {} ({} steps): choose a step of {} or a duration of {}",
+                s.step,
+                s.duration,
+                s.duration / s.step,
+                s.duration / n.max(1.0),
+                n.max(1.0) * s.step
+            ));
+        }
         if !s.start.is_finite() {
             return Err(format!("start {} is not finite", s.start));
         }
@@ -136,7 +161,7 @@ impl Scenario {
             sch.check()?;
         }
         for (k, v) in &s.set {
-            if !v.is_finite() {
+            if !v.number().is_finite() {
                 return Err(format!("set {k} = {v}: not a finite number"));
             }
         }
@@ -164,22 +189,20 @@ impl Scenario {
             .split_once('=')
             .filter(|(n, _)| n.contains('.'))
             .ok_or_else(|| format!("--set {spec:?}: expected component.variable=value"))?;
-        let v = match value.trim() {
-            "true" => 1.0,
-            "false" => 0.0,
-            x => x
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("--set {spec:?}: {x:?} is not a finite number or true/false"))?,
-        };
+        let v = Written::parse(value).ok_or_else(|| {
+            format!(
+                "--set {spec:?}: {:?} is not a finite number or true/false",
+                value.trim()
+            )
+        })?;
         self.set.insert(name.trim().to_string(), v);
         Ok(())
     }
 
-    /// Number of communication steps: the grid is start + n·step, n = 0..steps.
+    /// Number of communication steps: the grid is start + n·step, n = 0..steps (the step
+    /// divides the duration, as [`Scenario::parse`] checks).
     pub fn steps(&self) -> usize {
-        (self.duration / self.step - 1e-9).ceil() as usize
+        (self.duration / self.step).round() as usize
     }
 }
 
@@ -196,8 +219,8 @@ mod tests {
         .unwrap();
         s.set_value("body.harness.drop=0.02").unwrap();
         s.set_value("cpg.reflex.enabled=false").unwrap();
-        assert_eq!(s.set["body.harness.drop"], 0.02);
-        assert_eq!(s.set["cpg.reflex.enabled"], 0.0);
+        assert_eq!(s.set["body.harness.drop"], Written::Number(0.02));
+        assert_eq!(s.set["cpg.reflex.enabled"], Written::Flag(false));
         for (bad, named) in [
             ("drop=1", "component.variable"),
             ("body.x=NaN", "NaN"),
@@ -252,13 +275,36 @@ mod tests {
     }
 
     #[test]
+    fn a_step_must_divide_the_duration() {
+        let base = Path::new(".");
+        let e = Scenario::parse("name = 'x'\nduration = 1.0\nstep = 0.003", base).unwrap_err();
+        assert!(e.contains("step 0.003 does not divide the duration 1"), "{e}");
+        let s = Scenario::parse("name = 'x'\nduration = 1.2\nstep = 0.3", base).unwrap();
+        assert_eq!(s.steps(), 4);
+        assert_eq!(
+            Scenario::parse("name = 'x'\nduration = 6.0", base).unwrap().steps(),
+            6000
+        );
+        let e = Scenario::parse("name = 'x'\nduration = 1e300\nstep = 1e200", base).unwrap_err();
+        assert!(e.contains("steps: at most"), "{e}");
+    }
+
+    #[test]
     fn set_takes_numbers_and_flags() {
         let s = Scenario::parse(
             "name = 'x'\nduration = 1.0\n[set]\n'cpg.a' = true\n'cpg.b' = false\n'cpg.c' = 2\n'cpg.d' = 0.5",
             Path::new("."),
         )
         .unwrap();
-        let v: Vec<f64> = s.set.values().copied().collect();
-        assert_eq!(v, [1.0, 0.0, 2.0, 0.5]);
+        let v: Vec<Written> = s.set.values().copied().collect();
+        assert_eq!(
+            v,
+            [
+                Written::Flag(true),
+                Written::Flag(false),
+                Written::Integer(2.0),
+                Written::Number(0.5)
+            ]
+        );
     }
 }

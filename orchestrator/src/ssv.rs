@@ -1,17 +1,21 @@
 //! SSP 1.0 parameter-set files (`.ssv`): named sets of parameter values, read and written with
 //! serde. fmpy and other SSP tools read the same files.
 
+use crate::values::Written;
 use quick_xml::de::from_str;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 
-/// A named parameter set: (parameter name, value), in file order.
+/// A named parameter set: (parameter name, value), in file order, each name once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParameterSet {
     pub name: String,
     pub values: Vec<(String, f64)>,
+    /// how each of `values` was written (its SSV type and unit), in the same order: checked
+    /// against the variable's type and unit when the set is applied ([`crate::values`])
+    pub written: Vec<(Written, Option<String>)>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -64,6 +68,8 @@ struct XmlParameter {
 struct XmlValue {
     #[serde(rename = "@value")]
     value: f64,
+    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
+    unit: Option<String>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -75,12 +81,13 @@ struct XmlBool {
 impl ParameterSet {
     pub fn parse(xml: &str) -> Result<ParameterSet, String> {
         let set: XmlSet = from_str(xml).map_err(|e| format!("not an SSP parameter set: {e}"))?;
-        let mut values = Vec::with_capacity(set.parameters.parameter.len());
+        let mut values: Vec<(String, f64)> = Vec::with_capacity(set.parameters.parameter.len());
+        let mut written = Vec::with_capacity(values.capacity());
         for p in set.parameters.parameter {
-            let v = match (p.real, p.integer, p.boolean) {
-                (Some(r), None, None) => r.value,
-                (None, Some(i), None) => i.value,
-                (None, None, Some(b)) => b.value as u8 as f64,
+            let (w, unit) = match (p.real, p.integer, p.boolean) {
+                (Some(r), None, None) => (Written::Number(r.value), r.unit),
+                (None, Some(i), None) => (Written::Integer(i.value), i.unit),
+                (None, None, Some(b)) => (Written::Flag(b.value), None),
                 _ => {
                     return Err(format!(
                         "parameter {:?} needs exactly one Real, Integer or Boolean value",
@@ -88,12 +95,34 @@ impl ParameterSet {
                     ))
                 }
             };
+            let v = w.number();
             if !v.is_finite() {
                 return Err(format!("parameter {:?} has the value {v}, not a finite number", p.name));
             }
+            if values.iter().any(|(n, _)| *n == p.name) {
+                return Err(format!(
+                    "parameter {:?} is given twice (a set names each parameter once)",
+                    p.name
+                ));
+            }
             values.push((p.name, v));
+            written.push((w, unit));
         }
-        Ok(ParameterSet { name: set.name, values })
+        Ok(ParameterSet {
+            name: set.name,
+            values,
+            written,
+        })
+    }
+
+    /// A set of plain numbers (written as `ssv:Real` without units).
+    pub fn of_numbers(name: &str, values: Vec<(String, f64)>) -> ParameterSet {
+        let written = values.iter().map(|(_, v)| (Written::Number(*v), None)).collect();
+        ParameterSet {
+            name: name.into(),
+            values,
+            written,
+        }
     }
 
     pub fn read(path: &Path) -> Result<ParameterSet, String> {
@@ -113,7 +142,7 @@ impl ParameterSet {
                     .iter()
                     .map(|(n, v)| XmlParameter {
                         name: n.clone(),
-                        real: Some(XmlValue { value: *v }),
+                        real: Some(XmlValue { value: *v, unit: None }),
                         integer: None,
                         boolean: None,
                     })
@@ -135,10 +164,7 @@ impl ParameterSet {
             .filter(|v| v.causality == fmi2_model_description::Causality::Parameter)
             .filter_map(|v| v.start().map(|s| (v.name.clone(), s)))
             .collect();
-        ParameterSet {
-            name: name.into(),
-            values,
-        }
+        ParameterSet::of_numbers(name, values)
     }
 
     pub fn get(&self, name: &str) -> Option<f64> {
@@ -152,10 +178,10 @@ mod tests {
 
     #[test]
     fn round_trip_is_exact() {
-        let set = ParameterSet {
-            name: "t".into(),
-            values: vec![("a.b".into(), 0.1), ("c".into(), -1e-300), ("d".into(), 738.8)],
-        };
+        let set = ParameterSet::of_numbers(
+            "t",
+            vec![("a.b".into(), 0.1), ("c".into(), -1e-300), ("d".into(), 738.8)],
+        );
         let xml = set.to_xml();
         assert!(xml.contains("<ssv:Parameter name=\"a.b\">"), "{xml}");
         assert_eq!(ParameterSet::parse(&xml).unwrap(), set);
@@ -170,7 +196,23 @@ mod tests {
           </ssv:Parameters></ssv:ParameterSet>"#;
         let set = ParameterSet::parse(xml).unwrap();
         assert_eq!(set.values, vec![("n".into(), 3.0), ("on".into(), 1.0)]);
+        assert_eq!(set.written[0], (Written::Integer(3.0), None));
+        assert_eq!(set.written[1], (Written::Flag(true), None));
         let bad = xml.replace(r#"<ssv:Integer value="3"/>"#, "");
         assert!(ParameterSet::parse(&bad).unwrap_err().contains("\"n\""));
+    }
+
+    #[test]
+    fn a_name_given_twice_is_refused_and_units_are_kept() {
+        let xml = r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="x">
+          <ssv:Parameters>
+            <ssv:Parameter name="a"><ssv:Real value="30" unit="deg"/></ssv:Parameter>
+            <ssv:Parameter name="a"><ssv:Real value="1"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>"#;
+        let e = ParameterSet::parse(xml).unwrap_err();
+        assert!(e.contains("\"a\" is given twice"), "{e}");
+        let once = xml.replace(r#"<ssv:Parameter name="a"><ssv:Real value="1"/></ssv:Parameter>"#, "");
+        let set = ParameterSet::parse(&once).unwrap();
+        assert_eq!(set.written, vec![(Written::Number(30.0), Some("deg".to_string()))]);
     }
 }

@@ -34,10 +34,11 @@ fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+        stop: None,
     };
     let summary = run(&sc, &opts, |_, _| ()).unwrap();
     assert!(summary.completed, "{name}: {:?}", summary.error);
-    let s = Signals::read(&out.join("signals.csv")).unwrap();
+    let s = Signals::read_run(&out).unwrap();
     std::fs::remove_dir_all(&out).ok();
     s
 }

@@ -27,6 +27,11 @@ fn root() -> &'static Path {
 
 /// x' = v (component x), v' = −k·x (component v): two integrator FMUs.
 fn oscillator_ssd() -> String {
+    oscillator_ssd_in_order(["x", "v"])
+}
+
+/// The same system with its components in the given order (the order Gauss–Seidel steps them).
+fn oscillator_ssd_in_order(order: [&str; 2]) -> String {
     let comp = |name: &str| {
         format!(
             r#"<ssd:Component name="{name}" source="resources/integrator.fmu"><ssd:Connectors>
@@ -41,16 +46,21 @@ fn oscillator_ssd() -> String {
         <ssd:Connection startElement="x" startConnector="y" endElement="v" endConnector="u"/>
         <ssd:Connection startElement="v" startConnector="y" endElement="x" endConnector="u"/>
         </ssd:Connections></ssd:System></ssd:SystemStructureDescription>"#,
-        comp("x"),
-        comp("v")
+        comp(order[0]),
+        comp(order[1])
     )
 }
 
-fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
-    let k = 4.0; // ω = 2 rad/s
-    let ssd = SystemStructure::parse(&oscillator_ssd()).unwrap();
+/// The split oscillator in the given component order, x(0) = `x0`, v(0) = `v0`, v' = −k·x.
+fn oscillator_master(order: [&str; 2], (x0, v0): (f64, f64), k: f64, scheme: Scheme, h: f64) -> Master {
+    let ssd = SystemStructure::parse(&oscillator_ssd_in_order(order)).unwrap();
     let system = System::load(&ssd, &fmu_dir()).unwrap();
-    let settings = vec![(0, "y0".to_string(), 1.0), (1, "gain".to_string(), -k)];
+    let (x, v) = (system.component("x").unwrap(), system.component("v").unwrap());
+    let settings = vec![
+        (x, "y0".to_string(), x0),
+        (v, "y0".to_string(), v0),
+        (v, "gain".to_string(), -k),
+    ];
     let config = MasterConfig {
         start: 0.0,
         step: h,
@@ -58,7 +68,12 @@ fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
         scheme,
         initial_inputs: InitialInputs::FromOutputs,
     };
-    let mut m = Master::new(system, &settings, &[], config).unwrap();
+    Master::new(system, &settings, &[], config).unwrap()
+}
+
+fn oscillator_error(scheme: Scheme, h: f64) -> f64 {
+    let k = 4.0; // ω = 2 rad/s
+    let mut m = oscillator_master(["x", "v"], (1.0, 0.0), k, scheme, h);
     let steps = (1.0 / h).round() as usize;
     let mut worst = 0.0f64;
     for _ in 0..steps {
@@ -154,6 +169,7 @@ fn options(out: &Path, system: &Path) -> RunOptions {
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+        stop: None,
     }
 }
 
@@ -244,7 +260,7 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
         .split('\t')
         .map(|x| x.parse().unwrap())
         .collect();
-    let signals = orchestrator::plots::Signals::read(&out.join("signals.csv")).unwrap();
+    let signals = orchestrator::plots::Signals::read_run(&out).unwrap();
     // the summary's metrics come from the values kept in memory: the file must give the same
     let opts = options(&out, &root().join("system/SystemStructure.ssd"));
     let reference = orchestrator::metrics::Reference::read(&opts.reference).unwrap();
@@ -312,4 +328,141 @@ fn a_type_mismatch_is_named() {
         </ssd:Connections></ssd:System></ssd:SystemStructureDescription>"#;
     let e = load_err(ssd);
     assert!(e.contains("body.integrator.steps is not Real"), "{e}");
+}
+
+/// The first step of the split oscillator from x = v = 1, exactly: (x₁, v₁).
+fn first_step(order: [&str; 2], scheme: Scheme) -> (f64, f64) {
+    let (k, h) = (4.0, 0.125);
+    let mut m = oscillator_master(order, (1.0, 1.0), k, scheme, h);
+    let (x, v) = (m.system.component("x").unwrap(), m.system.component("v").unwrap());
+    m.step().unwrap();
+    (m.outputs(x)[0], m.outputs(v)[0])
+}
+
+#[test]
+fn gauss_seidel_hands_each_component_the_outputs_its_predecessors_just_made() {
+    let (k, h) = (4.0, 0.125);
+    // the integrator: y ← y + gain·u·h with u held over the step
+    let x_from = |v: f64| 1.0 + 1.0 * v * h;
+    let v_from = |x: f64| 1.0 + -k * x * h;
+    // Gauss–Seidel in the order x, v: v sees the x just computed
+    assert_eq!(
+        first_step(["x", "v"], Scheme::GaussSeidel),
+        (x_from(1.0), v_from(x_from(1.0)))
+    );
+    // Jacobi: both see the outputs at the start of the step, whatever the order
+    let jacobi = (x_from(1.0), v_from(1.0));
+    assert_eq!(first_step(["x", "v"], Scheme::Jacobi), jacobi);
+    assert_eq!(first_step(["v", "x"], Scheme::Jacobi), jacobi);
+    // reversing the order under Gauss–Seidel: now x sees the new v
+    assert_eq!(
+        first_step(["v", "x"], Scheme::GaussSeidel),
+        (x_from(v_from(1.0)), v_from(1.0))
+    );
+    assert_ne!(
+        first_step(["v", "x"], Scheme::GaussSeidel),
+        first_step(["x", "v"], Scheme::GaussSeidel)
+    );
+}
+
+#[test]
+fn malformed_or_inconsistent_system_files_are_refused_with_the_culprit_named() {
+    let good = oscillator_ssd();
+    assert!(SystemStructure::parse(&good).is_ok());
+    // not XML, or not an SSD
+    for bad in [
+        "",
+        "<ssd:SystemStructureDescription",
+        &good[..good.len() / 2],
+        "<html><body/></html>",
+    ] {
+        assert!(SystemStructure::parse(bad).is_err(), "{bad:?} parsed");
+    }
+    let e = SystemStructure::parse(&good.replace(
+        r#"version="1.0" name="oscillator""#,
+        r#"version="2.0" name="oscillator""#,
+    ))
+    .unwrap_err();
+    assert!(e.contains("\"2.0\"") && e.contains("SSP 1.0"), "{e}");
+    // a connector declared with the wrong kind
+    let misdeclared = good.replacen(
+        r#"<ssd:Connector name="u" kind="input">"#,
+        r#"<ssd:Connector name="u" kind="output">"#,
+        1,
+    );
+    let e = load_err(&misdeclared);
+    assert!(e.contains("declared") && e.contains("x.u"), "{e}");
+    // a connection to a connector the component does not declare
+    let undeclared = good.replacen(
+        r#"<ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>"#,
+        "",
+        1,
+    );
+    let e = load_err(&undeclared);
+    assert!(e.contains("declares no connector \"u\""), "{e}");
+    // two connections into one input
+    let doubled = good.replace(
+        "</ssd:Connections>",
+        r#"<ssd:Connection startElement="v" startConnector="y" endElement="v" endConnector="u"/></ssd:Connections>"#,
+    );
+    let e = load_err(&doubled);
+    assert!(e.contains("already connected") && e.contains("v.y → v.u"), "{e}");
+}
+
+#[test]
+fn the_body_weight_the_metrics_use_is_the_body_fmus_and_the_controllers_default_matches_it() {
+    let mut m = gait_master(Scheme::GaussSeidel);
+    let weight = m.body_weight().expect("the body says its mass");
+    let cpg = m.system.component("cpg").unwrap();
+    let sn = m.system.components[cpg]
+        .fmu
+        .description()
+        .variable("sn.body_weight")
+        .unwrap()
+        .start()
+        .unwrap();
+    // the controller normalizes ground forces by the weight of the body it was made for
+    assert!(
+        (sn - weight).abs() < 0.05,
+        "cpg sn.body_weight {sn} N, the body {weight} N"
+    );
+    // and a run's summary records the weight its metrics used
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let sc = Scenario::parse("name = 'w'\nduration = 0.05", Path::new(".")).unwrap();
+    let s = run(
+        &sc,
+        &options(&out, &root().join("system/SystemStructure.ssd")),
+        |_, _| (),
+    )
+    .unwrap();
+    assert_eq!(s.body_weight, Some(weight));
+}
+
+#[test]
+fn every_committed_scenario_parses_and_runs_its_first_tenth_of_a_second() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut files: Vec<PathBuf> = Vec::new();
+    for folder in ["scenarios", "scenarios/search"] {
+        for entry in std::fs::read_dir(root().join(folder)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                files.push(path);
+            }
+        }
+    }
+    files.sort();
+    assert!(files.len() >= 4, "{files:?}");
+    for (k, file) in files.iter().enumerate() {
+        let mut sc = Scenario::read(file).unwrap_or_else(|e| panic!("{e}"));
+        sc.duration = (0.1 / sc.step).round().max(1.0) * sc.step;
+        let out = dir.path().join(k.to_string());
+        let s = run(
+            &sc,
+            &options(&out, &root().join("system/SystemStructure.ssd")),
+            |_, _| (),
+        )
+        .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+        assert!(s.completed, "{}: {:?}", file.display(), s.error);
+    }
 }

@@ -1,10 +1,11 @@
 //! The gait metrics on a synthetic human-like walk made from the reference curves.
 
-use orchestrator::metrics::{
-    metrics, read_emg_norms, FreezeMetrics, GaitMetrics, Objective, Reference, Score, BODY_WEIGHT,
-};
+use orchestrator::metrics::{metrics, read_emg_norms, FreezeMetrics, GaitMetrics, Objective, Reference, Score};
 use orchestrator::plots::Signals;
 use std::path::Path;
+
+/// The weight of the synthetic walks' body (N), as a body FMU would report it.
+const BODY_WEIGHT: f64 = 738.8;
 
 fn data(file: &str) -> std::path::PathBuf {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../data/gait")).join(file)
@@ -111,7 +112,7 @@ fn variant_walk(speed: f64, f: f64, duration: f64, v: Variant) -> Signals {
             );
         }
     }
-    Signals::from_columns(t, cols)
+    Signals::from_columns(t, cols).with_body_weight(Some(BODY_WEIGHT))
 }
 
 #[test]
@@ -517,7 +518,7 @@ fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
     use orchestrator::metrics::FallWatch;
     let bw = BODY_WEIGHT;
     let fell_at = |load: &dyn Fn(f64) -> f64| {
-        let mut w = FallWatch::new(0.95, &[]);
+        let mut w = FallWatch::new(0.95, &[], BODY_WEIGHT);
         (0..2000).map(|k| k as f64 * 1e-3).find(|&t| w.push(t, 0.95, load(t)))
     };
     // the whole body weight for 0.2 s after the start, then nothing
@@ -526,18 +527,18 @@ fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
     let t = fell_at(&|t| if t >= 1.0 { 0.6 * bw } else { 0.0 }).unwrap();
     assert!((1.4..1.5).contains(&t), "fell at {t}");
     // the pelvis below 70 % of its start height is a fall at once
-    let mut w = FallWatch::new(0.95, &[]);
+    let mut w = FallWatch::new(0.95, &[], BODY_WEIGHT);
     assert!(w.push(0.0, 0.6, 0.0));
     // a hold window (a commanded freeze) lets the harness carry the body, until 1 s after it
     let held_until = |load: f64| {
-        let mut w = FallWatch::new(0.95, &[(1.0, 3.0)]);
+        let mut w = FallWatch::new(0.95, &[(1.0, 3.0)], BODY_WEIGHT);
         (0..6000)
             .map(|k| k as f64 * 1e-3)
             .find(|&t| w.push(t, 0.95, if t >= 1.0 { load } else { 0.0 }))
     };
     let t = held_until(bw).unwrap();
     assert!((4.0..4.01).contains(&t), "fell at {t}");
-    let mut w = FallWatch::new(0.95, &[(1.0, 3.0)]);
+    let mut w = FallWatch::new(0.95, &[(1.0, 3.0)], BODY_WEIGHT);
     assert!(!w.push(0.0, 0.95, 0.0));
     assert!(w.push(2.0, 0.6, bw), "the pelvis rule still holds in a hold window");
 }
@@ -583,4 +584,18 @@ fn a_longer_window_asks_the_same_stride_rate() {
     let (short, long) = (steps(6.0), steps(10.0));
     assert!((short - 0.64).abs() < 0.02, "{short}");
     assert!((long - short).abs() < 0.02, "4 s {short} vs 8 s {long}");
+}
+
+#[test]
+fn loads_are_judged_against_the_weight_of_the_body_that_walked() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let walk = synthetic_walk(1.2, 0.9, 8.0);
+    let own = metrics(&walk, &r, &[], 2.0, &[]).unwrap();
+    assert!(own.heel_strikes_right >= 5, "{}", own.heel_strikes_right);
+    // the same forces under a body twenty times heavier never pass 5 % of its weight
+    let heavy = metrics(&walk.with_body_weight(Some(20.0 * BODY_WEIGHT)), &r, &[], 2.0, &[]).unwrap();
+    assert_eq!(heavy.heel_strikes_right, 0);
+    // signals that do not say their body's weight give no gait metrics
+    let unknown = synthetic_walk(1.2, 0.9, 8.0).with_body_weight(None);
+    assert!(metrics(&unknown, &r, &[], 2.0, &[]).is_none());
 }

@@ -7,15 +7,8 @@ use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
-fn root() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
-}
-
-fn fmu_dir() -> PathBuf {
-    std::env::var_os("GAIT_FMU_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/fmu"))
-}
+mod common;
+use common::{fmu_dir, root};
 
 fn reference() -> PathBuf {
     root().join("data/gait/kinematics_winter_normal_cadence.csv")
@@ -90,6 +83,7 @@ fn run_options(out: &Path) -> RunOptions {
         scheme: None,
         initial_inputs: Default::default(),
         reference: reference(),
+        stop: None,
     }
 }
 
@@ -129,7 +123,7 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     let mut q = short_problem(Some(PARAMS.iter().map(|s| s.to_string()).collect()), &[]).unwrap();
     q.objective = orchestrator::metrics::Objective::Similarity;
     let e = search(&q, &opts(&dir.path().join("a"), 3, true), |_, _| ()).unwrap_err();
-    assert!(e.contains("objective is Score (Mean), not Similarity (Mean)"), "{e}");
+    assert!(e.contains("objective: Score in the checkpoint, Similarity now"), "{e}");
 }
 
 #[test]
@@ -216,7 +210,7 @@ fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     std::fs::write(&file, text).unwrap();
     assert_eq!(
         sc.set.get("body.harness.drop"),
-        Some(&0.1),
+        Some(&orchestrator::values::Written::Number(0.1)),
         "the scenario's settings, copied"
     );
     let with_scenario =

@@ -337,6 +337,7 @@ impl Model for BodyFmu {
             .set_state(start, &q, &u, &z, FIRST_STEP)
             .map_err(|e| format!("initial state: {e}"))?;
         sim.write_outputs(&sim.state(), values);
+        values.set(vr::BODY_MASS, probe.mass());
         log.event(&format!(
             "body placed with the pelvis at {:.4} m, harness pulls below {:.4} m",
             q[TY], rest

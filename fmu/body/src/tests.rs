@@ -338,3 +338,11 @@ fn the_force_models_mass_matrix_is_simbodys() {
         }
     }
 }
+
+#[test]
+fn the_body_reports_the_mass_it_is_built_from() {
+    let mut i = instance(&[]);
+    let mass = get(&mut i, vr::BODY_MASS);
+    assert_eq!(mass * 9.80665, body_weight());
+    assert!((70.0..80.0).contains(&mass), "{mass} kg");
+}

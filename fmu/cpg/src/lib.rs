@@ -224,6 +224,10 @@ impl Model for CpgModel {
         StepOutcome::Ok
     }
 
+    fn check(values: &Values) -> Result<(), String> {
+        params_from(values).validate().map_err(|e| e.to_string())
+    }
+
     fn save(&self) -> Vec<u8> {
         state::encode(self)
     }

@@ -253,3 +253,88 @@ fn state_restored_into_a_fresh_instance_continues_bit_exactly() {
     assert_eq!(a.values(), b.values());
     assert_eq!(a.time().to_bits(), b.time().to_bits());
 }
+
+#[test]
+fn a_tunable_threshold_set_across_its_partner_is_refused_at_the_set() {
+    let mut i = new_instance();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    // load_off above load_on: each value is within its own range, the pair is not
+    let e = i
+        .set("fmi2SetReal", BaseType::Real, &[vr::STANCE_LOAD_OFF], &[0.5])
+        .unwrap_err();
+    assert!(e.message.contains("stance.load_off"), "{e:?}");
+    assert_eq!(i.values().get(vr::STANCE_LOAD_OFF), 0.05, "nothing changed");
+    i.do_step(0.0, 0.001).unwrap();
+    // both moved in one call, in an order that keeps the rule, is fine
+    i.set(
+        "fmi2SetReal",
+        BaseType::Real,
+        &[vr::STANCE_LOAD_ON, vr::STANCE_LOAD_OFF],
+        &[0.6, 0.5],
+    )
+    .unwrap();
+    i.do_step(0.001, 0.001).unwrap();
+}
+
+/// Fuzzing the restore of forged states (their checksums made good): random values, edited
+/// bytes of the network's own state. Nothing panics; a state refused changes nothing, and one
+/// accepted steps or fails with an error.
+mod fuzz {
+    use super::*;
+    use fmi2_export::state::{decode_instance, encode_instance};
+    use proptest::prelude::*;
+
+    fn stepped() -> Instance<CpgModel> {
+        let mut i = new_instance();
+        i.enter_initialization_mode().unwrap();
+        i.exit_initialization_mode().unwrap();
+        for k in 0..50 {
+            i.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        i
+    }
+
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![-1e3..1e3f64, Just(f64::NAN), Just(f64::INFINITY), Just(1e9), Just(0.0)]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+        #[test]
+        fn forged_states_are_refused_or_run(
+            edits in proptest::collection::vec((any::<usize>(), value()), 0..6),
+            model_edits in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..4),
+            cut in proptest::option::of(any::<usize>()),
+        ) {
+            let mut i = stepped();
+            let bytes = i.save_state().bytes().to_vec();
+            let mut saved = decode_instance(&bytes, MODEL.guid).unwrap();
+            for (at, v) in &edits {
+                let n = saved.values.len();
+                saved.values[at % n] = *v;
+            }
+            for (at, b) in &model_edits {
+                let n = saved.model.len();
+                saved.model[at % n] ^= b;
+            }
+            if let Some(c) = cut {
+                let n = saved.model.len();
+                saved.model.truncate(c % n);
+            }
+            let forged = encode_instance(&saved);
+            let before = i.values().clone();
+            match fmi2_export::Instance::<CpgModel>::check_serialized(&forged) {
+                Err(_) => {}
+                Ok(snapshot) => {
+                    if i.restore_state(&snapshot).is_ok() {
+                        let t = i.time();
+                        let _ = i.do_step(t, 1e-3);
+                    } else {
+                        prop_assert_eq!(i.values(), &before);
+                    }
+                }
+            }
+        }
+    }
+}

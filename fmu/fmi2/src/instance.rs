@@ -219,9 +219,12 @@ impl<M: Model> Instance<M> {
             .map(|&vr| self.lookup(call, vr, ty))
             .collect::<CallResult<_>>()?;
         if self.mode == InitializationMode
-            && vars
-                .iter()
-                .any(|v| matches!(v.causality, Causality::Output | Causality::Local))
+            && vars.iter().any(|v| {
+                matches!(
+                    v.causality,
+                    Causality::Output | Causality::Local | Causality::CalculatedParameter
+                )
+            })
         {
             self.initialize_model()?;
         }
@@ -280,8 +283,25 @@ impl<M: Model> Instance<M> {
             Self::check_value(call, v, x)?;
             vars.push(v);
         }
+        let tunable = self.mode == StepComplete && vars.iter().any(|v| v.causality == Causality::Parameter);
+        let before: Vec<f64> = if tunable {
+            vars.iter().map(|v| self.values.get(v.vr)).collect()
+        } else {
+            Vec::new()
+        };
         for (v, &x) in vars.iter().zip(values) {
             self.values.set(v.vr, x);
+        }
+        // a tunable parameter takes effect at the next step: its cross-rules are checked now (in
+        // initialization mode a set may pass through invalid combinations on the way, and
+        // fmi2ExitInitializationMode checks them all)
+        if tunable {
+            if let Err(why) = M::check(&self.values) {
+                for (v, x) in vars.iter().zip(before) {
+                    self.values.set(v.vr, x);
+                }
+                return error(format!("{call}: refused, nothing changed: {why}"));
+            }
         }
         if !vars.is_empty() && self.mode == InitializationMode {
             self.init_dirty = true;
@@ -373,6 +393,29 @@ impl<M: Model> Instance<M> {
         let Some(mode) = Mode::from_u8(saved.mode) else {
             return error(format!("FMU state holds an unknown mode {}", saved.mode));
         };
+        if !saved.time.is_finite() || !saved.start_time.is_finite() || saved.stop_time.is_some_and(|t| !t.is_finite()) {
+            return error("FMU state holds a time that is not finite");
+        }
+        // a checksum only says the bytes are whole, not that they are sane: every settable value
+        // must be one a set would have accepted
+        for v in M::info().variables.iter() {
+            let x = saved.values[v.vr as usize];
+            let sane = match v.base_type {
+                BaseType::Boolean => x == 0.0 || x == 1.0,
+                BaseType::Integer => x.is_finite() && x.fract() == 0.0,
+                _ => x.is_finite(),
+            };
+            if matches!(v.causality, Causality::Parameter | Causality::Input) && !(sane && x >= v.min && x <= v.max) {
+                return error(format!(
+                    "FMU state holds {x} for {:?}, outside its range [{}, {}]",
+                    v.name, v.min, v.max
+                ));
+            }
+        }
+        if mode != Mode::Instantiated {
+            M::check(&Values::from_vec(saved.values.clone()))
+                .or_else(|why| error(format!("FMU state holds parameters that break a rule: {why}")))?;
+        }
         Ok((saved, mode))
     }
 

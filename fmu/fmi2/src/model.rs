@@ -44,6 +44,14 @@ pub trait Model: Sized + 'static {
     /// The model's own state (everything not in [`Values`]), e.g. with [`crate::state::encode`].
     fn save(&self) -> Vec<u8>;
 
+    /// Rules between values that a single variable's range cannot say (e.g. a threshold that
+    /// must stay below another). Called before a set of tunable parameters in step mode takes
+    /// effect and when a state is restored, so that a value that would break the next step is
+    /// refused at the call that gives it; the default has none.
+    fn check(_values: &Values) -> Result<(), String> {
+        Ok(())
+    }
+
     /// Restore what [`Model::save`] produced, together with the variable values saved with it
     /// (a model may need its parameters to rebuild itself, e.g. in a fresh instance). On error
     /// the model must be left unchanged.

@@ -13,7 +13,7 @@ pub const FORMAT_VERSION: u32 = 1;
 const MAX_STATE_BYTES: u64 = 1 << 30;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub(crate) struct SavedInstance {
+pub struct SavedInstance {
     pub format_version: u32,
     pub guid: String,
     pub mode: u8,
@@ -24,7 +24,7 @@ pub(crate) struct SavedInstance {
     pub model: Vec<u8>,
 }
 
-pub(crate) fn encode_instance(saved: &SavedInstance) -> Vec<u8> {
+pub fn encode_instance(saved: &SavedInstance) -> Vec<u8> {
     let mut out = MAGIC.to_vec();
     bincode::serialize_into(&mut out, saved).expect("serializing to memory cannot fail");
     let crc = crc32fast::hash(&out);
@@ -32,7 +32,7 @@ pub(crate) fn encode_instance(saved: &SavedInstance) -> Vec<u8> {
     out
 }
 
-pub(crate) fn decode_instance(bytes: &[u8], guid: &str) -> Result<SavedInstance, String> {
+pub fn decode_instance(bytes: &[u8], guid: &str) -> Result<SavedInstance, String> {
     if bytes.len() < MAGIC.len() + 4 {
         return Err(format!(
             "serialized FMU state is {} bytes: too short (truncated?)",

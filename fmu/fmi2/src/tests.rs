@@ -102,6 +102,13 @@ impl Model for Integrator {
         v.set(vr::Y, self.y);
         StepOutcome::Ok
     }
+    /// A cross-rule no single range says: with the flag on, the gain stays below 4.5.
+    fn check(v: &Values) -> Result<(), String> {
+        if v.flag(vr::FLAG) && v.get(vr::G) > 4.5 {
+            return Err(format!("g = {} must stay at most 4.5 while flag is on", v.get(vr::G)));
+        }
+        Ok(())
+    }
     fn save(&self) -> Vec<u8> {
         state::encode(self)
     }
@@ -355,4 +362,215 @@ fn resource_uris() {
     assert_eq!(resource_path("file://localhost/a").unwrap().to_str(), Some("/a"));
     assert!(resource_path("http://x/a").is_none());
     assert!(resource_path("file:///a%zz").is_none());
+}
+
+#[test]
+fn a_tunable_set_that_breaks_a_cross_rule_is_refused_and_changes_nothing() {
+    let mut i = initialized();
+    i.set("set", BaseType::Real, &[vr::G], &[5.0]).unwrap();
+    let before = i.values().clone();
+    let e = i.set("set", BaseType::Boolean, &[vr::FLAG], &[1.0]).unwrap_err();
+    assert!(
+        e.message.contains("at most 4.5") && e.message.contains("nothing changed"),
+        "{e:?}"
+    );
+    assert_eq!(i.values(), &before);
+    // the instance goes on as if the call had not been made
+    i.do_step(0.0, 0.1).unwrap();
+    i.set("set", BaseType::Real, &[vr::G], &[4.0]).unwrap();
+    i.set("set", BaseType::Boolean, &[vr::FLAG], &[1.0]).unwrap();
+    assert!(i.set("set", BaseType::Real, &[vr::G], &[4.6]).is_err());
+}
+
+/// A saved state with its values edited and its checksum made good again: what a corrupted
+/// or forged buffer looks like once the checksum no longer catches it.
+fn forged(i: &Instance<Integrator>, edit: impl Fn(&mut crate::state::SavedInstance)) -> Vec<u8> {
+    let bytes = i.save_state().bytes().to_vec();
+    let mut saved = crate::state::decode_instance(&bytes, INFO.guid).unwrap();
+    edit(&mut saved);
+    crate::state::encode_instance(&saved)
+}
+
+#[test]
+fn a_restored_state_with_a_checksum_but_insane_values_is_refused() {
+    let mut i = initialized();
+    i.do_step(0.0, 0.1).unwrap();
+    let good = forged(&i, |_| {});
+    assert!(Instance::<Integrator>::check_serialized(&good).is_ok());
+    for (what, edit, named) in [
+        (
+            "gain out of range",
+            Box::new(|s: &mut crate::state::SavedInstance| s.values[vr::G as usize] = 1e9) as Box<dyn Fn(&mut _)>,
+            "\"g\"",
+        ),
+        (
+            "NaN input",
+            Box::new(|s: &mut crate::state::SavedInstance| s.values[vr::U as usize] = f64::NAN),
+            "\"u\"",
+        ),
+        (
+            "Boolean 0.5",
+            Box::new(|s: &mut crate::state::SavedInstance| s.values[vr::FLAG as usize] = 0.5),
+            "\"flag\"",
+        ),
+        (
+            "infinite time",
+            Box::new(|s: &mut crate::state::SavedInstance| s.time = f64::INFINITY),
+            "time",
+        ),
+        (
+            "cross-rule",
+            Box::new(|s: &mut crate::state::SavedInstance| {
+                s.values[vr::G as usize] = 5.0;
+                s.values[vr::FLAG as usize] = 1.0;
+            }),
+            "at most 4.5",
+        ),
+    ] {
+        let bytes = forged(&i, edit);
+        let e = Instance::<Integrator>::check_serialized(&bytes).err().unwrap();
+        assert!(e.message.contains(named), "{what}: {e:?}");
+        let snapshot = Snapshot { bytes };
+        let before = i.values().clone();
+        assert!(i.restore_state(&snapshot).is_err(), "{what}");
+        assert_eq!(i.values(), &before, "{what}: nothing changed");
+    }
+}
+
+/// Fuzzing the C boundary: random call sequences with random arguments, as a careless or
+/// hostile importer would make them. Whatever comes, no call panics or crashes, every status is
+/// one of FMI's, and a reset instance can always be initialized and stepped again.
+mod fuzz {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[derive(Debug, Clone)]
+    enum Call {
+        Setup(f64, Option<f64>),
+        EnterInit,
+        ExitInit,
+        SetReal(u32, f64),
+        SetInteger(u32, i32),
+        SetBoolean(u32, bool),
+        GetReal(u32),
+        DoStep(f64, f64),
+        SaveState,
+        RestoreState(usize),
+        /// serialize a saved state, flip one byte (or none), and read it back
+        RoundTrip(usize, Option<(usize, u8)>),
+        Terminate,
+        Reset,
+    }
+
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            -20.0..20.0f64,
+            Just(f64::NAN),
+            Just(f64::INFINITY),
+            Just(-0.0),
+            Just(7.0),
+            Just(-7.0),
+            Just(1e300)
+        ]
+    }
+
+    fn call() -> impl Strategy<Value = Call> {
+        prop_oneof![
+            (value(), proptest::option::of(value())).prop_map(|(a, b)| Call::Setup(a, b)),
+            Just(Call::EnterInit),
+            Just(Call::ExitInit),
+            (0u32..8, value()).prop_map(|(r, v)| Call::SetReal(r, v)),
+            (0u32..8, any::<i32>()).prop_map(|(r, v)| Call::SetInteger(r, v)),
+            (0u32..8, any::<bool>()).prop_map(|(r, v)| Call::SetBoolean(r, v)),
+            (0u32..8).prop_map(Call::GetReal),
+            (value(), value()).prop_map(|(t, h)| Call::DoStep(t, h)),
+            (0.0..1.0f64).prop_map(|h| Call::DoStep(f64::NAN, h)),
+            Just(Call::SaveState),
+            (0usize..4).prop_map(Call::RestoreState),
+            (0usize..4, proptest::option::of((any::<usize>(), 1u8..=255))).prop_map(|(i, f)| Call::RoundTrip(i, f)),
+            Just(Call::Terminate),
+            Just(Call::Reset),
+        ]
+    }
+
+    fn fmi_status(s: Fmi2Status) -> bool {
+        matches!(
+            s,
+            Fmi2Status::Ok | Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+        #[test]
+        fn any_call_sequence_is_answered_with_a_status_and_a_reset_recovers(calls in proptest::collection::vec(call(), 1..40)) {
+            let log = Messages::default();
+            let cb = callbacks(&log);
+            unsafe {
+                let comp = c::fmi2Instantiate(c"f".as_ptr(), 1, c"{test-guid}".as_ptr(), std::ptr::null(), &cb, 0, 0);
+                prop_assert!(!comp.is_null());
+                let mut states: Vec<Fmi2FmuState> = Vec::new();
+                for call in &calls {
+                    let status = match *call {
+                        Call::Setup(t, stop) => c::fmi2SetupExperiment(comp, 0, 0.0, t, stop.is_some() as i32, stop.unwrap_or(0.0)),
+                        Call::EnterInit => c::fmi2EnterInitializationMode(comp),
+                        Call::ExitInit => c::fmi2ExitInitializationMode(comp),
+                        Call::SetReal(r, v) => c::fmi2SetReal(comp, &r, 1, &v),
+                        Call::SetInteger(r, v) => c::fmi2SetInteger(comp, &r, 1, &v),
+                        Call::SetBoolean(r, v) => c::fmi2SetBoolean(comp, &r, 1, &(v as i32)),
+                        Call::GetReal(r) => {
+                            let mut out = 0.0;
+                            c::fmi2GetReal(comp, &r, 1, &mut out)
+                        }
+                        Call::DoStep(t, h) => c::fmi2DoStep(comp, t, h, 1),
+                        Call::SaveState => {
+                            let mut s: Fmi2FmuState = std::ptr::null_mut();
+                            let status = c::fmi2GetFMUstate(comp, &mut s);
+                            if !s.is_null() {
+                                states.push(s);
+                            }
+                            status
+                        }
+                        Call::RestoreState(i) => match states.get(i) {
+                            Some(&s) => c::fmi2SetFMUstate(comp, s),
+                            None => c::fmi2SetFMUstate(comp, std::ptr::null_mut()),
+                        },
+                        Call::RoundTrip(i, flip) => match states.get(i) {
+                            Some(&s) => {
+                                let mut size = 0usize;
+                                prop_assert_eq!(c::fmi2SerializedFMUstateSize(comp, s, &mut size), Fmi2Status::Ok);
+                                let mut buf = vec![0 as c_char; size];
+                                prop_assert_eq!(c::fmi2SerializeFMUstate(comp, s, buf.as_mut_ptr(), size), Fmi2Status::Ok);
+                                if let Some((at, bits)) = flip {
+                                    buf[at % size] ^= bits as c_char;
+                                }
+                                let mut back: Fmi2FmuState = std::ptr::null_mut();
+                                let status = c::fmi2DeSerializeFMUstate(comp, buf.as_ptr(), size, &mut back);
+                                // a flipped byte never passes: the checksum or the checks catch it
+                                prop_assert_eq!(status == Fmi2Status::Ok, flip.is_none());
+                                if !back.is_null() {
+                                    prop_assert_eq!(c::fmi2SetFMUstate(comp, back), Fmi2Status::Ok);
+                                    states.push(back);
+                                }
+                                status
+                            }
+                            None => Fmi2Status::Error,
+                        },
+                        Call::Terminate => c::fmi2Terminate(comp),
+                        Call::Reset => c::fmi2Reset(comp),
+                    };
+                    prop_assert!(fmi_status(status), "{call:?} → {status:?}");
+                }
+                // whatever happened, a reset instance works again
+                prop_assert_eq!(c::fmi2Reset(comp), Fmi2Status::Ok);
+                prop_assert_eq!(c::fmi2EnterInitializationMode(comp), Fmi2Status::Ok);
+                prop_assert_eq!(c::fmi2ExitInitializationMode(comp), Fmi2Status::Ok);
+                prop_assert_eq!(c::fmi2DoStep(comp, 0.0, 0.01, 1), Fmi2Status::Ok);
+                for mut s in states {
+                    prop_assert_eq!(c::fmi2FreeFMUstate(comp, &mut s), Fmi2Status::Ok);
+                }
+                c::fmi2FreeInstance(comp);
+            }
+        }
+    }
 }

@@ -198,7 +198,7 @@ fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::Search
     problem.combine = p.combine;
     let lambda = opts
         .population
-        .unwrap_or(4 + (3.0 * (problem.dims.len() as f64).ln()).floor() as usize);
+        .unwrap_or_else(|| orchestrator::cmaes::default_population(problem.dims.len()));
     let bar = ProgressBar::new(opts.generations * lambda as u64);
     bar.set_style(
         ProgressStyle::with_template("{msg}\n[{bar:40}] {pos}/{len} evaluations, {elapsed}, ETA {eta}")
@@ -241,7 +241,13 @@ fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::Search
         }
         let failures: Vec<&String> = results.iter().filter_map(|r| r.as_ref().err()).collect();
         if let Some(e) = failures.first() {
-            bar.println(format!("{} evaluation(s) failed, e.g.: {e}", failures.len()));
+            // standard error whether or not a bar is shown (a hidden bar's println is lost)
+            let warning = format!(
+                "generation {}: {} evaluation(s) failed, e.g.: {e}",
+                ck.es.generation,
+                failures.len()
+            );
+            bar.suspend(|| eprintln!("gait optimize: {warning}"));
         }
         evaluations += results.len() as u64;
         bar.set_position(ck.es.generation * lambda as u64);
@@ -273,6 +279,16 @@ fn read_windows(folder: &Path) -> Result<Vec<(f64, f64)>, String> {
         .map_err(|e| format!("{}: no summary.json ({e}): not a run folder", folder.display()))?;
     let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
     Ok(serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default())
+}
+
+/// A flag that Ctrl-C, SIGTERM or SIGHUP sets, so that a run stops at its next step and writes
+/// its summary and plots instead of vanishing.
+fn stop_on_signal() -> Result<std::sync::Arc<std::sync::atomic::AtomicBool>, String> {
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let set = flag.clone();
+    ctrlc::set_handler(move || set.store(true, std::sync::atomic::Ordering::Relaxed))
+        .map_err(|e| format!("cannot watch for Ctrl-C: {e}"))?;
+    Ok(flag)
 }
 
 fn main() -> ExitCode {
@@ -308,7 +324,12 @@ fn real_main() -> Result<(), String> {
                     .ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
                 sc.parameters.insert(component.to_string(), PathBuf::from(file));
             }
+            let mut named = std::collections::BTreeSet::new();
             for v in &values {
+                let name = v.split_once('=').map_or(v.as_str(), |(n, _)| n.trim());
+                if !named.insert(name.to_string()) {
+                    return Err(format!("--set {name} is given twice: say which value you mean"));
+                }
                 sc.set_value(v)?;
             }
             let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
@@ -327,6 +348,7 @@ fn real_main() -> Result<(), String> {
                     InitialInputs::FromOutputs
                 },
                 reference,
+                stop: Some(stop_on_signal()?),
             };
             let bar = if quiet {
                 ProgressBar::hidden()
@@ -346,22 +368,14 @@ fn real_main() -> Result<(), String> {
             })?;
             bar.finish_and_clear();
             let rtf = (summary.simulated_until - summary.start) / summary.wall_seconds;
-            match &summary.error {
-                None => println!(
+            if summary.error.is_none() {
+                println!(
                     "{}: {} s simulated in {:.1} s ({rtf:.2}× real time) → {}",
                     sc.name,
                     summary.duration,
                     summary.wall_seconds,
                     out.display()
-                ),
-                Some(e) => {
-                    return Err(format!(
-                        "{} failed {e}; results up to t = {} are in {}",
-                        sc.name,
-                        summary.simulated_until,
-                        out.display()
-                    ))
-                }
+                );
             }
             if let Some(m) = &summary.metrics {
                 println!(
@@ -377,11 +391,28 @@ fn real_main() -> Result<(), String> {
                 );
             }
             if !no_plots {
-                for p in orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows)? {
-                    println!("  {}", p.display());
+                // a failed or interrupted run is plotted up to where it got
+                match orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows) {
+                    Ok(plots) => {
+                        orchestrator::run::note_written(&out, &plots)?;
+                        for p in plots {
+                            println!("  {}", p.display());
+                        }
+                    }
+                    Err(e) if summary.error.is_some() => eprintln!("gait: no plots of the partial run: {e}"),
+                    Err(e) => return Err(e),
                 }
             }
-            Ok(())
+            match &summary.error {
+                None => Ok(()),
+                Some(e) => Err(format!(
+                    "{} {} {e}; results up to t = {} are in {}",
+                    sc.name,
+                    if summary.interrupted { "was" } else { "failed" },
+                    summary.simulated_until,
+                    out.display()
+                )),
+            }
         }
         Command::Optimize {
             scenario,
@@ -430,9 +461,7 @@ fn real_main() -> Result<(), String> {
                     of: Some(file.clone()),
                 }));
             }
-            let workers = workers
-                .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-                .max(1);
+            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
             let opts = orchestrator::optimize::SearchOptions {
                 generations,
                 population,
@@ -466,7 +495,11 @@ fn real_main() -> Result<(), String> {
             let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
             let windows: Vec<(f64, f64)> =
                 serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default();
-            for p in orchestrator::plots::plot_run(&folder, Path::new("."), &windows)? {
+            let plots = orchestrator::plots::plot_run(&folder, Path::new("."), &windows)?;
+            if folder.join(orchestrator::run::RUN_MARKER).exists() {
+                orchestrator::run::note_written(&folder, &plots)?;
+            }
+            for p in plots {
                 println!("{}", p.display());
             }
             Ok(())

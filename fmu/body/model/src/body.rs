@@ -580,6 +580,11 @@ impl BodyModel {
             .fold(f64::INFINITY, |a, &b| a.min(b))
     }
 
+    /// The total mass of the segments Simbody is built from (kg).
+    pub fn mass(&self) -> f64 {
+        self.segments.iter().map(|s| s.mass).sum()
+    }
+
     /// The mass matrix at q (the same segments Simbody is built from).
     pub fn mass_matrix(&self, q: &[f64; NQ]) -> [[f64; NQ]; NQ] {
         self.pose(q).mass_matrix(&self.segments)
