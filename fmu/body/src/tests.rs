@@ -346,3 +346,52 @@ fn the_body_reports_the_mass_it_is_built_from() {
     assert_eq!(mass * 9.80665, body_weight());
     assert!((70.0..80.0).contains(&mass), "{mass} kg");
 }
+
+/// Fuzzing the restore of forged body states (checksums made good): edited values and bytes of
+/// the Simbody state. Nothing panics; a refused state changes nothing; an accepted one steps or
+/// fails with an error.
+mod fuzz {
+    use super::*;
+    use fmi2_export::state::{decode_instance, encode_instance};
+    use proptest::prelude::*;
+
+    fn value() -> impl Strategy<Value = f64> {
+        prop_oneof![-1e3..1e3f64, Just(f64::NAN), Just(f64::INFINITY), Just(1e9), Just(0.0)]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 100, ..ProptestConfig::default() })]
+        #[test]
+        fn forged_states_are_refused_or_run(
+            edits in proptest::collection::vec((any::<usize>(), value()), 0..6),
+            model_edits in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..4),
+            cut in proptest::option::of(any::<usize>()),
+        ) {
+            let mut i = instance(&[]);
+            run(&mut i, 0.01, 1e-3);
+            let mut saved = decode_instance(i.save_state().bytes(), MODEL.guid).unwrap();
+            for (at, v) in &edits {
+                let n = saved.values.len();
+                saved.values[at % n] = *v;
+            }
+            for (at, b) in &model_edits {
+                let n = saved.model.len();
+                saved.model[at % n] ^= b;
+            }
+            if let Some(c) = cut {
+                let n = saved.model.len();
+                saved.model.truncate(c % n);
+            }
+            let forged = encode_instance(&saved);
+            let before = i.values().clone();
+            if let Ok(snapshot) = Instance::<BodyFmu>::check_serialized(&forged) {
+                if i.restore_state(&snapshot).is_ok() {
+                    let t = i.time();
+                    let _ = i.do_step(t, 1e-3);
+                } else {
+                    prop_assert_eq!(i.values(), &before);
+                }
+            }
+        }
+    }
+}
