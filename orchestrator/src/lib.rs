@@ -3,6 +3,7 @@
 //! algorithm ([`master`]) and runs with their results ([`run`]).
 
 pub mod cmaes;
+pub mod events;
 pub mod fmu;
 pub mod json_float;
 pub mod master;
@@ -12,6 +13,8 @@ pub mod optimize;
 pub mod plots;
 pub mod run;
 pub mod scenario;
+pub mod scores;
+pub mod signals;
 pub mod ssd;
 pub mod ssp;
 pub mod ssv;

@@ -225,7 +225,7 @@ impl Master {
             .value_reference;
         let mut mass = [0.0];
         self.instances[c].get_real(&[vr], &mut mass).ok()?;
-        Some(mass[0] * crate::metrics::STANDARD_GRAVITY)
+        Some(mass[0] * crate::signals::STANDARD_GRAVITY)
     }
 
     pub fn instance(&mut self, c: usize) -> &mut Instance {

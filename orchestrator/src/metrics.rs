@@ -1,5 +1,6 @@
-//! Gait metrics and the kinematic similarity score of `shared/design/objective.md`, computed from
-//! a run's signals. One implementation, used by `gait run` summaries (and by the search).
+//! Gait metrics and the kinematic similarity S_kin of `shared/design/objective.md`, computed from
+//! a run's signals. One implementation, used by `gait run` summaries and by the search; the scores
+//! built on them are in [`crate::scores`], the events they count in [`crate::events`].
 //!
 //! **S_kin** (documented definition):
 //! 1. Reference r_j(φ), j ∈ {hip, knee, ankle}: one Winter stride, linear drift removed so that
@@ -11,13 +12,12 @@
 //!
 //! Without a complete right cycle S_kin is 0.
 
-use crate::plots::{brief_contacts, heel_strikes, Signals};
+use crate::events::{brief_contacts, first_fall, heel_strikes, mean_stride, stride_count, time_to_stop};
+use crate::scores::Score;
+use crate::signals::{detrend, mean, mean_cycle, moving_average, pearson, resample_periodic, rmse, roll, Signals, N};
 use serde::Serialize;
 use std::path::Path;
 
-pub const N: usize = 100;
-/// g₀ (m/s²): a body's weight is its mass times this, whatever gravity a run simulates.
-pub const STANDARD_GRAVITY: f64 = 9.80665;
 const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
 /// The human reference: per joint (hip, knee, ankle) the mean over one cycle, N points, degrees.
@@ -45,68 +45,6 @@ impl Reference {
         let mean = cols.map(|c| resample_periodic(&pct, &detrend(&pct, &c)));
         Ok(Reference { mean })
     }
-}
-
-/// Remove the linear drift so the first and last samples agree.
-fn detrend(x: &[f64], y: &[f64]) -> Vec<f64> {
-    let (x0, x1) = (x[0], x[x.len() - 1]);
-    let (y0, y1) = (y[0], y[y.len() - 1]);
-    x.iter()
-        .zip(y)
-        .map(|(xi, yi)| yi - (y1 - y0) * (xi - x0) / (x1 - x0))
-        .collect()
-}
-
-/// Linear resampling of y(x), x ∈ [0, 1], onto N points φ = k/N.
-fn resample_periodic(x: &[f64], y: &[f64]) -> Vec<f64> {
-    (0..N).map(|k| interp(x, y, k as f64 / N as f64)).collect()
-}
-
-fn interp(x: &[f64], y: &[f64], t: f64) -> f64 {
-    let i = x.partition_point(|v| *v <= t).clamp(1, x.len() - 1);
-    let (x0, x1) = (x[i - 1], x[i]);
-    let w = if x1 > x0 {
-        ((t - x0) / (x1 - x0)).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    y[i - 1] + w * (y[i] - y[i - 1])
-}
-
-fn pearson(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len() as f64;
-    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
-    let (mut cov, mut va, mut vb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        cov += (x - ma) * (y - mb);
-        va += (x - ma).powi(2);
-        vb += (y - mb).powi(2);
-    }
-    if va <= 0.0 || vb <= 0.0 {
-        0.0
-    } else {
-        cov / (va * vb).sqrt()
-    }
-}
-
-fn rmse(a: &[f64], b: &[f64]) -> f64 {
-    (a.iter().zip(b).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / a.len() as f64).sqrt()
-}
-
-fn roll(v: &[f64], k: usize) -> Vec<f64> {
-    (0..v.len()).map(|i| v[(i + k) % v.len()]).collect()
-}
-
-/// The mean over the cycles between consecutive `strikes` of a signal, on N points.
-pub fn mean_cycle(t: &[f64], v: &[f64], strikes: &[f64]) -> Vec<f64> {
-    let mut acc = vec![0.0; N];
-    let cycles = strikes.len().saturating_sub(1).max(1) as f64;
-    for w in strikes.windows(2) {
-        for (k, a) in acc.iter_mut().enumerate() {
-            *a += interp(t, v, w[0] + (w[1] - w[0]) * k as f64 / N as f64) / cycles;
-        }
-    }
-    acc
 }
 
 /// Normative EMG on/off timing (Perry 1992) of the seed's right-leg muscles.
@@ -301,72 +239,6 @@ pub struct GaitMetrics {
     pub score: Score,
 }
 
-fn mean(v: impl Iterator<Item = f64>) -> f64 {
-    let (s, n) = v.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
-    if n == 0 {
-        0.0
-    } else {
-        s / n as f64
-    }
-}
-
-/// A fall: the pelvis below 70 % of its start height, or the harness carrying more than half the
-/// body weight on average over the last 0.5 s, except within `holds` (and 1 s after each): the
-/// windows where the descending command freezes the gait and the harness is meant to hold the
-/// silent body (the seed's freezing of gait). Returns the sample index.
-pub fn first_fall(
-    t: &[f64],
-    pelvis_height: &[f64],
-    harness: &[f64],
-    holds: &[(f64, f64)],
-    body_weight: f64,
-) -> Option<usize> {
-    let mut watch = FallWatch::new(pelvis_height.first().copied()?, holds, body_weight);
-    (0..t.len()).find(|&i| watch.push(t[i], pelvis_height[i], harness[i]))
-}
-
-/// The fall rule of [`first_fall`], fed one sample at a time (the search stops episodes with it).
-pub struct FallWatch {
-    start_height: f64,
-    window: std::collections::VecDeque<(f64, f64)>,
-    sum: f64,
-    first: Option<f64>,
-    holds: Vec<(f64, f64)>,
-    /// N: more than half of it on the harness for 0.5 s is a fall
-    body_weight: f64,
-}
-
-/// How long after a hold window the harness may still carry the body (getting up again).
-pub const HOLD_RECOVERY: f64 = 1.0;
-
-impl FallWatch {
-    pub fn new(start_height: f64, holds: &[(f64, f64)], body_weight: f64) -> FallWatch {
-        FallWatch {
-            start_height,
-            window: std::collections::VecDeque::new(),
-            sum: 0.0,
-            first: None,
-            holds: holds.to_vec(),
-            body_weight,
-        }
-    }
-
-    /// Add a sample; true once the body has fallen. The harness criterion needs a full 0.5 s
-    /// of samples (a short transient at the start is not a fall).
-    pub fn push(&mut self, t: f64, pelvis_height: f64, harness: f64) -> bool {
-        let first = *self.first.get_or_insert(t);
-        self.window.push_back((t, harness));
-        self.sum += harness;
-        while self.window.front().is_some_and(|(t0, _)| *t0 < t - 0.5) {
-            self.sum -= self.window.pop_front().expect("non-empty").1;
-        }
-        let carried = self.sum / self.window.len() as f64;
-        let full_window = t - first >= 0.5 - 1e-9;
-        let held = self.holds.iter().any(|(a, b)| t >= *a && t < b + HOLD_RECOVERY);
-        pelvis_height < 0.7 * self.start_height || (full_window && !held && carried > 0.5 * self.body_weight)
-    }
-}
-
 /// Metrics of a run's signals; `None` when they have no body.
 pub fn metrics(
     s: &Signals,
@@ -499,228 +371,6 @@ pub fn metrics(
     Some(m)
 }
 
-/// How long after `on` the forward `speed` (its 0.5 s moving average) first falls under
-/// 0.1 m/s, if it does before `off`: the stop of a freeze.
-pub fn time_to_stop(t: &[f64], speed: &[f64], on: f64, off: f64) -> Option<f64> {
-    (0..t.len())
-        .find(|&i| t[i] >= on && speed[i] < 0.1)
-        .map(|i| t[i] - on)
-        .filter(|d| on + d < off)
-}
-
-/// The seed's frozen body stops within this time of the freeze command (θMLR = 5 at 3 s, below
-/// 0.1 m/s by 5 s): the score's g_stop is full up to it.
-pub const STOP_WITHIN: f64 = 2.0;
-
-/// The stride rate (strides per second and leg) at which g_steps is full: 3 per leg in 4 s.
-pub const STRIDE_RATE: f64 = 0.75;
-
-/// The heel strikes a window of `window` seconds holds at the leg's stride rate: the window over
-/// the mean interval between `strikes`, at most half a strike more than counted (so that two
-/// strikes close together are not worth a gait); the count itself with fewer than two. Unlike the
-/// count it grows with the cadence, so a search sees a faster stride as better before it fits a
-/// whole strike more into the window (with whole counts the searches sat at a 2-strike gait).
-pub fn stride_count(strikes: &[f64], window: f64) -> f64 {
-    let n = strikes.len() as f64;
-    mean_stride(strikes).map_or(n, |stride| (window / stride).min(n + 0.5))
-}
-
-/// The mean interval between consecutive heel strikes of one leg (none with fewer than two).
-fn mean_stride(strikes: &[f64]) -> Option<f64> {
-    let n = strikes.len();
-    (n >= 2).then(|| (strikes[n - 1] - strikes[0]) / (n - 1) as f64)
-}
-
-/// The score (documented definition), staged so that a search first learns to survive while
-/// moving forward, then to step, then to walk like a human:
-///
-/// S = g_limits·(0.1·g_alive·g_move + 0.2·g_survive·g_speed·g_steps + 0.7·g_survive·g_speed·g_steps·g_slip·S_kin)
-///
-/// - g_alive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
-///   window), else (t_survived/T)³; g_survive = g_alive without a fall, else 0.1·(t_survived/T)³:
-///   any fall costs at least 90 % of the stepping stages, a late fall as much as an early one
-///   would otherwise be worth it (a linear gate rewarded diving in a prototype);
-/// - g_move = 0.1 + 0.45·g_speed·(1 + g_steps): standing still is worth little against moving
-///   on, and steps count as far as they carry the body forward. With 0.4 + 0.3·g_speed +
-///   0.3·g_steps (standing 0.04) every search from a mid-stride start ended standing on its
-///   muscles: a shuffle at 0.4 m/s scored less once it leaned on its joint stops a little, and
-///   nothing between standing and a stepping gait scored more without first falling; with steps
-///   counted alone, a search stepped backwards. Some worth is kept, so a search from a falling
-///   start still learns to stay up;
-/// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
-/// - g_steps = (min(1, n/(0.75 Hz·W)))² · (1 if the heel strikes alternate, else 0.3), n the fewer
-///   of the two legs' [`stride_count`]s over the window of W seconds: a gait must step with both
-///   legs, heels down, and often (3 heel strikes per leg in the 4 s of `normal`'s window, the
-///   target; per second so that a longer window does not pay a slower gait);
-/// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep;
-/// - g_limits = 1/(1 + (τ̄/50 N·m)²), τ̄ the mean over the run (until a fall) of the summed
-///   joint-limit torques:
-///   a body must stand and walk on its muscles, not lean on its joint stops (the searches found
-///   gaits propped on locked knees, hips and ankles at their limits, τ̄ ≈ 300 N·m; human gait
-///   barely touches them);
-/// - g_stop (a factor on the whole, 1 without a freeze window) = Π over the freeze windows of
-///   min(1, ([`STOP_WITHIN`]/t_stop)⁴), t_stop the [`time_to_stop`] after the command (the
-///   window's length if the body never stops): a frozen body must stop as the seed's did. The
-///   rest of the score cannot pay for it: the silent body is the controller's only through the
-///   state the gait leaves it in, and a slower stop only raises the mean speed.
-///
-/// Standing still scores 0.01, any gait without alternating heel strikes at most 0.1, a
-/// human-like walk ≈ 1.
-///
-/// Under [`Objective::Similarity`] the score pays for S_kin alone within the normal gait's
-/// must-hold limits: g_slip is 1 up to 0.05 m/s, and (in a run without a freeze window)
-/// g_must = h(v̄; 1.4 m/s, 0.1 m/s) · h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
-/// 1/(1 + ((x − a)/s)²). Under the gait score a search trades S_kin for slip it need not lose
-/// (from 0.70 to 0.65 for slip 0.023 → 0.017 m/s), and nothing keeps it under 1.4 m/s.
-///
-/// Under [`Objective::MustHold`] a run without a freeze window scores as under
-/// [`Objective::Similarity`]; a run with one scores its freezing must-holds alone, each with a
-/// margin ([`freeze_must_hold`]): 1 when all hold, so that walk × freeze (`--combine geometric`)
-/// ranks candidates by the walk once the freeze holds. Under [`Objective::Checks`] a walk too
-/// scores its must-holds alone ([`walk_must_hold`]).
-#[derive(Debug, Clone, Default, Serialize)]
-pub struct Score {
-    pub total: f64,
-    pub similarity: f64,
-    pub survive: f64,
-    pub speed: f64,
-    pub steps: f64,
-    pub slip: f64,
-    pub limits: f64,
-    /// g_stop (1 without a freeze window)
-    pub stop: f64,
-    /// g_must (1 under the gait score)
-    #[serde(skip)]
-    pub must_hold: f64,
-}
-
-/// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
-/// with the slip, speed and excursion factors turned into the normal gait's must-hold limits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
-pub enum Objective {
-    /// the gait score
-    #[default]
-    Score,
-    /// the same, with slip, speed and pelvis excursion counted only past the normal gait's
-    /// must-hold limits
-    Similarity,
-    /// the walk as under `similarity`; a freeze by its must-holds alone (1 when they hold with
-    /// a margin)
-    MustHold,
-    /// every run by its must-holds alone, the walk's ([`walk_must_hold`]) as the freeze's: 1
-    /// when a candidate passes every check with a margin (a search for one set that does both)
-    Checks,
-}
-
-/// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
-/// of the score's `survive` and g_`steps` (strides and alternation),
-/// h(v̄; 1.4, 0.1) · h(−v̄; −0.8, 0.1), h(slip; 0.045, 0.01), h(−S_kin; −0.76, 0.02),
-/// h(excursion; 7.5 cm, 1 cm) and h(harness share; 0.25, 0.05), each limit a little inside the
-/// must-hold's (S_kin ≥ 0.75, slip < 0.05 m/s, excursion ≤ 8 cm, harness < 30 %).
-pub fn walk_must_hold(m: &GaitMetrics, survive: f64, steps: f64) -> f64 {
-    let v = m.mean_forward_speed;
-    survive
-        * steps
-        * hinge(v, 1.4, 0.1)
-        * hinge(-v, -0.8, 0.1)
-        * hinge(m.stance_foot_slip, 0.045, 0.01)
-        * hinge(-m.similarity, -0.76, 0.02)
-        * hinge(m.pelvis_vertical_excursion, 0.075, 0.01)
-        * hinge(m.mean_harness_share_of_body_weight, 0.25, 0.05)
-}
-
-/// The freezing must-holds as a score in [0, 1] (see [`Objective::MustHold`]): the product of
-/// - the score's `survive`: 1 without a fall, else 0.1 · (t_survived / duration)³;
-/// - per window, the stop: h(t_stop; 1.9 s, 0.2 s), t_stop the window's length if the body never
-///   stops (the seed stops within 2 s);
-/// - per window, the silence: h(mean excitation; 0.04, 0.01) (must be ≤ 0.05);
-/// - the restart: h(−v̄; −0.8 m/s, 0.2 m/s), v̄ the mean speed over the run's last 3 s (must be
-///   ≥ 0.7 m/s over 9–12 s);
-///
-/// with h the one-sided hinge of [`Score`]. The margins (1.9 s, 0.04, 0.8 m/s) are there because a
-/// set found at the limit itself stopped 20 ms inside it, which another start or machine can undo.
-/// 0 for a freeze window without the CPG's signals.
-pub fn freeze_must_hold(m: &GaitMetrics, survive: f64) -> f64 {
-    if m.freezes.len() != m.freeze_stop_times.len() {
-        return 0.0;
-    }
-    let windows: f64 = m
-        .freezes
-        .iter()
-        .zip(&m.freeze_stop_times)
-        .map(|(f, &t_stop)| hinge(t_stop, 1.9, 0.2) * hinge(f.mean_excitation_in_window, 0.04, 0.01))
-        .product();
-    let restart = m.freezes.last().map_or(0.0, |f| hinge(-f.final_speed, -0.8, 0.2));
-    survive * windows * restart
-}
-
-/// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
-fn hinge(x: f64, limit: f64, scale: f64) -> f64 {
-    if x <= limit {
-        1.0
-    } else {
-        1.0 / (1.0 + ((x - limit) / scale).powi(2))
-    }
-}
-
-impl Score {
-    pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
-        Score::under(Objective::Score, m, run_duration)
-    }
-
-    /// The score a search with this objective maximizes.
-    pub fn under(objective: Objective, m: &GaitMetrics, run_duration: f64) -> Score {
-        let alive = if m.fell {
-            (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
-        } else {
-            1.0
-        };
-        let survive = if m.fell { 0.1 * alive } else { 1.0 };
-        let speed = (m.mean_forward_speed / 0.8).clamp(0.0, 1.0);
-        let needed = (STRIDE_RATE * (m.window_end - m.window_start)).max(1.0);
-        let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
-        let slip = match objective {
-            Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / 0.05).powi(2)),
-            Objective::Similarity | Objective::MustHold | Objective::Checks => hinge(m.stance_foot_slip, 0.05, 0.05),
-        };
-        // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
-        // and the body hanging lower in the harness
-        let must_hold = if objective != Objective::Score && m.freeze_stop_times.is_empty() {
-            hinge(m.mean_forward_speed, 1.4, 0.1) * hinge(m.pelvis_vertical_excursion, 0.08, 0.02)
-        } else {
-            1.0
-        };
-        let stepping = survive * speed * steps;
-        let moving = 0.1 + 0.45 * speed * (1.0 + steps);
-        let limits = 1.0 / (1.0 + (m.mean_limit_torque / 50.0).powi(2));
-        let stop: f64 = m
-            .freeze_stop_times
-            .iter()
-            .map(|t_stop| (STOP_WITHIN / t_stop).min(1.0).powi(4))
-            .product();
-        let freezing = !m.freeze_stop_times.is_empty();
-        let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
-            freeze_must_hold(m, survive)
-        } else if objective == Objective::Checks {
-            walk_must_hold(m, survive, steps)
-        } else {
-            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
-        };
-        Score {
-            total,
-            similarity: m.similarity,
-            survive,
-            speed,
-            steps,
-            slip,
-            limits,
-            stop,
-            must_hold,
-        }
-    }
-}
-
 /// For a run with a freezing window [on, off): how the gait stops and restarts.
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct FreezeMetrics {
@@ -735,22 +385,6 @@ pub struct FreezeMetrics {
     pub time_to_regain_speed: Option<f64>,
     /// mean forward speed over the last 3 s of the run
     pub final_speed: f64,
-}
-
-/// Centred moving average over `window` seconds.
-pub fn moving_average(t: &[f64], v: &[f64], window: f64) -> Vec<f64> {
-    let dt = if t.len() > 1 { (t[1] - t[0]).max(1e-12) } else { 1.0 };
-    let half = ((window / dt) / 2.0).round() as usize;
-    let mut prefix = vec![0.0; v.len() + 1];
-    for (i, x) in v.iter().enumerate() {
-        prefix[i + 1] = prefix[i] + x;
-    }
-    (0..v.len())
-        .map(|i| {
-            let (a, b) = (i.saturating_sub(half), (i + half + 1).min(v.len()));
-            (prefix[b] - prefix[a]) / (b - a) as f64
-        })
-        .collect()
 }
 
 /// Freezing metrics of a run's signals for the window [on, off).

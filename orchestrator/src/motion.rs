@@ -1,7 +1,7 @@
 //! The run's coordinates as an OpenSim motion file (`.mot`, Storage format, angles in degrees),
 //! with the Rajagopal model's coordinate names, so the gait can be replayed in OpenSim's GUI.
 
-use crate::plots::Signals;
+use crate::signals::Signals;
 use std::fmt::Write as _;
 use std::path::Path;
 

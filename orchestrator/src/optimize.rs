@@ -19,11 +19,13 @@
 //! restart after a freeze) is searched together with the one it must not cost (walking).
 
 use crate::cmaes::Cmaes;
+use crate::events::FallWatch;
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};
-use crate::metrics::{metrics, FallWatch, GaitMetrics, Objective, Reference, Score};
-use crate::plots::Signals;
+use crate::metrics::{metrics, GaitMetrics, Reference};
 use crate::run::settings;
 use crate::scenario::Scenario;
+use crate::scores::{Objective, Score};
+use crate::signals::Signals;
 use crate::ssd::SystemStructure;
 use crate::ssv::ParameterSet;
 use crate::system::System;
@@ -333,7 +335,7 @@ impl Problem {
             }
         };
         record(&m, &mut cols, &mut time);
-        let holds = crate::run::freeze_windows(sc);
+        let holds = sc.freeze_windows();
         let body_weight = m.body_weight().ok_or("the body says no body.mass")?;
         let mut watch = FallWatch::new(m.outputs(body)[ty], &holds, body_weight);
         let steps = sc.steps() + extra_steps;
@@ -359,14 +361,8 @@ impl Problem {
         let simulated = m.time() - sc.start;
         let signals =
             Signals::from_columns(time, names.into_iter().zip(cols).collect()).with_body_weight(Some(body_weight));
-        let mut gm: GaitMetrics = metrics(
-            &signals,
-            &self.reference,
-            &[],
-            crate::run::scoring_window_start(sc),
-            &holds,
-        )
-        .ok_or("no body signals")?;
+        let mut gm: GaitMetrics =
+            metrics(&signals, &self.reference, &[], sc.scoring_window_start(), &holds).ok_or("no body signals")?;
         // a fall in the extra second, or a stopped episode, is judged against the full duration
         if !gm.fell {
             if let Some(t) = fell_at {

@@ -3,87 +3,12 @@
 //! pelvis height and speed, and a stick-figure filmstrip coloured by activation. They read the
 //! run's `signals.csv`, so `gait plot <folder>` can redraw any run.
 
+use crate::events::heel_strikes;
+use crate::signals::Signals;
+
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-
-/// A run's signals by column name.
-pub struct Signals {
-    pub time: Vec<f64>,
-    columns: HashMap<String, Vec<f64>>,
-    /// the weight of the body that made them (N), where known: the metrics need it
-    pub body_weight: Option<f64>,
-}
-
-impl Signals {
-    /// Read a run's `signals.csv`. A last row without its line end (a run killed while
-    /// writing) is left out: every row read is whole.
-    pub fn read(path: &Path) -> Result<Signals, String> {
-        let mut bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-        if let Some(end) = bytes.iter().rposition(|&b| b == b'\n') {
-            bytes.truncate(end + 1);
-        }
-        let mut r = csv::Reader::from_reader(bytes.as_slice());
-        let names: Vec<String> = r
-            .headers()
-            .map_err(|e| e.to_string())?
-            .iter()
-            .map(String::from)
-            .collect();
-        let mut cols = vec![Vec::new(); names.len()];
-        for rec in r.records() {
-            let rec = rec.map_err(|e| format!("{}: {e}", path.display()))?;
-            for (c, f) in cols.iter_mut().zip(rec.iter()) {
-                c.push(f.parse::<f64>().unwrap_or(f64::NAN));
-            }
-        }
-        let time = cols.first().cloned().unwrap_or_default();
-        Ok(Signals {
-            time,
-            columns: names.into_iter().zip(cols).collect(),
-            body_weight: None,
-        })
-    }
-
-    /// A run folder's signals, with the body weight its `summary.json` records.
-    pub fn read_run(folder: &Path) -> Result<Signals, String> {
-        let signals = Signals::read(&folder.join("signals.csv"))?;
-        let summary: serde_json::Value = std::fs::read_to_string(folder.join("summary.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok())
-            .unwrap_or_default();
-        Ok(signals.with_body_weight(summary["body_weight"].as_f64()))
-    }
-
-    /// Signals made in memory (tests, synthetic trajectories).
-    pub fn from_columns(time: Vec<f64>, columns: Vec<(String, Vec<f64>)>) -> Signals {
-        Signals {
-            time,
-            columns: columns.into_iter().collect(),
-            body_weight: None,
-        }
-    }
-
-    /// The same signals, made by a body of this weight (N).
-    pub fn with_body_weight(self, body_weight: Option<f64>) -> Signals {
-        Signals { body_weight, ..self }
-    }
-
-    pub fn get(&self, name: &str) -> Option<&[f64]> {
-        self.columns.get(name).map(|v| v.as_slice())
-    }
-
-    /// The samples at times ≤ `end`.
-    pub fn until(&self, end: f64) -> Signals {
-        let n = self.time.iter().take_while(|t| **t <= end + 1e-9).count();
-        Signals {
-            time: self.time[..n].to_vec(),
-            columns: self.columns.iter().map(|(k, v)| (k.clone(), v[..n].to_vec())).collect(),
-            body_weight: self.body_weight,
-        }
-    }
-}
 
 const FONT_CANDIDATES: &[&str] = &[
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
@@ -341,7 +266,7 @@ fn activations(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf,
 
 fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
     let vx = need(s, "body.pelvis.vx")?;
-    let avg = crate::metrics::moving_average(&s.time, vx, 0.5);
+    let avg = crate::signals::moving_average(&s.time, vx, 0.5);
     save(&dir.join("pelvis.png"), 1200, 700, |root| {
         let cells = root.split_evenly((2, 1));
         panel(
@@ -378,53 +303,6 @@ fn reference(root: &Path) -> Result<Vec<ReferenceRow>, String> {
         out.push((f(0), [f(1), f(4), f(7)], [f(2), f(5), f(8)]));
     }
     Ok(out)
-}
-
-/// How long a foot must be off the ground (heel and toes below 5 % of body weight) before its
-/// next heel contact counts as a heel strike: a swing, not a bounce or a heel that lifts and
-/// falls again under a loaded forefoot (the freezing run's bouncing heel counted as 1 154 steps
-/// per minute before). Human swing lasts ≈ 0.4 s; 0.1 s keeps any real step.
-pub const MIN_SWING: f64 = 0.1;
-
-/// Heel strikes of one foot: the heel force crossing 5 % of body weight upwards after the whole
-/// foot has been unloaded for at least [`MIN_SWING`] since the previous strike (or the start).
-pub fn heel_strikes(time: &[f64], heel: &[f64], toe: &[f64], body_weight: f64) -> Vec<f64> {
-    let level = 0.05 * body_weight;
-    let mut strikes = Vec::new();
-    let (mut off_since, mut swung) = (None, false);
-    for i in 0..time.len().min(heel.len()).min(toe.len()) {
-        if heel[i] + toe[i] < level {
-            let since = *off_since.get_or_insert(time[i]);
-            swung |= time[i] - since >= MIN_SWING;
-        } else {
-            off_since = None;
-        }
-        if i > 0 && heel[i - 1] < level && heel[i] >= level && swung {
-            strikes.push(time[i]);
-            swung = false;
-        }
-    }
-    strikes
-}
-
-/// Contacts of one foot (its `load` over 5 % of body weight) that begin at or after `from` and
-/// end within [`MIN_SWING`]: shorter than any stance.
-pub fn brief_contacts(t: &[f64], load: &[f64], body_weight: f64, from: f64) -> usize {
-    let level = 0.05 * body_weight;
-    let mut began = None;
-    let mut count = 0;
-    for (i, (&ti, &f)) in t.iter().zip(load).enumerate() {
-        let on = f >= level;
-        let was = i > 0 && load[i - 1] >= level;
-        if on && !was {
-            began = Some(ti);
-        } else if !on && was {
-            if let Some(b) = began.take() {
-                count += (b >= from && ti - b < MIN_SWING) as usize;
-            }
-        }
-    }
-    count
 }
 
 fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
@@ -673,7 +551,7 @@ pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<P
     };
     let speed: Vec<Vec<f64>> = runs
         .iter()
-        .map(|s| Ok(crate::metrics::moving_average(&s.time, need(s, "body.pelvis.vx")?, 0.5)))
+        .map(|s| Ok(crate::signals::moving_average(&s.time, need(s, "body.pelvis.vx")?, 0.5)))
         .collect::<Result<_, String>>()?;
     let exc: Vec<Vec<f64>> = runs.iter().map(mean_excitation).collect();
     save(out, 1200, 900, |root| {

@@ -3,8 +3,8 @@
 
 use crate::master::{InitialInputs, Master, MasterConfig, Setting};
 use crate::metrics::{GaitMetrics, Reference};
-use crate::plots::Signals;
-use crate::scenario::{Scenario, ScheduleKind, Scheme};
+use crate::scenario::{Scenario, Scheme};
+use crate::signals::Signals;
 use crate::ssd::SystemStructure;
 use crate::ssv::ParameterSet;
 use crate::system::System;
@@ -55,42 +55,6 @@ pub struct Summary {
     pub metrics: Option<GaitMetrics>,
     /// for each freezing window
     pub freezing: Vec<crate::metrics::FreezeMetrics>,
-}
-
-/// Where a scenario's gait metrics start: 2 s in (the start transient excluded), or a third of
-/// a shorter run.
-pub fn scoring_window_start(scenario: &Scenario) -> f64 {
-    scenario.start + (2.0f64).min(scenario.duration / 3.0)
-}
-
-/// Where a scenario holds `cpg.mlr.theta` at 1 or more (its freezing command), exactly: the
-/// value can only cross 1 at a schedule point or, when linear, inside a segment.
-pub fn freeze_windows(scenario: &Scenario) -> Vec<(f64, f64)> {
-    let (start, end) = (scenario.start, scenario.start + scenario.duration);
-    let mut out = Vec::new();
-    for s in scenario.schedules.iter().filter(|s| s.variable == "cpg.mlr.theta") {
-        let mut cuts = vec![start, end];
-        for (i, &(t, v)) in s.points.iter().enumerate() {
-            cuts.push(t);
-            if let (ScheduleKind::PiecewiseLinear, Some(&(t1, v1))) = (s.kind, s.points.get(i + 1)) {
-                if (v - 1.0) * (v1 - 1.0) < 0.0 {
-                    cuts.push(t + (1.0 - v) * (t1 - t) / (v1 - v));
-                }
-            }
-        }
-        cuts.retain(|t| (start..=end).contains(t));
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        for w in cuts.windows(2) {
-            let on = s.value(0.5 * (w[0] + w[1])) >= 1.0;
-            match out.last_mut() {
-                Some((_, b)) if on && *b == w[0] => *b = w[1],
-                _ if on => out.push((w[0], w[1])),
-                _ => {}
-            }
-        }
-    }
-    out
 }
 
 /// The file in every folder `gait run` writes: the names of the files the run wrote, one per
@@ -296,7 +260,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
     let wall = Instant::now();
     let mut master = Master::new(system, &settings, &scenario.schedules, config).map_err(|e| e.to_string())?;
     prepare_output(&opts.out, opts.force)?;
-    let windows = freeze_windows(scenario);
+    let windows = scenario.freeze_windows();
     let mut summary = Summary {
         scenario: scenario.name.clone(),
         system: opts.system.display().to_string(),
@@ -356,7 +320,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         }
     }
     let recorded = rec.finish()?;
-    let window = scoring_window_start(scenario);
+    let window = scenario.scoring_window_start();
     let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window, &windows);
     // the gait metrics hold them already; a run without the body's signals has none of those
     let freezing = match &metrics {
@@ -384,32 +348,5 @@ impl Summary {
         let json = serde_json::to_string_pretty(self).expect("summary serializes");
         crate::optimize::write_atomically(&out.join("summary.json"), json.as_bytes())
             .map_err(|e| format!("writing the summary: {e}"))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn freeze_windows_are_exact() {
-        let sc = |kind: &str, pts: &str| {
-            Scenario::parse(
-                &format!("name = 'f'\nduration = 12.0\n[[schedule]]\nvariable = 'cpg.mlr.theta'\nkind = '{kind}'\npoints = {pts}"),
-                Path::new("."),
-            )
-            .unwrap()
-        };
-        assert_eq!(
-            freeze_windows(&sc("piecewise-constant", "[[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]")),
-            vec![(3.0, 7.0)]
-        );
-        assert_eq!(
-            freeze_windows(&sc(
-                "piecewise-linear",
-                "[[2.0, 0.0], [4.0, 2.0], [8.0, 2.0], [10.0, 0.0]]"
-            )),
-            vec![(3.0, 9.0)]
-        );
     }
 }

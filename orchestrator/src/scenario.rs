@@ -11,6 +11,11 @@
 //! kind = "piecewise-constant"   # or "piecewise-linear"
 //! points = [[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]
 //! ```
+//!
+//! A scenario may extend another: `base = "freezing.toml"` (relative to the file) takes every
+//! field of that scenario, and the file's own fields override them. The tables `[parameters]`
+//! and `[set]` are merged name by name; any other field, `[[schedule]]` included, is replaced
+//! whole. A variant without a `name` is named after its file.
 
 use crate::values::Written;
 use serde::Deserialize;
@@ -126,9 +131,88 @@ fn numbers_or_flags<'de, D: serde::Deserializer<'de>>(d: D) -> Result<BTreeMap<S
         .collect())
 }
 
+/// `dir/path` with each `name/..` folded away, so that a path written relative to a file
+/// reads as the same path however the files name each other (`scenarios/search/../../params/x`
+/// is `params/x`). Lexical: a `..` after a symbolic link would be folded as after a folder.
+pub fn joined(dir: &Path, path: &str) -> PathBuf {
+    use std::path::Component;
+    let mut out = PathBuf::new();
+    for c in dir.join(path).components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.components().next_back(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    if out.as_os_str().is_empty() {
+        out.push(".");
+    }
+    out
+}
+
+/// How deep `base` chains may go: deeper is a cycle or a mistake.
+const MAX_BASES: usize = 16;
+
+/// The fields of a scenario file with its `base` chain applied, and its parameter paths made
+/// relative to the working folder (each path is relative to the file that names it).
+fn resolved_table(text: &str, dir: &Path, depth: usize) -> Result<toml::Table, String> {
+    let mut own: toml::Table = toml::from_str(text).map_err(|e| format!("not a scenario: {e}"))?;
+    if let Some(toml::Value::Table(parameters)) = own.get_mut("parameters") {
+        for (_, v) in parameters.iter_mut() {
+            if let toml::Value::String(p) = v {
+                if Path::new(p.as_str()).is_relative() {
+                    let joined = joined(dir, p.as_str()).display().to_string();
+                    *v = toml::Value::String(joined);
+                }
+            }
+        }
+    }
+    let Some(base) = own.remove("base") else {
+        return Ok(own);
+    };
+    let toml::Value::String(base) = base else {
+        return Err(format!("base = {base}: expected the path of a scenario file"));
+    };
+    if depth >= MAX_BASES {
+        return Err(format!(
+            "base {base:?}: more than {MAX_BASES} scenarios extend each other (a cycle?)"
+        ));
+    }
+    let file = joined(dir, &base);
+    let base_text =
+        std::fs::read_to_string(&file).map_err(|e| format!("base {base:?}: cannot read {}: {e}", file.display()))?;
+    let mut merged = resolved_table(&base_text, file.parent().unwrap_or(Path::new(".")), depth + 1)
+        .map_err(|e| format!("base {}: {e}", file.display()))?;
+    // a variant is not its base: without a name of its own it takes its file's
+    merged.remove("name");
+    for (key, value) in own {
+        match (merged.get_mut(&key), value) {
+            (Some(toml::Value::Table(into)), toml::Value::Table(over)) if key == "parameters" || key == "set" => {
+                into.extend(over)
+            }
+            (_, value) => {
+                merged.insert(key, value);
+            }
+        }
+    }
+    Ok(merged)
+}
+
 impl Scenario {
+    /// A scenario from its text; `base` is the folder its relative paths start from.
     pub fn parse(text: &str, base: &Path) -> Result<Scenario, String> {
-        let mut s: Scenario = toml::from_str(text).map_err(|e| format!("not a scenario: {e}"))?;
+        Self::parse_named(text, base, None)
+    }
+
+    /// As [`Scenario::parse`], with the name a variant without one takes.
+    fn parse_named(text: &str, base: &Path, file_name: Option<&str>) -> Result<Scenario, String> {
+        let mut table = resolved_table(text, base, 0)?;
+        if let (None, Some(name)) = (table.get("name"), file_name) {
+            table.insert("name".into(), toml::Value::String(name.into()));
+        }
+        let s: Scenario = table.try_into().map_err(|e| format!("not a scenario: {e}"))?;
         if !(s.duration.is_finite() && s.duration > 0.0) {
             return Err(format!("duration {} must be a finite number > 0", s.duration));
         }
@@ -165,20 +249,52 @@ impl Scenario {
                 return Err(format!("set {k} = {v}: not a finite number"));
             }
         }
-        for p in s.parameters.values_mut() {
-            if p.is_relative() {
-                *p = base.join(&*p);
-            }
-        }
         Ok(s)
     }
 
-    /// Read a scenario file; `name` may also be a bare name looked up as `<dir>/<name>.toml`.
+    /// Read a scenario file (and the scenarios it extends).
     pub fn read(path: &Path) -> Result<Scenario, String> {
         let text =
             std::fs::read_to_string(path).map_err(|e| format!("cannot read scenario {}: {e}", path.display()))?;
         let base = path.parent().unwrap_or(Path::new("."));
-        Self::parse(&text, base).map_err(|e| format!("scenario {}: {e}", path.display()))
+        let stem = path.file_stem().and_then(|s| s.to_str());
+        Self::parse_named(&text, base, stem).map_err(|e| format!("scenario {}: {e}", path.display()))
+    }
+
+    /// Where the gait metrics start: 2 s in (the start transient excluded), or a third of a
+    /// shorter run.
+    pub fn scoring_window_start(&self) -> f64 {
+        self.start + (2.0f64).min(self.duration / 3.0)
+    }
+
+    /// Where the scenario holds `cpg.mlr.theta` at 1 or more (its freezing command), exactly:
+    /// the value can only cross 1 at a schedule point or, when linear, inside a segment.
+    pub fn freeze_windows(&self) -> Vec<(f64, f64)> {
+        let (start, end) = (self.start, self.start + self.duration);
+        let mut out = Vec::new();
+        for s in self.schedules.iter().filter(|s| s.variable == "cpg.mlr.theta") {
+            let mut cuts = vec![start, end];
+            for (i, &(t, v)) in s.points.iter().enumerate() {
+                cuts.push(t);
+                if let (ScheduleKind::PiecewiseLinear, Some(&(t1, v1))) = (s.kind, s.points.get(i + 1)) {
+                    if (v - 1.0) * (v1 - 1.0) < 0.0 {
+                        cuts.push(t + (1.0 - v) * (t1 - t) / (v1 - v));
+                    }
+                }
+            }
+            cuts.retain(|t| (start..=end).contains(t));
+            cuts.sort_by(f64::total_cmp);
+            cuts.dedup();
+            for w in cuts.windows(2) {
+                let on = s.value(0.5 * (w[0] + w[1])) >= 1.0;
+                match out.last_mut() {
+                    Some((_, b)) if on && *b == w[0] => *b = w[1],
+                    _ if on => out.push((w[0], w[1])),
+                    _ => {}
+                }
+            }
+        }
+        out
     }
 
     /// Set one value on top of the scenario's `[set]` (`gait run --set`): `component.variable=value`,
@@ -287,6 +403,74 @@ mod tests {
         );
         let e = Scenario::parse("name = 'x'\nduration = 1e300\nstep = 1e200", base).unwrap_err();
         assert!(e.contains("steps: at most"), "{e}");
+    }
+
+    #[test]
+    fn joined_paths_fold_parent_steps() {
+        let j = |d: &str, p: &str| joined(Path::new(d), p).display().to_string();
+        assert_eq!(j("scenarios/search", "../../params/x.ssv"), "params/x.ssv");
+        assert_eq!(j(".", "a.toml"), "a.toml");
+        assert_eq!(j("", "../a.toml"), "../a.toml");
+        assert_eq!(j("a", "/abs/b"), "/abs/b");
+        assert_eq!(j("a", ".."), ".");
+    }
+
+    #[test]
+    fn freeze_windows_are_exact() {
+        let sc = |kind: &str, pts: &str| {
+            Scenario::parse(
+                &format!("name = 'f'\nduration = 12.0\n[[schedule]]\nvariable = 'cpg.mlr.theta'\nkind = '{kind}'\npoints = {pts}"),
+                Path::new("."),
+            )
+            .unwrap()
+        };
+        assert_eq!(
+            sc("piecewise-constant", "[[0.0, 0.0], [3.0, 5.0], [7.0, 0.0]]").freeze_windows(),
+            vec![(3.0, 7.0)]
+        );
+        assert_eq!(
+            sc("piecewise-linear", "[[2.0, 0.0], [4.0, 2.0], [8.0, 2.0], [10.0, 0.0]]").freeze_windows(),
+            vec![(3.0, 9.0)]
+        );
+    }
+
+    #[test]
+    fn a_scenario_extends_its_base() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        std::fs::write(
+            dir.path().join("base.toml"),
+            "name = 'b'\nduration = 2.0\nstep = 0.002\n[parameters]\ncpg = 'p/cpg.ssv'\nbody = 'p/body.ssv'\n\
+             [set]\n'body.a' = 1.0\n'body.b' = 2.0\n[[schedule]]\nvariable = 'cpg.mlr.theta'\nkind = 'piecewise-constant'\npoints = [[0.0, 5.0]]",
+        )
+        .unwrap();
+        let variant = dir.path().join("sub/variant.toml");
+        std::fs::write(
+            &variant,
+            "base = '../base.toml'\nduration = 4.0\n[parameters]\ncpg = 'other.ssv'\n[set]\n'body.b' = 3.0\n'body.c' = true",
+        )
+        .unwrap();
+        let s = Scenario::read(&variant).unwrap();
+        assert_eq!((s.name.as_str(), s.duration, s.step), ("variant", 4.0, 0.002));
+        // each path relative to the file that names it; tables merged name by name
+        assert_eq!(s.parameters["cpg"], dir.path().join("sub/other.ssv"));
+        assert_eq!(s.parameters["body"], dir.path().join("p/body.ssv"));
+        let set: Vec<(&str, Written)> = s.set.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        assert_eq!(
+            set,
+            [
+                ("body.a", Written::Number(1.0)),
+                ("body.b", Written::Number(3.0)),
+                ("body.c", Written::Flag(true))
+            ]
+        );
+        assert_eq!(s.freeze_windows(), vec![(0.0, 4.0)]);
+        // a base that extends itself is refused, not followed forever
+        std::fs::write(dir.path().join("loop.toml"), "base = 'loop.toml'\nname = 'l'").unwrap();
+        let e = Scenario::read(&dir.path().join("loop.toml")).unwrap_err();
+        assert!(e.contains("extend each other"), "{e}");
+        let e = Scenario::parse("base = 'missing.toml'", dir.path()).unwrap_err();
+        assert!(e.contains("missing.toml"), "{e}");
     }
 
     #[test]

@@ -4,9 +4,10 @@
 
 use orchestrator::master::InitialInputs;
 use orchestrator::metrics::{freeze_metrics, metrics, read_emg_norms, Reference};
-use orchestrator::plots::Signals;
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::Scenario;
+use orchestrator::scores::must_hold;
+use orchestrator::signals::Signals;
 use std::path::PathBuf;
 
 fn root() -> PathBuf {
@@ -80,30 +81,36 @@ fn normal_walks_like_the_seed() {
     let m = metrics(&long.until(6.0), &reference, &emg, 2.0, &[]).unwrap();
     eprintln!("{m:#?}");
     assert!(
-        (0.8..=1.4).contains(&m.mean_forward_speed),
+        (must_hold::SPEED.0..=must_hold::SPEED.1).contains(&m.mean_forward_speed),
         "speed over 2-6 s {:.3} m/s",
         m.mean_forward_speed
     );
     assert!(
-        m.heel_strikes_right >= 3 && m.heel_strikes_left >= 3 && m.alternating,
+        m.heel_strikes_right >= must_hold::HEEL_STRIKES
+            && m.heel_strikes_left >= must_hold::HEEL_STRIKES
+            && m.alternating,
         "heel strikes {} right, {} left, alternating {}",
         m.heel_strikes_right,
         m.heel_strikes_left,
         m.alternating
     );
     assert!(
-        m.stance_foot_slip < 0.05,
+        m.stance_foot_slip < must_hold::SLIP,
         "stance-foot slip {:.3} m/s",
         m.stance_foot_slip
     );
-    assert!(m.similarity >= 0.75, "S against Winter {:.3}", m.similarity);
     assert!(
-        m.pelvis_vertical_excursion <= 0.08,
+        m.similarity >= must_hold::SIMILARITY,
+        "S against Winter {:.3}",
+        m.similarity
+    );
+    assert!(
+        m.pelvis_vertical_excursion <= must_hold::EXCURSION,
         "pelvis excursion {:.3} m",
         m.pelvis_vertical_excursion
     );
     assert!(
-        m.mean_harness_share_of_body_weight < 0.30,
+        m.mean_harness_share_of_body_weight < must_hold::HARNESS,
         "harness {:.3} of body weight",
         m.mean_harness_share_of_body_weight
     );
@@ -128,9 +135,18 @@ fn freezing_stops_and_restarts_like_the_seed() {
             .collect();
         names.iter().map(|n| mean_between(&s, n, 3.1, 7.0)).sum::<f64>() / names.len() as f64
     };
-    assert!(excitation <= 0.05, "mean excitation 3.1-7 s {excitation:.3}");
+    assert!(
+        excitation <= must_hold::EXCITATION,
+        "mean excitation 3.1-7 s {excitation:.3}"
+    );
     let stop = f.time_to_stop.map(|d| 3.0 + d);
-    assert!(stop.is_some_and(|t| t <= 5.0), "speed below 0.1 m/s at {stop:?} s");
+    assert!(
+        stop.is_some_and(|t| t <= 3.0 + must_hold::STOP),
+        "speed below 0.1 m/s at {stop:?} s"
+    );
     let restart = mean_between(&s, "body.pelvis.vx", 9.0, 12.0);
-    assert!(restart >= 0.7, "mean speed 9-12 s {restart:.3} m/s");
+    assert!(
+        restart >= must_hold::RESTART_SPEED,
+        "mean speed 9-12 s {restart:.3} m/s"
+    );
 }

@@ -260,7 +260,7 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
         .split('\t')
         .map(|x| x.parse().unwrap())
         .collect();
-    let signals = orchestrator::plots::Signals::read_run(&out).unwrap();
+    let signals = orchestrator::signals::Signals::read_run(&out).unwrap();
     // the summary's metrics come from the values kept in memory: the file must give the same
     let opts = options(&out, &root().join("system/SystemStructure.ssd"));
     let reference = orchestrator::metrics::Reference::read(&opts.reference).unwrap();
@@ -289,14 +289,14 @@ fn heel_strikes_are_upward_crossings_of_five_percent_body_weight_after_a_swing()
         .map(|x| (400.0 * (std::f64::consts::TAU * x).sin()).max(0.0))
         .collect();
     let unloaded_toes = vec![0.0; t.len()];
-    let strikes = orchestrator::plots::heel_strikes(&t, &heel, &unloaded_toes, 738.8);
+    let strikes = orchestrator::events::heel_strikes(&t, &heel, &unloaded_toes, 738.8);
     // the first contact, at the start, follows no observed swing
     assert_eq!(strikes.len(), 3);
     assert!((strikes[0] - 1.0).abs() < 0.03, "{strikes:?}");
     assert!(strikes.windows(2).all(|w| (w[1] - w[0] - 1.0).abs() < 0.011));
     // the same heel bouncing under loaded toes: the foot never leaves the ground, no strike
     let loaded_toes = vec![300.0; t.len()];
-    let bounces = orchestrator::plots::heel_strikes(&t, &heel, &loaded_toes, 738.8);
+    let bounces = orchestrator::events::heel_strikes(&t, &heel, &loaded_toes, 738.8);
     assert!(bounces.is_empty(), "{bounces:?}");
     // a heel touching down twice within MIN_SWING is one strike
     let double: Vec<f64> = t
@@ -309,7 +309,7 @@ fn heel_strikes_are_upward_crossings_of_five_percent_body_weight_after_a_swing()
             }
         })
         .collect();
-    let once = orchestrator::plots::heel_strikes(&t, &double, &unloaded_toes, 738.8);
+    let once = orchestrator::events::heel_strikes(&t, &double, &unloaded_toes, 738.8);
     assert_eq!(once.len(), 1);
     assert!((once[0] - 0.5).abs() < 1e-9);
 }

@@ -1,7 +1,8 @@
 //! The gait metrics on a synthetic human-like walk made from the reference curves.
 
-use orchestrator::metrics::{metrics, read_emg_norms, FreezeMetrics, GaitMetrics, Objective, Reference, Score};
-use orchestrator::plots::Signals;
+use orchestrator::metrics::{metrics, read_emg_norms, FreezeMetrics, GaitMetrics, Reference};
+use orchestrator::scores::{Objective, Score};
+use orchestrator::signals::Signals;
 use std::path::Path;
 
 /// The weight of the synthetic walks' body (N), as a body FMU would report it.
@@ -265,7 +266,7 @@ fn moving_on_without_heel_strikes_is_worth_far_more_than_standing_on_the_same_st
             mean_limit_torque: 40.0,
             ..Default::default()
         };
-        orchestrator::metrics::Score::of(&m, 7.0).total
+        orchestrator::scores::Score::of(&m, 7.0).total
     };
     let (standing, shuffle) = (of(0.0), of(0.4));
     assert!(
@@ -515,7 +516,7 @@ fn the_checks_objective_scores_a_walk_by_its_must_holds_alone() {
 
 #[test]
 fn a_harness_transient_at_the_start_is_no_fall_but_a_sustained_load_is() {
-    use orchestrator::metrics::FallWatch;
+    use orchestrator::events::FallWatch;
     let bw = BODY_WEIGHT;
     let fell_at = |load: &dyn Fn(f64) -> f64| {
         let mut w = FallWatch::new(0.95, &[], BODY_WEIGHT);
@@ -564,7 +565,7 @@ fn a_faster_stride_scores_more_before_it_fits_another_heel_strike_into_the_windo
 
 #[test]
 fn two_strikes_close_together_count_at_most_half_a_strike_more() {
-    use orchestrator::metrics::stride_count;
+    use orchestrator::events::stride_count;
     assert_eq!(stride_count(&[], 4.0), 0.0);
     assert_eq!(stride_count(&[2.5], 4.0), 1.0);
     assert_eq!(stride_count(&[2.5, 4.5], 4.0), 2.0);

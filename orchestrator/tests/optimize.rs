@@ -121,7 +121,7 @@ fn a_short_search_is_reproducible_resumable_and_writes_a_set_gait_run_accepts() 
     assert!(e.contains("--resume"), "{e}");
     // nor resumed under another objective
     let mut q = short_problem(Some(PARAMS.iter().map(|s| s.to_string()).collect()), &[]).unwrap();
-    q.objective = orchestrator::metrics::Objective::Similarity;
+    q.objective = orchestrator::scores::Objective::Similarity;
     let e = search(&q, &opts(&dir.path().join("a"), 3, true), |_, _| ()).unwrap_err();
     assert!(e.contains("objective: Score in the checkpoint, Similarity now"), "{e}");
 }

@@ -96,7 +96,7 @@ enum Command {
         start: Vec<String>,
         /// what the search maximizes
         #[arg(long, value_enum, default_value = "score")]
-        objective: orchestrator::metrics::Objective,
+        objective: orchestrator::scores::Objective,
         /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
         /// same in every episode)
         #[arg(long, value_enum, default_value = "mean")]
@@ -177,7 +177,7 @@ struct SearchProblem<'a> {
     bounds: &'a [(String, f64, f64)],
     starts: &'a [Also],
     start_sets: &'a [(String, PathBuf)],
-    objective: orchestrator::metrics::Objective,
+    objective: orchestrator::scores::Objective,
     combine: orchestrator::optimize::Combine,
 }
 

@@ -1,0 +1,286 @@
+//! The scores a run is judged by: the staged gait score S and the searches' objectives (the
+//! must-hold checks as smooth scores), each limit a named constant here.
+
+use crate::metrics::GaitMetrics;
+use serde::Serialize;
+
+/// The checks of the seed's two experiments (`shared/design/objective.md`), as the acceptance
+/// tests hold them; the objectives below keep a margin inside them.
+pub mod must_hold {
+    /// normal gait: mean forward speed over the window (m/s), at least and at most
+    pub const SPEED: (f64, f64) = (0.8, 1.4);
+    /// normal gait: heel strikes per leg in the window, alternating
+    pub const HEEL_STRIKES: usize = 3;
+    /// normal gait: stance-foot slip (m/s), below
+    pub const SLIP: f64 = 0.05;
+    /// normal gait: S_kin, at least
+    pub const SIMILARITY: f64 = 0.75;
+    /// normal gait: vertical pelvis excursion (m), at most
+    pub const EXCURSION: f64 = 0.08;
+    /// normal gait: mean harness share of the body weight, below
+    pub const HARNESS: f64 = 0.30;
+    /// freezing: mean excitation of the CPG outputs while frozen (0.1 s after the onset), at most
+    pub const EXCITATION: f64 = 0.05;
+    /// freezing: below 0.1 m/s this long after the command (s; the seed stopped by 5 s after 3 s)
+    pub const STOP: f64 = 2.0;
+    /// freezing: mean speed over the run's last 3 s after the restart (m/s), at least
+    pub const RESTART_SPEED: f64 = 0.7;
+}
+
+/// A smooth one-sided limit: 1 on the allowed side of `limit`, then 1/(1 + (distance/`scale`)²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hinge {
+    pub limit: f64,
+    pub scale: f64,
+    /// an upper limit (else a lower one)
+    pub upper: bool,
+}
+
+impl Hinge {
+    pub const fn at_most(limit: f64, scale: f64) -> Hinge {
+        Hinge {
+            limit,
+            scale,
+            upper: true,
+        }
+    }
+
+    pub const fn at_least(limit: f64, scale: f64) -> Hinge {
+        Hinge {
+            limit,
+            scale,
+            upper: false,
+        }
+    }
+
+    pub fn of(self, x: f64) -> f64 {
+        if self.upper {
+            hinge(x, self.limit, self.scale)
+        } else {
+            hinge(-x, -self.limit, self.scale)
+        }
+    }
+}
+
+/// The gait score's g_speed is full from this speed on (m/s).
+pub const FULL_SPEED: f64 = 0.8;
+/// The gait score's g_slip is ½ at this stance-foot slip (m/s).
+pub const SLIP_SCALE: f64 = 0.05;
+/// The gait score's g_limits is ½ at this mean summed joint-limit torque (N·m).
+pub const LIMIT_TORQUE_SCALE: f64 = 50.0;
+
+/// [`Objective::Similarity`]: slip, speed and pelvis excursion count only past these.
+pub const SIMILARITY_SLIP: Hinge = Hinge::at_most(0.05, 0.05);
+pub const SIMILARITY_SPEED: Hinge = Hinge::at_most(1.4, 0.1);
+pub const SIMILARITY_EXCURSION: Hinge = Hinge::at_most(0.08, 0.02);
+
+/// [`walk_must_hold`]: the normal gait's checks, each a little inside its [`must_hold`] limit.
+pub const WALK_SPEED_MAX: Hinge = Hinge::at_most(1.4, 0.1);
+pub const WALK_SPEED_MIN: Hinge = Hinge::at_least(0.8, 0.1);
+pub const WALK_SLIP: Hinge = Hinge::at_most(0.045, 0.01);
+pub const WALK_SIMILARITY: Hinge = Hinge::at_least(0.76, 0.02);
+pub const WALK_EXCURSION: Hinge = Hinge::at_most(0.075, 0.01);
+pub const WALK_HARNESS: Hinge = Hinge::at_most(0.25, 0.05);
+
+/// [`freeze_must_hold`]: the freezing checks, each with a margin (a set found at the limit
+/// itself stopped 20 ms inside it, which another start or machine can undo).
+pub const FREEZE_STOP: Hinge = Hinge::at_most(1.9, 0.2);
+pub const FREEZE_SILENCE: Hinge = Hinge::at_most(0.04, 0.01);
+pub const FREEZE_RESTART: Hinge = Hinge::at_least(0.8, 0.2);
+
+/// The seed's frozen body stops within this time of the freeze command (θMLR = 5 at 3 s, below
+/// 0.1 m/s by 5 s): the score's g_stop is full up to it.
+pub const STOP_WITHIN: f64 = must_hold::STOP;
+
+/// The stride rate (strides per second and leg) at which g_steps is full: 3 per leg in 4 s.
+pub const STRIDE_RATE: f64 = 0.75;
+
+/// The score (documented definition), staged so that a search first learns to survive while
+/// moving forward, then to step, then to walk like a human:
+///
+/// S = g_limits·(0.1·g_alive·g_move + 0.2·g_survive·g_speed·g_steps + 0.7·g_survive·g_speed·g_steps·g_slip·S_kin)
+///
+/// - g_alive = 1 without a fall anywhere in the run (which should extend ≥ 1 s past the scoring
+///   window), else (t_survived/T)³; g_survive = g_alive without a fall, else 0.1·(t_survived/T)³:
+///   any fall costs at least 90 % of the stepping stages, a late fall as much as an early one
+///   would otherwise be worth it (a linear gate rewarded diving in a prototype);
+/// - g_move = 0.1 + 0.45·g_speed·(1 + g_steps): standing still is worth little against moving
+///   on, and steps count as far as they carry the body forward. With 0.4 + 0.3·g_speed +
+///   0.3·g_steps (standing 0.04) every search from a mid-stride start ended standing on its
+///   muscles: a shuffle at 0.4 m/s scored less once it leaned on its joint stops a little, and
+///   nothing between standing and a stepping gait scored more without first falling; with steps
+///   counted alone, a search stepped backwards. Some worth is kept, so a search from a falling
+///   start still learns to stay up;
+/// - g_speed = clamp(v̄/0.8 m/s, 0, 1) over the scoring window;
+/// - g_steps = (min(1, n/(0.75 Hz·W)))² · (1 if the heel strikes alternate, else 0.3), n the fewer
+///   of the two legs' [`stride_count`]s over the window of W seconds: a gait must step with both
+///   legs, heels down, and often (3 heel strikes per leg in the 4 s of `normal`'s window, the
+///   target; per second so that a longer window does not pay a slower gait);
+/// - g_slip = 1/(1 + (slip/0.05 m/s)²): loaded feet must not creep;
+/// - g_limits = 1/(1 + (τ̄/50 N·m)²), τ̄ the mean over the run (until a fall) of the summed
+///   joint-limit torques:
+///   a body must stand and walk on its muscles, not lean on its joint stops (the searches found
+///   gaits propped on locked knees, hips and ankles at their limits, τ̄ ≈ 300 N·m; human gait
+///   barely touches them);
+/// - g_stop (a factor on the whole, 1 without a freeze window) = Π over the freeze windows of
+///   min(1, ([`STOP_WITHIN`]/t_stop)⁴), t_stop the [`time_to_stop`] after the command (the
+///   window's length if the body never stops): a frozen body must stop as the seed's did. The
+///   rest of the score cannot pay for it: the silent body is the controller's only through the
+///   state the gait leaves it in, and a slower stop only raises the mean speed.
+///
+/// Standing still scores 0.01, any gait without alternating heel strikes at most 0.1, a
+/// human-like walk ≈ 1.
+///
+/// Under [`Objective::Similarity`] the score pays for S_kin alone within the normal gait's
+/// must-hold limits: g_slip is 1 up to 0.05 m/s, and (in a run without a freeze window)
+/// g_must = h(v̄; 1.4 m/s, 0.1 m/s) · h(excursion; 8 cm, 2 cm) multiplies the whole, h(x; a, s) = 1 for x ≤ a, else
+/// 1/(1 + ((x − a)/s)²). Under the gait score a search trades S_kin for slip it need not lose
+/// (from 0.70 to 0.65 for slip 0.023 → 0.017 m/s), and nothing keeps it under 1.4 m/s.
+///
+/// Under [`Objective::MustHold`] a run without a freeze window scores as under
+/// [`Objective::Similarity`]; a run with one scores its freezing must-holds alone, each with a
+/// margin ([`freeze_must_hold`]): 1 when all hold, so that walk × freeze (`--combine geometric`)
+/// ranks candidates by the walk once the freeze holds. Under [`Objective::Checks`] a walk too
+/// scores its must-holds alone ([`walk_must_hold`]).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct Score {
+    pub total: f64,
+    pub similarity: f64,
+    pub survive: f64,
+    pub speed: f64,
+    pub steps: f64,
+    pub slip: f64,
+    pub limits: f64,
+    /// g_stop (1 without a freeze window)
+    pub stop: f64,
+    /// g_must (1 under the gait score)
+    #[serde(skip)]
+    pub must_hold: f64,
+}
+
+/// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
+/// with the slip, speed and excursion factors turned into the normal gait's must-hold limits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Objective {
+    /// the gait score
+    #[default]
+    Score,
+    /// the same, with slip, speed and pelvis excursion counted only past the normal gait's
+    /// must-hold limits
+    Similarity,
+    /// the walk as under `similarity`; a freeze by its must-holds alone (1 when they hold with
+    /// a margin)
+    MustHold,
+    /// every run by its must-holds alone, the walk's ([`walk_must_hold`]) as the freeze's: 1
+    /// when a candidate passes every check with a margin (a search for one set that does both)
+    Checks,
+}
+
+/// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
+/// of the score's `survive` and g_`steps` (strides and alternation),
+/// h(v̄; 1.4, 0.1) · h(−v̄; −0.8, 0.1), h(slip; 0.045, 0.01), h(−S_kin; −0.76, 0.02),
+/// h(excursion; 7.5 cm, 1 cm) and h(harness share; 0.25, 0.05), each limit a little inside the
+/// must-hold's (S_kin ≥ 0.75, slip < 0.05 m/s, excursion ≤ 8 cm, harness < 30 %).
+pub fn walk_must_hold(m: &GaitMetrics, survive: f64, steps: f64) -> f64 {
+    let v = m.mean_forward_speed;
+    survive
+        * steps
+        * WALK_SPEED_MAX.of(v)
+        * WALK_SPEED_MIN.of(v)
+        * WALK_SLIP.of(m.stance_foot_slip)
+        * WALK_SIMILARITY.of(m.similarity)
+        * WALK_EXCURSION.of(m.pelvis_vertical_excursion)
+        * WALK_HARNESS.of(m.mean_harness_share_of_body_weight)
+}
+
+/// The freezing must-holds as a score in [0, 1] (see [`Objective::MustHold`]): the product of
+/// - the score's `survive`: 1 without a fall, else 0.1 · (t_survived / duration)³;
+/// - per window, the stop: h(t_stop; 1.9 s, 0.2 s), t_stop the window's length if the body never
+///   stops (the seed stops within 2 s);
+/// - per window, the silence: h(mean excitation; 0.04, 0.01) (must be ≤ 0.05);
+/// - the restart: h(−v̄; −0.8 m/s, 0.2 m/s), v̄ the mean speed over the run's last 3 s (must be
+///   ≥ 0.7 m/s over 9–12 s);
+///
+/// with h the one-sided hinge of [`Score`]. The margins (1.9 s, 0.04, 0.8 m/s) are there because a
+/// set found at the limit itself stopped 20 ms inside it, which another start or machine can undo.
+/// 0 for a freeze window without the CPG's signals.
+pub fn freeze_must_hold(m: &GaitMetrics, survive: f64) -> f64 {
+    if m.freezes.len() != m.freeze_stop_times.len() {
+        return 0.0;
+    }
+    let windows: f64 = m
+        .freezes
+        .iter()
+        .zip(&m.freeze_stop_times)
+        .map(|(f, &t_stop)| FREEZE_STOP.of(t_stop) * FREEZE_SILENCE.of(f.mean_excitation_in_window))
+        .product();
+    let restart = m.freezes.last().map_or(0.0, |f| FREEZE_RESTART.of(f.final_speed));
+    survive * windows * restart
+}
+
+/// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
+fn hinge(x: f64, limit: f64, scale: f64) -> f64 {
+    if x <= limit {
+        1.0
+    } else {
+        1.0 / (1.0 + ((x - limit) / scale).powi(2))
+    }
+}
+
+impl Score {
+    pub fn of(m: &GaitMetrics, run_duration: f64) -> Score {
+        Score::under(Objective::Score, m, run_duration)
+    }
+
+    /// The score a search with this objective maximizes.
+    pub fn under(objective: Objective, m: &GaitMetrics, run_duration: f64) -> Score {
+        let alive = if m.fell {
+            (m.time_survived / run_duration).clamp(0.0, 1.0).powi(3)
+        } else {
+            1.0
+        };
+        let survive = if m.fell { 0.1 * alive } else { 1.0 };
+        let speed = (m.mean_forward_speed / FULL_SPEED).clamp(0.0, 1.0);
+        let needed = (STRIDE_RATE * (m.window_end - m.window_start)).max(1.0);
+        let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
+        let slip = match objective {
+            Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / SLIP_SCALE).powi(2)),
+            Objective::Similarity | Objective::MustHold | Objective::Checks => SIMILARITY_SLIP.of(m.stance_foot_slip),
+        };
+        // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
+        // and the body hanging lower in the harness
+        let must_hold = if objective != Objective::Score && m.freeze_stop_times.is_empty() {
+            SIMILARITY_SPEED.of(m.mean_forward_speed) * SIMILARITY_EXCURSION.of(m.pelvis_vertical_excursion)
+        } else {
+            1.0
+        };
+        let stepping = survive * speed * steps;
+        let moving = 0.1 + 0.45 * speed * (1.0 + steps);
+        let limits = 1.0 / (1.0 + (m.mean_limit_torque / LIMIT_TORQUE_SCALE).powi(2));
+        let stop: f64 = m
+            .freeze_stop_times
+            .iter()
+            .map(|t_stop| (STOP_WITHIN / t_stop).min(1.0).powi(4))
+            .product();
+        let freezing = !m.freeze_stop_times.is_empty();
+        let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
+            freeze_must_hold(m, survive)
+        } else if objective == Objective::Checks {
+            walk_must_hold(m, survive, steps)
+        } else {
+            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
+        };
+        Score {
+            total,
+            similarity: m.similarity,
+            survive,
+            speed,
+            steps,
+            slip,
+            limits,
+            stop,
+            must_hold,
+        }
+    }
+}
