@@ -3,6 +3,7 @@
 //! `cargo run --release -p orchestrator --example bench_optimize` (after `cargo xtask package`).
 
 use orchestrator::cmaes::Cmaes;
+use orchestrator::optimize::problem::{ProblemSpec, Setup};
 use orchestrator::optimize::{evaluate_all, load_system, problem, unit_start};
 use orchestrator::scenario::Scenario;
 use std::path::Path;
@@ -11,16 +12,12 @@ use std::time::Instant;
 fn main() -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let sc = Scenario::read(&root.join("scenarios/normal.toml"))?;
-    let mut p = problem(
-        sc,
-        &root.join("system/SystemStructure.ssd"),
-        &root.join("target/fmu"),
-        &root.join("data/gait/kinematics_winter_normal_cadence.csv"),
-        None,
-        &[],
-        &[],
-        &[],
-    )?;
+    let setup = Setup {
+        system: root.join("system/SystemStructure.ssd"),
+        fmu_dir: root.join("target/fmu"),
+        reference: root.join("data/gait/kinematics_winter_normal_cadence.csv"),
+    };
+    let mut p = problem(ProblemSpec::of(sc), &setup)?;
     p.early_stop = false;
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut systems = (0..workers).map(|_| load_system(&p)).collect::<Result<Vec<_>, _>>()?;

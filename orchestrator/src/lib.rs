@@ -3,7 +3,9 @@
 //! algorithm ([`master`]) and runs with their results ([`run`]).
 
 pub mod cmaes;
+pub mod episode;
 pub mod events;
+pub mod files;
 pub mod fmu;
 pub mod json_float;
 pub mod master;

@@ -1,12 +1,11 @@
 //! A scenario run: system + scenario → master → one output folder with every signal as CSV
 //! (written as the run goes, so a failed run keeps what it computed) and a JSON summary.
 
-use crate::master::{InitialInputs, Master, MasterConfig, Setting};
+use crate::episode::{settings, End, Episode, EpisodeOptions, Sink};
+use crate::master::{InitialInputs, Master};
 use crate::metrics::{GaitMetrics, Reference};
 use crate::scenario::{Scenario, Scheme};
-use crate::signals::Signals;
 use crate::ssd::SystemStructure;
-use crate::ssv::ParameterSet;
 use crate::system::System;
 use serde::Serialize;
 use std::io::Write;
@@ -122,100 +121,67 @@ pub fn note_written(out: &Path, files: &[PathBuf]) -> Result<(), String> {
     std::fs::write(&marker, names.join("\n") + "\n").map_err(|e| format!("cannot write {}: {e}", marker.display()))
 }
 
-/// The settings a scenario asks for: its parameter sets, then its single values, each checked
-/// against its variable: settable before initialization (a parameter or an input), its FMI type
-/// and its unit ([`crate::values`]).
-pub fn settings(system: &System, scenario: &Scenario) -> Result<Vec<Setting>, String> {
-    let mut out = Vec::new();
-    for (comp, file) in &scenario.parameters {
-        let c = system
-            .component(comp)
-            .ok_or_else(|| format!("parameters for {comp:?}: the system has no such component"))?;
-        let set = ParameterSet::read(file)?;
-        let what = format!("parameter set {}", file.display());
-        for ((name, _), (written, unit)) in set.values.iter().zip(&set.written) {
-            let v = system.components[c]
-                .fmu
-                .variable(name)
-                .map_err(|e| format!("{what}: {e}"))?;
-            settable(&what, v)?;
-            let value = crate::values::for_variable(&what, *written, unit.as_deref(), v)?;
-            out.push((c, name.clone(), value));
-        }
-    }
-    for (path, written) in &scenario.set {
-        let (c, vr) = system.resolve(path)?;
-        let v = system.components[c].fmu.description().variables()[vr as usize].clone();
-        let what = format!("set {path}");
-        settable(&what, &v)?;
-        out.push((
-            c,
-            v.name.clone(),
-            crate::values::for_variable(&what, *written, None, &v)?,
-        ));
-    }
-    Ok(out)
-}
-
-/// Only parameters and inputs can be given a value before a run (FMI 2.0: an output or a local
-/// is computed by the FMU; a constant never changes).
-fn settable(what: &str, v: &fmi2_model_description::ScalarVariable) -> Result<(), String> {
-    use fmi2_model_description::Causality;
-    match v.causality {
-        Causality::Parameter | Causality::Input => Ok(()),
-        other => Err(format!(
-            "{what}: {} is {other:?}, not a parameter or an input: it cannot be set",
-            v.name
-        )),
-    }
-}
-
-/// Streams every output of every component to CSV, one row per communication point, and keeps
-/// the same values in memory for the run's metrics (the file need not be parsed back). Floats
-/// are written with `ryu` (shortest round-trip form, as `Display` but ≈ 3× faster: formatting was
-/// a quarter of a run's time); parsing the file gives the recorded values bit for bit.
-struct Recorder {
+/// Streams every output of every component to CSV, one row per communication point (the
+/// episode keeps the same values in memory for the run's metrics, so the file need not be
+/// parsed back), and keeps `summary.json` up to date once per simulated second. Floats are
+/// written with `ryu` (shortest round-trip form, as `Display` but ≈ 3× faster: formatting was a
+/// quarter of a run's time); parsing the file gives the recorded values bit for bit.
+struct CsvSink<'a, P: FnMut(u64, u64)> {
     file: std::io::BufWriter<std::fs::File>,
     line: String,
     number: ryu::Buffer,
-    names: Vec<String>,
-    time: Vec<f64>,
-    columns: Vec<Vec<f64>>,
-    body_weight: Option<f64>,
+    summary: &'a mut Summary,
+    out: &'a Path,
+    wall: Instant,
+    /// steps between updates of the summary
+    per_update: u64,
+    progress: P,
 }
 
-impl Recorder {
-    fn new(path: &Path, m: &mut Master) -> Result<Recorder, String> {
+impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
+    fn new(path: &Path, m: &Master, summary: &'a mut Summary, out: &'a Path, progress: P) -> Result<Self, String> {
         let file = std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         let mut file = std::io::BufWriter::new(file);
-        let mut names = Vec::new();
-        for c in 0..m.system.components.len() {
-            names.extend(m.output_names(c));
-        }
+        let names: Vec<String> = (0..m.system.components.len()).flat_map(|c| m.output_names(c)).collect();
         writeln!(file, "time,{}", names.join(",")).map_err(|e| e.to_string())?;
-        Ok(Recorder {
+        let step = summary.step;
+        Ok(CsvSink {
             file,
             line: String::new(),
             number: ryu::Buffer::new(),
-            columns: vec![Vec::new(); names.len()],
-            names,
-            time: Vec::new(),
-            body_weight: m.body_weight(),
+            summary,
+            out,
+            wall: Instant::now(),
+            per_update: ((1.0 / step).round() as u64).max(1),
+            progress,
         })
     }
 
-    fn record(&mut self, m: &Master) -> Result<(), String> {
+    fn flush(&mut self) -> Result<(), String> {
+        self.file.flush().map_err(|e| format!("writing the signals: {e}"))
+    }
+
+    /// How far the run got, in case it is killed: the summary says it did not finish.
+    fn provisional(&mut self, master: &Master) -> Result<(), String> {
+        self.summary.simulated_until = master.time();
+        self.summary.steps = master.steps_taken();
+        self.summary.wall_seconds = self.wall.elapsed().as_secs_f64();
+        self.summary.error = Some(format!(
+            "did not finish: the run was still going at t = {} s (a killed process leaves this)",
+            master.time()
+        ));
+        self.summary.write(self.out)
+    }
+}
+
+impl<P: FnMut(u64, u64)> Sink for CsvSink<'_, P> {
+    fn row(&mut self, m: &Master) -> Result<(), String> {
         self.line.clear();
-        let t = m.time();
-        self.line.push_str(self.number.format(t));
-        self.time.push(t);
-        let mut k = 0;
+        self.line.push_str(self.number.format(m.time()));
         for c in 0..m.system.components.len() {
             for &v in m.outputs(c) {
                 self.line.push(',');
                 self.line.push_str(self.number.format(v));
-                self.columns[k].push(v);
-                k += 1;
             }
         }
         self.line.push('\n');
@@ -224,17 +190,14 @@ impl Recorder {
             .map_err(|e| format!("writing the signals: {e}"))
     }
 
-    fn flush(&mut self) -> Result<(), String> {
-        self.file.flush().map_err(|e| format!("writing the signals: {e}"))
-    }
-
-    /// Flush the file and hand over the recorded signals.
-    fn finish(mut self) -> Result<Signals, String> {
-        self.file.flush().map_err(|e| format!("writing the signals: {e}"))?;
-        Ok(
-            Signals::from_columns(self.time, self.names.into_iter().zip(self.columns).collect())
-                .with_body_weight(self.body_weight),
-        )
+    fn stepped(&mut self, master: &Master, k: u64, steps: u64) -> Result<(), String> {
+        (self.progress)(k, steps);
+        // how far a killed run got: the summary is brought up to date once per simulated second
+        if k % self.per_update == 0 && k < steps {
+            self.flush()?;
+            self.provisional(master)?;
+        }
+        Ok(())
     }
 }
 
@@ -243,22 +206,21 @@ impl Recorder {
 /// is made, so a refused set-up leaves nothing behind. The summary is also written when the run
 /// fails or is interrupted (with `completed: false` and why); while it runs, `summary.json` says
 /// how far it got, so even a killed run leaves a readable folder.
-pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64, u64)) -> Result<Summary, String> {
+pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64)) -> Result<Summary, String> {
     let ssd = SystemStructure::read(&opts.system)?;
     let system = System::load(&ssd, &opts.fmu_dir)?;
     let settings = settings(&system, scenario)?;
     let scheme = opts.scheme.unwrap_or(scenario.scheme);
-    let config = MasterConfig {
-        start: scenario.start,
-        step: scenario.step,
-        stop: Some(scenario.start + scenario.duration),
-        scheme,
-        initial_inputs: opts.initial_inputs,
-    };
     let reference = Reference::read(&opts.reference)?;
     let emg_norms = crate::metrics::read_emg_norms(&opts.reference.with_file_name("emg_onoff_timing_normative.csv"))?;
     let wall = Instant::now();
-    let mut master = Master::new(system, &settings, &scenario.schedules, config).map_err(|e| e.to_string())?;
+    let options = EpisodeOptions {
+        scheme: Some(scheme),
+        initial_inputs: opts.initial_inputs,
+        overtime: false,
+        stop_at_fall: false,
+    };
+    let episode = Episode::new(system, scenario, &settings, options)?;
     prepare_output(&opts.out, opts.force)?;
     let windows = scenario.freeze_windows();
     let mut summary = Summary {
@@ -271,74 +233,49 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, mut progress: impl FnMut(u64,
         completed: false,
         error: None,
         interrupted: false,
-        simulated_until: master.time(),
+        simulated_until: episode.master().time(),
         steps: 0,
         wall_seconds: 0.0,
         signals: "signals.csv".into(),
-        body_weight: master.body_weight(),
+        body_weight: episode.body_weight(),
         freeze_windows: windows.clone(),
         metrics: None,
         freezing: Vec::new(),
     };
-    let provisional = |summary: &mut Summary, master: &Master| -> Result<(), String> {
-        summary.simulated_until = master.time();
-        summary.steps = master.steps_taken();
-        summary.wall_seconds = wall.elapsed().as_secs_f64();
-        summary.error = Some(format!(
-            "did not finish: the run was still going at t = {} s (a killed process leaves this)",
-            master.time()
-        ));
-        summary.write(&opts.out)
-    };
-    provisional(&mut summary, &master)?;
     let signals = opts.out.join("signals.csv");
-    let mut rec = Recorder::new(&signals, &mut master)?;
-    rec.record(&master)?;
-    let steps = scenario.steps() as u64;
-    // how far a killed run got: the summary is brought up to date once per simulated second
-    let per_update = ((1.0 / scenario.step).round() as u64).max(1);
-    let mut error = None;
-    for k in 0..steps {
-        if opts
-            .stop
-            .as_ref()
-            .is_some_and(|s| s.load(std::sync::atomic::Ordering::Relaxed))
-        {
-            error = Some(format!("interrupted at t = {} s", master.time()));
+    let mut sink = CsvSink::new(&signals, episode.master(), &mut summary, &opts.out, progress)?;
+    sink.provisional(episode.master())?;
+    let outcome = episode.run(&mut sink, opts.stop.as_deref())?;
+    sink.flush()?;
+    drop(sink);
+    let recorded = &outcome.signals;
+    let error = match &outcome.end {
+        End::Completed | End::Fell => None,
+        End::Failed(e) => Some(e.clone()),
+        End::Interrupted => {
             summary.interrupted = true;
-            break;
+            Some(format!("interrupted at t = {} s", outcome.until))
         }
-        if let Err(e) = master.step() {
-            error = Some(e.to_string());
-            break;
-        }
-        rec.record(&master)?;
-        progress(k + 1, steps);
-        if (k + 1) % per_update == 0 && k + 1 < steps {
-            rec.flush()?;
-            provisional(&mut summary, &master)?;
-        }
-    }
-    let recorded = rec.finish()?;
+    };
     let window = scenario.scoring_window_start();
-    let metrics = crate::metrics::metrics(&recorded, &reference, &emg_norms, window, &windows);
+    let metrics = crate::metrics::metrics(recorded, &reference, &emg_norms, window, &windows);
     // the gait metrics hold them already; a run without the body's signals has none of those
     let freezing = match &metrics {
         Some(m) => m.freezes.clone(),
         None => windows
             .iter()
-            .filter_map(|w| crate::metrics::freeze_metrics(&recorded, *w))
+            .filter_map(|w| crate::metrics::freeze_metrics(recorded, *w))
             .collect(),
     };
     summary.completed = error.is_none();
     summary.error = error;
-    summary.simulated_until = master.time();
-    summary.steps = master.steps_taken();
+    summary.simulated_until = outcome.until;
+    summary.steps = outcome.steps;
     summary.wall_seconds = wall.elapsed().as_secs_f64();
     summary.metrics = metrics;
     summary.freezing = freezing;
     summary.write(&opts.out)?;
-    crate::motion::write_mot(&opts.out, &recorded, &scenario.name)?;
+    crate::motion::write_mot(&opts.out, recorded, &scenario.name)?;
     Ok(summary)
 }
 
@@ -346,7 +283,7 @@ impl Summary {
     /// `summary.json` in `out`, replaced atomically.
     pub fn write(&self, out: &Path) -> Result<(), String> {
         let json = serde_json::to_string_pretty(self).expect("summary serializes");
-        crate::optimize::write_atomically(&out.join("summary.json"), json.as_bytes())
+        crate::files::write_atomically(&out.join("summary.json"), json.as_bytes())
             .map_err(|e| format!("writing the summary: {e}"))
     }
 }

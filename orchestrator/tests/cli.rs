@@ -375,3 +375,92 @@ fn failed_evaluations_reach_standard_error_without_a_terminal() {
         "{e}"
     );
 }
+
+#[test]
+fn a_search_leaves_a_recipe_that_reruns_it_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    // a variant of the committed normal scenario: half a second
+    let scenario = dir.path().join("short.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            "base = '{}'\nduration = 0.5\n",
+            root().join("scenarios/normal.toml").display()
+        ),
+    )
+    .unwrap();
+    let flags = dir.path().join("flags");
+    let o = output(gait(&[
+        "optimize",
+        p(&scenario),
+        "--params",
+        "cpg.knee.w_m,cpg.ankle.w_m",
+        "--bound",
+        "cpg.knee.w_m=0:0.5",
+        "--also-perturbed",
+        "0.01",
+        "--objective",
+        "similarity",
+        "--combine",
+        "geometric",
+        "--generations",
+        "2",
+        "--population",
+        "4",
+        "--seed",
+        "5",
+        "--out",
+        p(&flags),
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let read = |folder: &Path, file: &str| std::fs::read(folder.join(file)).unwrap();
+    // the recipe it left reruns it
+    let rerun = dir.path().join("rerun");
+    let o = output(gait(&["optimize", p(&flags.join("recipe.toml")), "--out", p(&rerun)]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    for file in ["best.ssv", "checkpoint.json", "history.csv", "recipe.toml"] {
+        assert_eq!(read(&flags, file), read(&rerun, file), "{file}");
+    }
+    // a recipe written by hand, paths relative to it, says that it reproduces what it produced
+    std::fs::create_dir(dir.path().join("recipes")).unwrap();
+    let recipe = dir.path().join("recipes/short.toml");
+    std::fs::write(
+        &recipe,
+        "description = 'the same search'\nproduces = '../rerun/best.ssv'\nscenario = '../short.toml'\n\
+         perturbed = [0.01]\nobjective = 'similarity'\ncombine = 'geometric'\n\
+         parameters = ['cpg.knee.w_m', 'cpg.ankle.w_m']\ngenerations = 2\npopulation = 4\nsigma = 0.2\nseed = 5\n\
+         [bounds]\n'cpg.knee.w_m' = [0.0, 0.5]\n",
+    )
+    .unwrap();
+    let by_hand = dir.path().join("by-hand");
+    let o = output(gait(&["optimize", p(&recipe), "--out", p(&by_hand)]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(read(&by_hand, "best.ssv"), read(&flags, "best.ssv"));
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(said.contains("reproduces") && said.contains("byte for byte"), "{said}");
+    // another seed finds another set, and the recipe says so
+    let other = dir.path().join("other");
+    let o = output(gait(&["optimize", p(&recipe), "--seed", "6", "--out", p(&other)]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_ne!(read(&other, "best.ssv"), read(&flags, "best.ssv"));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("differs"),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    // a recipe is the problem: flags that would change it are refused
+    let o = output(gait(&[
+        "optimize",
+        p(&recipe),
+        "--objective",
+        "score",
+        "--out",
+        p(&dir.path().join("no")),
+    ]));
+    assert!(
+        stderr(&o).contains("a recipe defines the search problem") && stderr(&o).contains("--objective"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("no").exists());
+}

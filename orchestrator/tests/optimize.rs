@@ -1,5 +1,6 @@
 //! `gait optimize` on the real coupled system and its bad input (needs the packaged FMUs).
 
+use orchestrator::optimize::problem::{ProblemSpec, Setup};
 use orchestrator::optimize::{
     best_parameter_set, expand_parameter_files, problem, search, Also, Problem, SearchOptions,
 };
@@ -50,16 +51,23 @@ fn problem_from(
     also: &[Also],
     start_sets: &[(String, PathBuf)],
 ) -> Result<Problem, String> {
-    problem(
-        sc,
-        &root().join("system/SystemStructure.ssd"),
-        &fmu_dir(),
-        &reference(),
+    let spec = ProblemSpec {
         params,
-        bounds,
-        also,
-        start_sets,
-    )
+        bounds: bounds.to_vec(),
+        also: also.to_vec(),
+        start_sets: start_sets.to_vec(),
+        ..ProblemSpec::of(sc)
+    };
+    problem(spec, &setup(&reference()))
+}
+
+/// The committed system and FMUs with this human reference.
+fn setup(reference: &Path) -> Setup {
+    Setup {
+        system: root().join("system/SystemStructure.ssd"),
+        fmu_dir: fmu_dir(),
+        reference: reference.to_path_buf(),
+    }
 }
 
 fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
@@ -71,6 +79,7 @@ fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
         workers: 2,
         out: out.to_path_buf(),
         resume,
+        recipe: None,
     }
 }
 
@@ -149,7 +158,7 @@ fn an_episode_scores_what_gait_run_reports_for_the_same_parameters() {
 fn extra_starts_score_the_mean_of_each_starts_own_episode() {
     let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
     sc.duration = 2.6;
-    let other = root().join("params/body/mid-stride-30-80.ssv");
+    let other = root().join("params/body/mid-stride-40-90.ssv");
     let knee = Some(vec!["cpg.knee.w_m".to_string()]);
     let score_of = |p: &Problem| {
         let mut systems = vec![orchestrator::optimize::load_system(p).unwrap()];
@@ -295,18 +304,9 @@ fn bad_search_input_is_named() {
     let e = short_problem(Some(vec!["cpg.r.heel.force".into()]), &[]).err().unwrap();
     assert!(e.contains("not a parameter"), "{e}");
     let sc = Scenario::parse("name = 's'\nduration = 1.0", Path::new(".")).unwrap();
-    let e = problem(
-        sc,
-        &root().join("system/SystemStructure.ssd"),
-        &fmu_dir(),
-        Path::new("/nope/ref.csv"),
-        None,
-        &[],
-        &[],
-        &[],
-    )
-    .err()
-    .unwrap();
+    let e = problem(ProblemSpec::of(sc), &setup(Path::new("/nope/ref.csv")))
+        .err()
+        .unwrap();
     assert!(e.contains("/nope/ref.csv"), "{e}");
     // an unwritable checkpoint: its folder is a file
     let dir = tempfile::tempdir().unwrap();
@@ -328,8 +328,9 @@ fn the_default_search_space_is_the_46_cpg_parameters() {
 fn the_best_set_holds_each_name_once_with_the_value_that_was_evaluated() {
     let mut p = short_problem(Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
     // as a scenario with a parameter set and a `[set]` entry for the same names
-    p.base.push(("cpg.knee.w_m".into(), 0.05));
-    p.base.push(("cpg.hip1.w_m".into(), 0.25));
+    let cpg = p.components.iter().position(|c| c == "cpg").unwrap();
+    p.base.push((cpg, "knee.w_m".into(), 0.05));
+    p.base.push((cpg, "hip1.w_m".into(), 0.25));
     let set = best_parameter_set(&p, &[0.5], "cpg", "best");
     let of = |n: &str| {
         set.values
@@ -434,4 +435,37 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
 
 fn short_problem_also(also: &[Also]) -> Result<Problem, String> {
     problem_for_also(short_scenario(), Some(vec!["cpg.knee.w_m".into()]), &[], also)
+}
+
+#[test]
+fn the_committed_recipes_name_real_files_and_parameters_within_bounds() {
+    use orchestrator::optimize::recipe::Recipe;
+    let mut seen = 0;
+    for entry in std::fs::read_dir(root().join("recipes")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let recipe = Recipe::read(&path).unwrap_or_else(|e| panic!("{e}"));
+        let produced = recipe
+            .produces
+            .as_ref()
+            .expect("a committed recipe names the set it produced");
+        assert!(
+            produced.is_file(),
+            "{}: {} is missing",
+            path.display(),
+            produced.display()
+        );
+        let p =
+            problem(recipe.spec().unwrap(), &setup(&reference())).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(p.dims.len(), recipe.parameters.as_ref().map_or(46, |n| n.len()));
+        assert!(
+            p.dims.iter().all(|d| (d.lo..=d.hi).contains(&d.start)),
+            "{}",
+            path.display()
+        );
+        seen += 1;
+    }
+    assert!(seen >= 3, "{seen} recipes");
 }

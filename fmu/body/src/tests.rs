@@ -284,7 +284,7 @@ fn the_linearly_implicit_step_is_accurate_and_stable_at_1_ms() {
     );
     assert!(d < 1e-3, "linearly implicit 1 ms: {d} rad off");
     assert!(d < e, "linearly implicit {d} rad, explicit {e} rad off");
-    // the mid-stride start of the scenarios (params/body/mid-stride-30-80.ssv), 1 m/s
+    // a mid-stride start (30 %/80 % of the Winter cycle, an earlier scenarios' start), 1 m/s
     let mid_stride = [
         (vr::INIT_PELVIS_VX, 1.0),
         (tables::INIT_JOINT_ANGLE[0], -0.002),

@@ -3,7 +3,9 @@
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use orchestrator::master::InitialInputs;
-use orchestrator::optimize::Also;
+use orchestrator::optimize::expand_parameter_files;
+use orchestrator::optimize::problem::Setup;
+use orchestrator::optimize::recipe::{is_recipe, OtherStart, Recipe};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::{Scenario, Scheme};
 use std::path::{Path, PathBuf};
@@ -65,10 +67,12 @@ enum Command {
         #[arg(long = "set")]
         values: Vec<String>,
     },
-    /// Search CPG (or any) parameters with CMA-ES for the best gated gait score
+    /// Search CPG (or any) parameters with CMA-ES for the best gated gait score: a recipe
+    /// (recipes/), or a scenario and the flags that make one
     Optimize {
-        /// the scenario episodes run (one second past its duration)
-        scenario: String,
+        /// a search recipe (a name from recipes/ or a .toml file), or the scenario episodes run
+        /// (a name from scenarios/ or a .toml file; one second past its duration)
+        target: String,
         /// parameters to search, `component.variable`, or `@file` with one name per line (`#`
         /// comments) (default: the 46 CPG parameters)
         #[arg(long, value_delimiter = ',')]
@@ -94,27 +98,30 @@ enum Command {
         /// scenario's, its --also-scenario ones'), `component=file.ssv` (repeatable)
         #[arg(long = "start")]
         start: Vec<String>,
-        /// what the search maximizes
-        #[arg(long, value_enum, default_value = "score")]
-        objective: orchestrator::scores::Objective,
+        /// what the search maximizes [default: score]
+        #[arg(long, value_enum)]
+        objective: Option<orchestrator::scores::Objective>,
         /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
-        /// same in every episode)
-        #[arg(long, value_enum, default_value = "mean")]
-        combine: orchestrator::optimize::Combine,
-        #[arg(long, default_value_t = 20)]
-        generations: u64,
-        /// population λ (default 4 + ⌊3 ln n⌋)
+        /// same in every episode) [default: mean]
+        #[arg(long, value_enum)]
+        combine: Option<orchestrator::optimize::Combine>,
+        /// generations (overrides a recipe's) [default: 20]
+        #[arg(long)]
+        generations: Option<u64>,
+        /// population λ (overrides a recipe's; default 4 + ⌊3 ln n⌋)
         #[arg(long)]
         population: Option<usize>,
-        /// initial step size in the unit cube of the bounds
-        #[arg(long, default_value_t = 0.2)]
-        sigma: f64,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// parallel workers (default: the cores)
+        /// initial step size in the unit cube of the bounds (overrides a recipe's) [default: 0.2]
+        #[arg(long)]
+        sigma: Option<f64>,
+        /// the random seed (overrides a recipe's) [default: 1]
+        #[arg(long)]
+        seed: Option<u64>,
+        /// parallel workers (default: the cores; the results do not depend on it)
         #[arg(long)]
         workers: Option<usize>,
-        /// output folder: checkpoint.json, best.ssv, history.csv (default out/optimize/SCENARIO)
+        /// output folder: checkpoint.json, best.ssv, history.csv, recipe.toml (default
+        /// out/optimize/NAME)
         #[arg(long)]
         out: Option<PathBuf>,
         /// continue the search saved in OUT/checkpoint.json
@@ -148,11 +155,28 @@ enum Command {
 }
 
 fn scenario_path(s: &str) -> PathBuf {
+    named_file(s, "scenarios")
+}
+
+/// A file given by path, or by a bare name in `folder` (`NAME.toml`).
+fn named_file(s: &str, folder: &str) -> PathBuf {
     let p = Path::new(s);
     if p.extension().is_some() || p.components().count() > 1 {
         p.to_path_buf()
     } else {
-        Path::new("scenarios").join(format!("{s}.toml"))
+        Path::new(folder).join(format!("{s}.toml"))
+    }
+}
+
+/// What `gait optimize TARGET` names: a recipe file, or a scenario (a bare name is looked up in
+/// scenarios/, then recipes/).
+fn optimize_target(target: &str) -> PathBuf {
+    let scenario = scenario_path(target);
+    let recipe = named_file(target, "recipes");
+    if !scenario.exists() && recipe.exists() {
+        recipe
+    } else {
+        scenario
     }
 }
 
@@ -168,34 +192,9 @@ fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
     Ok((name.trim().to_string(), lo, hi))
 }
 
-/// What `gait optimize` searches, besides the scenario.
-struct SearchProblem<'a> {
-    system: &'a Path,
-    fmu_dir: &'a Path,
-    reference: &'a Path,
-    params: Option<Vec<String>>,
-    bounds: &'a [(String, f64, f64)],
-    starts: &'a [Also],
-    start_sets: &'a [(String, PathBuf)],
-    objective: orchestrator::scores::Objective,
-    combine: orchestrator::optimize::Combine,
-}
-
-fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
-    use orchestrator::optimize::{expand_parameter_files, problem, search};
-    let params = p.params.map(|p| expand_parameter_files(&p)).transpose()?;
-    let mut problem = problem(
-        sc,
-        p.system,
-        p.fmu_dir,
-        p.reference,
-        params,
-        p.bounds,
-        p.starts,
-        p.start_sets,
-    )?;
-    problem.objective = p.objective;
-    problem.combine = p.combine;
+fn optimize(recipe: &Recipe, setup: &Setup, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
+    use orchestrator::optimize::{problem, search};
+    let problem = problem(recipe.spec()?, setup)?;
     let lambda = opts
         .population
         .unwrap_or_else(|| orchestrator::cmaes::default_population(problem.dims.len()));
@@ -270,7 +269,80 @@ fn optimize(sc: Scenario, p: SearchProblem, opts: orchestrator::optimize::Search
         ),
         None => println!("no successful evaluation"),
     }
+    // a recipe that says what it produced is checked against it once it ran its generations
+    if let Some(produced) = recipe
+        .produces
+        .as_ref()
+        .filter(|_| ck.es.generation == recipe.generations)
+    {
+        let best = std::fs::read(opts.out.join("best.ssv")).unwrap_or_default();
+        match std::fs::read(produced) {
+            Ok(committed) if committed == best => {
+                println!("best.ssv reproduces {} byte for byte", produced.display())
+            }
+            Ok(_) => println!(
+                "best.ssv differs from {}, which the recipe produced",
+                produced.display()
+            ),
+            Err(e) => println!("cannot compare with {}: {e}", produced.display()),
+        }
+    }
     Ok(())
+}
+
+/// The recipe `gait optimize` flags describe (paths as given, relative to the working folder).
+#[allow(clippy::too_many_arguments)]
+fn recipe_of_flags(
+    scenario: PathBuf,
+    params: Option<Vec<String>>,
+    bounds: &[String],
+    also_start: &[String],
+    also_scenario: &[String],
+    perturbed: Vec<f64>,
+    start: &[String],
+    objective: Option<orchestrator::scores::Objective>,
+    combine: Option<orchestrator::optimize::Combine>,
+) -> Result<Recipe, String> {
+    let component_file = |option: &str, s: &str| match s.split_once('=') {
+        Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok((c.to_string(), PathBuf::from(f))),
+        _ => Err(format!("{option} {s:?}: expected component=file.ssv")),
+    };
+    let mut start_sets = std::collections::BTreeMap::new();
+    for s in start {
+        let (c, f) = component_file("--start", s)?;
+        if start_sets.insert(c.clone(), f).is_some() {
+            return Err(format!("--start {c}=… is given twice: say which set you mean"));
+        }
+    }
+    let mut bound_table = std::collections::BTreeMap::new();
+    for b in bounds {
+        let (name, lo, hi) = parse_bound(b)?;
+        if bound_table.insert(name.clone(), [lo, hi]).is_some() {
+            return Err(format!("--bound {name} is given twice: say which bounds you mean"));
+        }
+    }
+    let recipe = Recipe {
+        description: String::new(),
+        produces: None,
+        scenario,
+        also_scenarios: also_scenario.iter().map(|s| scenario_path(s)).collect(),
+        also_starts: also_start
+            .iter()
+            .map(|s| component_file("--also-start", s).map(|(component, set)| OtherStart { component, set }))
+            .collect::<Result<_, _>>()?,
+        perturbed,
+        start: start_sets,
+        objective: objective.unwrap_or_default(),
+        combine: combine.unwrap_or_default(),
+        parameters: params.map(|p| expand_parameter_files(&p)).transpose()?,
+        generations: 20,
+        population: None,
+        sigma: 0.2,
+        seed: 1,
+        bounds: bound_table,
+    };
+    recipe.check()?;
+    Ok(recipe)
 }
 
 /// The freezing windows a run folder's summary records.
@@ -415,7 +487,7 @@ fn real_main() -> Result<(), String> {
             }
         }
         Command::Optimize {
-            scenario,
+            target,
             params,
             bounds,
             also_start,
@@ -435,54 +507,70 @@ fn real_main() -> Result<(), String> {
             fmu_dir,
             reference,
         } => {
-            let sc = Scenario::read(&scenario_path(&scenario))?;
-            let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&sc.name));
-            let bounds = bounds.iter().map(|b| parse_bound(b)).collect::<Result<Vec<_>, _>>()?;
-            let component_file = |option: &str, s: &str| match s.split_once('=') {
-                Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok((c.to_string(), PathBuf::from(f))),
-                _ => Err(format!("{option} {s:?}: expected component=file.ssv")),
+            let path = optimize_target(&target);
+            let (mut recipe, name) = if is_recipe(&path) {
+                // the recipe is the problem: flags that would change it are refused, not merged
+                let given: Vec<&str> = [
+                    ("--params", params.is_some()),
+                    ("--bound", !bounds.is_empty()),
+                    ("--also-start", !also_start.is_empty()),
+                    ("--also-scenario", !also_scenario.is_empty()),
+                    ("--also-perturbed", !also_perturbed.is_empty()),
+                    ("--start", !start.is_empty()),
+                    ("--objective", objective.is_some()),
+                    ("--combine", combine.is_some()),
+                ]
+                .into_iter()
+                .filter_map(|(flag, on)| on.then_some(flag))
+                .collect();
+                if !given.is_empty() {
+                    return Err(format!(
+                        "{}: a recipe defines the search problem, so {} cannot change it: edit a copy of the recipe",
+                        path.display(),
+                        given.join(", ")
+                    ));
+                }
+                let stem = path
+                    .file_stem()
+                    .map_or("recipe".into(), |s| s.to_string_lossy().into_owned());
+                (Recipe::read(&path)?, stem)
+            } else {
+                let name = Scenario::read(&path)?.name;
+                let recipe = recipe_of_flags(
+                    path,
+                    params,
+                    &bounds,
+                    &also_start,
+                    &also_scenario,
+                    also_perturbed,
+                    &start,
+                    objective,
+                    combine,
+                )?;
+                (recipe, name)
             };
-            let mut starts = also_start
-                .iter()
-                .map(|s| component_file("--also-start", s).map(|(component, file)| Also::Start { component, file }))
-                .collect::<Result<Vec<_>, _>>()?;
-            let start_sets = start
-                .iter()
-                .map(|s| component_file("--start", s))
-                .collect::<Result<Vec<_>, _>>()?;
-            let others: Vec<PathBuf> = also_scenario.iter().map(|s| scenario_path(s)).collect();
-            starts.extend(others.iter().cloned().map(Also::Scenario));
-            // each draw moves every episode: the scenario's and each other scenario's
-            for (index, &size) in (0u64..).zip(&also_perturbed) {
-                starts.push(Also::Perturbed { index, size, of: None });
-                starts.extend(others.iter().map(|file| Also::Perturbed {
-                    index,
-                    size,
-                    of: Some(file.clone()),
-                }));
-            }
+            recipe.generations = generations.unwrap_or(recipe.generations);
+            recipe.population = population.or(recipe.population);
+            recipe.sigma = sigma.unwrap_or(recipe.sigma);
+            recipe.seed = seed.unwrap_or(recipe.seed);
+            let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&name));
             let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
             let opts = orchestrator::optimize::SearchOptions {
-                generations,
-                population,
-                sigma,
-                seed,
+                generations: recipe.generations,
+                population: recipe.population,
+                sigma: recipe.sigma,
+                seed: recipe.seed,
                 workers,
                 out,
                 resume,
+                recipe: Some(recipe.to_portable_toml()?),
             };
-            let problem = SearchProblem {
-                system: &system,
-                fmu_dir: &fmu_dir,
-                reference: &reference,
-                params,
-                bounds: &bounds,
-                starts: &starts,
-                start_sets: &start_sets,
-                objective,
-                combine,
+            let setup = Setup {
+                system,
+                fmu_dir,
+                reference,
             };
-            optimize(sc, problem, opts)
+            optimize(&recipe, &setup, opts)
         }
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;
