@@ -193,7 +193,7 @@ impl<P: FnMut(u64, u64)> Sink for CsvSink<'_, P> {
     fn stepped(&mut self, master: &Master, k: u64, steps: u64) -> Result<(), String> {
         (self.progress)(k, steps);
         // how far a killed run got: the summary is brought up to date once per simulated second
-        if k % self.per_update == 0 && k < steps {
+        if k.is_multiple_of(self.per_update) && k < steps {
             self.flush()?;
             self.provisional(master)?;
         }

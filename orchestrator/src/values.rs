@@ -88,6 +88,17 @@ pub fn for_variable(
             if x.fract() != 0.0 || x < i32::MIN as f64 || x > i32::MAX as f64 {
                 return Err(format!("{what}: {name} is an Integer, and {x} is not a 32-bit integer"));
             }
+            // an enumeration takes the value of one of its items
+            if let Some(e) = &var.enumeration {
+                if var.item(x).is_none() {
+                    let items: Vec<String> = var.items.iter().map(|i| format!("{} ({})", i.value, i.name)).collect();
+                    return Err(format!(
+                        "{what}: {name} is an enumeration {}, and {x} is none of its values: {}",
+                        e.declared_type,
+                        items.join(", ")
+                    ));
+                }
+            }
             x
         }
         (Some(BaseType::Integer), Written::Flag(b)) => {
@@ -164,6 +175,21 @@ mod tests {
             let e = for_variable("--set", w, None, v).unwrap_err();
             assert!(e.contains(named) && e.starts_with("--set: x"), "{w}: {e}");
         }
+    }
+
+    #[test]
+    fn an_enumeration_takes_its_items_values_only() {
+        let xml = r#"<fmiModelDescription fmiVersion="2.0" modelName="m" guid="g"><CoSimulation modelIdentifier="m"/>
+            <TypeDefinitions><SimpleType name="Law"><Enumeration><Item name="stribeck" value="0"/><Item name="bristle" value="1"/></Enumeration></SimpleType></TypeDefinitions>
+            <ModelVariables><ScalarVariable name="x" valueReference="0" causality="parameter" variability="fixed"><Enumeration declaredType="Law" start="1"/></ScalarVariable></ModelVariables>
+            <ModelStructure/></fmiModelDescription>"#;
+        let law = fmi2_model_description::parse(xml).unwrap().variables()[0].clone();
+        assert_eq!(for_variable("t", Written::Integer(0.0), None, &law), Ok(0.0));
+        let e = for_variable("--set", Written::Integer(2.0), None, &law).unwrap_err();
+        assert!(
+            e.contains("enumeration Law") && e.contains("0 (stribeck), 1 (bristle)"),
+            "{e}"
+        );
     }
 
     #[test]

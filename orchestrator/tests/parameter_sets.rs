@@ -10,7 +10,7 @@ fn root() -> &'static Path {
     Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
 }
 
-/// `params/<fmu>/default.ssv` holds exactly the start values of `modelDescription/<fmu>.xml`.
+/// `params/<fmu>/default.ssv` holds exactly the start values of `modelDescription/<fmu>.toml`.
 fn default_set_is_fresh(md: &fmi2_model_description::ModelDescription, fmu: &str) {
     let default = ParameterSet::read(&root().join(format!("params/{fmu}/default.ssv"))).unwrap();
     assert_eq!(
@@ -22,21 +22,21 @@ fn default_set_is_fresh(md: &fmi2_model_description::ModelDescription, fmu: &str
 
 #[test]
 fn cpg_parameter_sets_match_the_model_description() {
-    let md = fmi2_model_description::read(&root().join("modelDescription/cpg.xml")).unwrap();
+    let md = fmi2_model_description::source::read(&root().join("modelDescription/cpg.toml")).unwrap();
     default_set_is_fresh(&md, "cpg");
     sets_name_real_parameters_in_bounds(&md, "params/cpg");
 }
 
 #[test]
 fn body_parameter_sets_match_the_model_description() {
-    let md = fmi2_model_description::read(&root().join("modelDescription/body.xml")).unwrap();
+    let md = fmi2_model_description::source::read(&root().join("modelDescription/body.toml")).unwrap();
     default_set_is_fresh(&md, "body");
     sets_name_real_parameters_in_bounds(&md, "params/body");
 }
 
 #[test]
 fn the_integrator_test_fmus_default_set_is_fresh() {
-    let md = fmi2_model_description::read(&root().join("modelDescription/integrator.xml")).unwrap();
+    let md = fmi2_model_description::source::read(&root().join("modelDescription/integrator.toml")).unwrap();
     default_set_is_fresh(&md, "integrator");
 }
 

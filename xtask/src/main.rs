@@ -22,7 +22,7 @@ enum Task {
     Test,
     /// Benchmarks that print numbers (nothing is asserted)
     Bench,
-    /// Rewrite params/FMU/default.ssv from the start values of modelDescription/FMU.xml
+    /// Rewrite params/FMU/default.ssv from the start values of modelDescription/FMU.toml
     DefaultParams,
 }
 

@@ -99,8 +99,9 @@ pub fn package(names: &[String]) -> Result<Vec<PathBuf>> {
 }
 
 fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
-    let xml_path = root().join("modelDescription").join(format!("{}.xml", f.name));
-    let md = fmi2_model_description::read(&xml_path)?;
+    let source = root().join("modelDescription").join(format!("{}.toml", f.name));
+    let xml = fmi2_model_description::source::xml(&source)?;
+    let md = fmi2_model_description::parse(&xml)?;
     md.validate()?;
     let identifier = &md.co_simulation.as_ref().expect("validated").model_identifier;
     let so = target_dir().join("release").join(format!("lib{}.so", f.lib));
@@ -115,7 +116,7 @@ fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
         .compression_method(zip::CompressionMethod::Deflated)
         .last_modified_time(zip::DateTime::default());
     zip.start_file("modelDescription.xml", opts)?;
-    zip.write_all(&std::fs::read(&xml_path)?)?;
+    zip.write_all(xml.as_bytes())?;
     zip.add_directory("binaries/", opts)?;
     zip.add_directory("binaries/linux64/", opts)?;
     zip.start_file(

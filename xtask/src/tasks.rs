@@ -85,7 +85,8 @@ pub fn bench() -> Result<()> {
 
 pub fn default_params() -> Result<()> {
     for f in package::FMUS {
-        let md = fmi2_model_description::read(&root().join("modelDescription").join(format!("{}.xml", f.name)))?;
+        let md =
+            fmi2_model_description::source::read(&root().join("modelDescription").join(format!("{}.toml", f.name)))?;
         let set = orchestrator::ssv::ParameterSet::defaults_of(&md, "default");
         let path = root().join("params").join(f.name).join("default.ssv");
         std::fs::create_dir_all(path.parent().unwrap())?;

@@ -1,6 +1,6 @@
 //! `body.fmu`: the seed's sagittal musculoskeletal body. Simbody (C++, [`bridge`]) integrates
 //! the 9-coordinate tree and the muscle states; every force comes from the Rust
-//! [`body_model::body::BodyModel`]. Variables come from `modelDescription/body.xml`.
+//! [`body_model::body::BodyModel`]. Variables come from `modelDescription/body.toml`.
 //!
 //! Excitations outside [0, 1] (and NaN) are refused by the FMI layer with fmi2Error and a logged
 //! message (the XML bounds them); an integrator failure or a non-finite state gives fmi2Discard
@@ -51,13 +51,11 @@ pub fn body_params(v: &Values) -> BodyParams {
             dynamic_friction: v.get(vr::CONTACT_MU_DYNAMIC),
             viscous_friction: v.get(vr::CONTACT_MU_VISCOUS),
             transition_velocity: v.get(vr::CONTACT_TRANSITION_VELOCITY),
-            friction: match v.get(vr::CONTACT_FRICTION_MODEL) as i64 {
-                0 => FrictionModel::Regularized,
-                _ => FrictionModel::Bristle {
-                    length: v.get(vr::CONTACT_BRISTLE_LENGTH),
-                    damping: v.get(vr::CONTACT_BRISTLE_DAMPING),
-                },
-            },
+            friction: FrictionModel::of_contract(
+                v.get(vr::CONTACT_FRICTION_MODEL) as i64,
+                v.get(vr::CONTACT_BRISTLE_LENGTH),
+                v.get(vr::CONTACT_BRISTLE_DAMPING),
+            ),
         },
         harness: HarnessParams {
             enabled: flag(v, vr::HARNESS_ENABLED),

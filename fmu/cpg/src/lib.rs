@@ -1,13 +1,11 @@
 //! `cpg.fmu`: the [`cpg_network::Network`] behind the project's FMI 2.0 layer.
 //!
-//! Variables, value references, units and bounds come from `modelDescription/cpg.xml` through
+//! Variables, value references, units and bounds come from `modelDescription/cpg.toml` through
 //! generated code ([`vr`], [`MODEL`]). The model reads its parameters and inputs from the
 //! layer's value store at each step (tunable parameters take effect from the next step) and
 //! writes every output at the end of the step.
 
-use cpg_network::{
-    CpgParams, Inputs, Network, Outputs, Params, ReflexParams, RgParams, SensorParams, StanceParams, Weights, CPGS,
-};
+use cpg_network::{Inputs, Network, Outputs, Params, CPGS};
 use fmi2_export::{state, Context, Logger, Model, ModelInfo, StepOutcome, Values};
 use serde::{Deserialize, Serialize};
 
@@ -43,110 +41,11 @@ fn write_per_half(v: &mut Values, table: &[[[u32; 2]; 4]; 2], x: &[[[f64; 2]; 4]
 
 /// The network's parameters from the FMU's parameter values.
 pub fn params_from(v: &Values) -> Params {
-    use tables::*;
-    let cpg = |c: usize| CpgParams {
-        pf_alpha: v.get(CPG_PF_ALPHA[c]),
-        pf_theta: v.get(CPG_PF_THETA[c]),
-        mn_alpha: v.get(CPG_MN_ALPHA[c]),
-        mn_theta: v.get(CPG_MN_THETA[c]),
-        w_ia: v.get(CPG_W_IA[c]),
-        w_m: v.get(CPG_W_M[c]),
-        phase: v.get(CPG_PHASE[c]),
-        ia_theta: v.get(CPG_IA_THETA[c]),
-    };
-    Params {
-        rg: RgParams {
-            tau_m: v.get(vr::RG_TAU_M),
-            tau_s: v.get(vr::RG_TAU_S),
-            sigma_f: v.get(vr::RG_SIGMA_F),
-            amplitude: v.get(vr::RG_AMPLITUDE),
-            w_inh: v.get(vr::RG_W_INH),
-            frequency: v.get(vr::RG_FREQUENCY),
-            step: v.get(vr::RG_STEP),
-            epsilon: v.get(vr::RG_EPSILON),
-        },
-        cpg: [0, 1, 2, 3].map(cpg),
-        weights: Weights {
-            hip1_fb: v.get(vr::HIP1_W_FB),
-            hip1_ff: v.get(vr::HIP1_W_FF),
-            hip1_gb: v.get(vr::HIP1_W_GB),
-            hip1_gf: v.get(vr::HIP1_W_GF),
-            hip2_sh1: v.get(vr::HIP2_W_SH1),
-            hip2_gb: v.get(vr::HIP2_W_GB),
-            hip2_gf: v.get(vr::HIP2_W_GF),
-            knee_sh2_flex: v.get(vr::KNEE_W_SH2_FLEX),
-            knee_sh2_ext: v.get(vr::KNEE_W_SH2_EXT),
-            ankle_sh2: v.get(vr::ANKLE_W_SH2),
-            ankle_fb: v.get(vr::ANKLE_W_FB),
-            ankle_ff: v.get(vr::ANKLE_W_FF),
-            ankle_gb: v.get(vr::ANKLE_W_GB),
-            ankle_gf: v.get(vr::ANKLE_W_GF),
-        },
-        sensors: SensorParams {
-            ia_alpha: v.get(vr::SN_IA_ALPHA),
-            ground_alpha: v.get(vr::SN_GROUND_ALPHA),
-            ground_theta: v.get(vr::SN_GROUND_THETA),
-            ground_tau: v.get(vr::SN_GROUND_TAU),
-            trunk_alpha: v.get(vr::SN_TRUNK_ALPHA),
-            trunk_theta_back: v.get(vr::SN_TRUNK_THETA_BACK),
-            trunk_theta_front: v.get(vr::SN_TRUNK_THETA_FRONT),
-            body_weight: v.get(vr::SN_BODY_WEIGHT),
-        },
-        reflex: ReflexParams {
-            enabled: v.flag(vr::REFLEX_ENABLED),
-            gate_theta: v.get(vr::REFLEX_GATE_THETA),
-            delay: [
-                v.get(vr::REFLEX_DELAY_HIP),
-                v.get(vr::REFLEX_DELAY_KNEE),
-                v.get(vr::REFLEX_DELAY_ANKLE),
-            ],
-            sol_force: v.get(vr::REFLEX_SOL_FORCE),
-            gas_force: v.get(vr::REFLEX_GAS_FORCE),
-            vas_force: v.get(vr::REFLEX_VAS_FORCE),
-            ta_length: v.get(vr::REFLEX_TA_LENGTH),
-            ta_offset: v.get(vr::REFLEX_TA_OFFSET),
-            sol_ta: v.get(vr::REFLEX_SOL_TA),
-            vas_knee: v.get(vr::REFLEX_VAS_KNEE),
-            vas_knee_offset: v.get(vr::REFLEX_VAS_KNEE_OFFSET),
-            vas_contra: v.get(vr::REFLEX_VAS_CONTRA),
-            trunk_kp: v.get(vr::REFLEX_TRUNK_KP),
-            trunk_kd: v.get(vr::REFLEX_TRUNK_KD),
-            trunk_ref: v.get(vr::REFLEX_TRUNK_REF),
-            swing_init: v.get(vr::REFLEX_SWING_INIT),
-            hfl_length: v.get(vr::REFLEX_HFL_LENGTH),
-            hfl_offset: v.get(vr::REFLEX_HFL_OFFSET),
-            ham_hfl: v.get(vr::REFLEX_HAM_HFL),
-            ham_offset: v.get(vr::REFLEX_HAM_OFFSET),
-            hfl_lean: v.get(vr::REFLEX_HFL_LEAN),
-            glu_force: v.get(vr::REFLEX_GLU_FORCE),
-            ham_force: v.get(vr::REFLEX_HAM_FORCE),
-            swing_kp: v.get(vr::REFLEX_SWING_KP),
-            swing_kd: v.get(vr::REFLEX_SWING_KD),
-            swing_angle: v.get(vr::REFLEX_SWING_ANGLE),
-            swing_speed_gain: v.get(vr::REFLEX_SWING_SPEED_GAIN),
-            swing_offset_gain: v.get(vr::REFLEX_SWING_OFFSET_GAIN),
-            swing_knee_kp: v.get(vr::REFLEX_SWING_KNEE_KP),
-            swing_knee_kd: v.get(vr::REFLEX_SWING_KNEE_KD),
-            swing_knee_angle: v.get(vr::REFLEX_SWING_KNEE_ANGLE),
-            swing_knee_release: v.get(vr::REFLEX_SWING_KNEE_RELEASE),
-            stumble_flexion: v.get(vr::REFLEX_STUMBLE_FLEXION),
-            bfsh_gas: v.get(vr::REFLEX_BFSH_GAS),
-            ta_swing_shift: v.get(vr::REFLEX_TA_SWING_SHIFT),
-            vas_swing: v.get(vr::REFLEX_VAS_SWING),
-            prestim: tables::PRESTIM.map(|c| c.map(|r| v.get(r))),
-        },
-        stance: StanceParams {
-            load_on: v.get(vr::STANCE_LOAD_ON),
-            load_off: v.get(vr::STANCE_LOAD_OFF),
-            dwell: v.get(vr::STANCE_DWELL),
-            swing_min: v.get(vr::STANCE_SWING_MIN),
-            reset: v.flag(vr::RESET_ENABLED),
-            reset_phase: v.get(vr::RESET_PHASE),
-            reset_contra: v.flag(vr::RESET_CONTRA),
-            keep_one: v.flag(vr::STANCE_KEEP_ONE),
-        },
-        gain: tables::GAIN.map(|c| c.map(|r| v.get(r))),
+    let mut p = Params::default();
+    for (i, &r) in tables::PARAMETER_VRS.iter().enumerate() {
+        p.set(i, v.get(r));
     }
+    p
 }
 
 /// The network's inputs from the FMU's input values.

@@ -15,16 +15,44 @@ fn new_instance() -> Instance<CpgModel> {
 }
 
 #[test]
-fn xml_start_values_are_the_networks_defaults() {
+fn start_values_are_the_networks_defaults() {
     let v = Values::from_start(&MODEL);
     assert_eq!(params_from(&v), Params::default());
     assert_eq!(inputs_from(&v), Inputs::default());
 }
 
 #[test]
+fn each_parameter_reaches_its_own_field() {
+    let mut v = Values::from_start(&MODEL);
+    // a value no other parameter has (a switch on at every other one)
+    for (i, (&r, p)) in tables::PARAMETER_VRS.iter().zip(&cpg_network::PARAMETERS).enumerate() {
+        v.set(r, if p.flag { (i % 2) as f64 } else { 1000.0 + i as f64 });
+    }
+    let p = params_from(&v);
+    for (i, &r) in tables::PARAMETER_VRS.iter().enumerate() {
+        assert_eq!(p.get(i), v.get(r), "{}", cpg_network::PARAMETERS[i].name);
+    }
+    // and by name: the table's places are the fields the network reads
+    for (field, r) in [
+        (p.rg.step, vr::RG_STEP),
+        (p.cpg[2].w_m, vr::KNEE_W_M),
+        (p.cpg[3].phase, vr::ANKLE_PHASE),
+        (p.weights.knee_sh2_ext, vr::KNEE_W_SH2_EXT),
+        (p.sensors.body_weight, vr::SN_BODY_WEIGHT),
+        (p.reflex.delay[1], vr::REFLEX_DELAY_KNEE),
+        (p.reflex.prestim[3][1], vr::PRESTIM_ANKLE_EXT),
+        (p.gain[1][0], vr::GAIN_HIP2_FLEX),
+        (p.stance.swing_min, vr::STANCE_SWING_MIN),
+    ] {
+        assert_eq!(field, v.get(r));
+    }
+    assert_eq!(p.stance.keep_one, v.flag(vr::STANCE_KEEP_ONE));
+}
+
+#[test]
 fn xml_declares_the_layers_log_categories() {
     for c in fmi2_export::logger::CATEGORIES {
-        assert!(MODEL.log_categories.contains(&c), "{c} missing from cpg.xml");
+        assert!(MODEL.log_categories.contains(&c), "{c} missing from cpg.toml");
     }
 }
 
@@ -126,8 +154,8 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::REFLEX_SWING_ANGLE, 0.8);
     base.set(vr::REFLEX_SWING_KNEE_RELEASE, 0.6);
     // half gains keep the excitations off their clamps
-    for g in tables::GAIN.iter().flatten() {
-        base.set(*g, 0.5);
+    for g in MODEL.variables.iter().filter(|x| x.name.starts_with("gain.")) {
+        base.set(g.vr, 0.5);
     }
     // delays between the test's 10 ms samples
     base.set(vr::REFLEX_DELAY_HIP, 0.015);

@@ -100,6 +100,35 @@ pub fn generate(md: &ModelDescription) -> Result<String, DescriptionError> {
     Ok(out)
 }
 
+/// The start value of every parameter as a Rust constant (`pub const HARNESS_STIFFNESS: f64 =
+/// 2000.0;`, a Boolean as `bool`, an Integer or enumeration as `i64`), for a plain-Rust model
+/// crate whose own defaults must be the contract's.
+pub fn start_constants(md: &ModelDescription) -> String {
+    let mut out = String::from("// @generated from modelDescription by fmi2-model-description; do not edit.\n");
+    for v in md
+        .variables()
+        .iter()
+        .filter(|v| v.causality == crate::Causality::Parameter)
+    {
+        let Some(start) = v.start() else { continue };
+        let (ty, value) = match v.base_type() {
+            Some(crate::BaseType::Boolean) => ("bool", (start != 0.0).to_string()),
+            Some(crate::BaseType::Integer) => ("i64", format!("{}", start as i64)),
+            _ => ("f64", f64_literal(start)),
+        };
+        let what = v.description.as_deref().unwrap_or("");
+        writeln!(
+            out,
+            "/// `{}`: {}\npub const {}: {ty} = {value};",
+            v.name,
+            what.replace('`', "'"),
+            const_name(&v.name)
+        )
+        .unwrap();
+    }
+    out
+}
+
 /// The generated constant's path (`vr::R_HIP1_FLEX_RG`) of a variable a model's own generated
 /// tables need; a build error naming the file and the variable when the XML lacks it.
 pub fn vr_path(md: &ModelDescription, xml: &Path, name: &str) -> String {
@@ -109,15 +138,20 @@ pub fn vr_path(md: &ModelDescription, xml: &Path, name: &str) -> String {
     }
 }
 
-/// For `build.rs`: read `xml`, write the generated code to `$OUT_DIR/<out_name>`, and tell cargo
-/// to rerun when the XML changes. Panics with the description error (a build error is the right
-/// outcome for a broken contract).
-pub fn build_script(xml: &Path, out_name: &str) {
-    println!("cargo:rerun-if-changed={}", xml.display());
-    let md = crate::read(xml).unwrap_or_else(|e| panic!("{e}"));
-    let code = generate(&md).unwrap_or_else(|e| panic!("{}: {e}", xml.display()));
+/// For `build.rs`: expand the model's source (`modelDescription/<model>.toml`), write the
+/// generated code to `$OUT_DIR/<out_name>` and the XML to `$OUT_DIR/modelDescription.xml`, tell
+/// cargo to rerun when the source changes, and hand back the description for the crate's own
+/// tables. Panics with the description error (a build error is the right outcome for a broken
+/// contract).
+pub fn build_script(source: &Path, out_name: &str) -> ModelDescription {
+    println!("cargo:rerun-if-changed={}", source.display());
+    let xml = crate::source::xml(source).unwrap_or_else(|e| panic!("{e}"));
+    let md = crate::parse(&xml).unwrap_or_else(|e| panic!("{}: {e}", source.display()));
+    let code = generate(&md).unwrap_or_else(|e| panic!("{}: {e}", source.display()));
     let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo");
     std::fs::write(Path::new(&out_dir).join(out_name), code).expect("write generated code");
+    std::fs::write(Path::new(&out_dir).join("modelDescription.xml"), xml).expect("write the XML");
+    md
 }
 
 #[cfg(test)]

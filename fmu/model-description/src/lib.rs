@@ -1,10 +1,11 @@
 //! The FMI 2.0 `modelDescription.xml` as Rust data.
 //!
-//! The XML files in `modelDescription/` are the single source of truth for variable names and
-//! value references. This crate
+//! The sources in `modelDescription/` (`<model>.toml`) are the single source of truth for
+//! variable names, value references, defaults, ranges and units. This crate
 //! - defines the enums every part of the project shares ([`Causality`], [`Variability`],
 //!   [`Initial`], [`BaseType`]), always available, without XML dependencies;
-//! - with the `xml` feature (default): parses a model description with serde ([`parse`]),
+//! - with the `xml` feature (default): expands a source into its `modelDescription.xml`
+//!   ([`source::xml`]), parses a model description with serde ([`parse`]),
 //!   checks the project's rules ([`ModelDescription::validate`]) and generates the Rust constants
 //!   an FMU crate compiles against ([`codegen::generate`]), so names and references are never
 //!   retyped by hand.
@@ -15,6 +16,8 @@ use serde::{Deserialize, Serialize};
 pub mod codegen;
 #[cfg(feature = "xml")]
 mod schema;
+#[cfg(feature = "xml")]
+pub mod source;
 #[cfg(feature = "xml")]
 pub use schema::*;
 

@@ -22,6 +22,8 @@ pub struct ModelDescription {
     pub log_categories: Option<LogCategories>,
     #[serde(rename = "UnitDefinitions", default)]
     pub unit_definitions: Option<UnitDefinitions>,
+    #[serde(rename = "TypeDefinitions", default)]
+    pub type_definitions: Option<TypeDefinitions>,
     #[serde(rename = "DefaultExperiment", default)]
     pub default_experiment: Option<DefaultExperiment>,
     #[serde(rename = "ModelVariables")]
@@ -52,6 +54,41 @@ pub struct UnitDefinitions {
 pub struct UnitDefinition {
     #[serde(rename = "@name")]
     pub name: String,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct TypeDefinitions {
+    #[serde(rename = "SimpleType", default)]
+    pub types: Vec<SimpleType>,
+}
+
+/// A declared type; the project declares enumerations only.
+#[derive(Debug, Clone, Deserialize)]
+pub struct SimpleType {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
+    #[serde(rename = "Enumeration", default)]
+    pub enumeration: Option<EnumerationType>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct EnumerationType {
+    #[serde(rename = "Item", default)]
+    pub items: Vec<EnumerationItem>,
+}
+
+/// One choice of an enumeration: its name, its value (what `fmi2SetInteger` passes) and what
+/// it means.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct EnumerationItem {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i64,
+    #[serde(rename = "@description", default)]
+    pub description: Option<String>,
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -104,6 +141,24 @@ pub struct ScalarVariable {
     pub boolean: Option<BooleanAttributes>,
     #[serde(rename = "String", default)]
     pub string: Option<StringAttributes>,
+    #[serde(rename = "Enumeration", default)]
+    pub enumeration: Option<EnumerationAttributes>,
+    /// the items of an enumeration's declared type (filled in when the description is parsed)
+    #[serde(skip)]
+    pub items: Vec<EnumerationItem>,
+}
+
+/// Attributes of `<Enumeration>`: the declared type's name, and the start and bounds as values.
+#[derive(Debug, Clone, Default, Deserialize)]
+pub struct EnumerationAttributes {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: String,
+    #[serde(rename = "@start", default)]
+    pub start: Option<f64>,
+    #[serde(rename = "@min", default)]
+    pub min: Option<f64>,
+    #[serde(rename = "@max", default)]
+    pub max: Option<f64>,
 }
 
 /// Attributes of `<Real>` and `<Integer>` (integers parse exactly as f64).
@@ -155,12 +210,19 @@ pub struct Unknown {
 }
 
 impl ScalarVariable {
+    /// The FMI base type; an enumeration is an Integer to the FMI 2.0 API.
     pub fn base_type(&self) -> Option<BaseType> {
-        match (&self.real, &self.integer, &self.boolean, &self.string) {
-            (Some(_), None, None, None) => Some(BaseType::Real),
-            (None, Some(_), None, None) => Some(BaseType::Integer),
-            (None, None, Some(_), None) => Some(BaseType::Boolean),
-            (None, None, None, Some(_)) => Some(BaseType::String),
+        match (
+            &self.real,
+            &self.integer,
+            &self.boolean,
+            &self.string,
+            &self.enumeration,
+        ) {
+            (Some(_), None, None, None, None) => Some(BaseType::Real),
+            (None, Some(_), None, None, None) | (None, None, None, None, Some(_)) => Some(BaseType::Integer),
+            (None, None, Some(_), None, None) => Some(BaseType::Boolean),
+            (None, None, None, Some(_), None) => Some(BaseType::String),
             _ => None,
         }
     }
@@ -170,6 +232,9 @@ impl ScalarVariable {
         if let Some(r) = self.real.as_ref().or(self.integer.as_ref()) {
             return r.start;
         }
+        if let Some(e) = &self.enumeration {
+            return e.start;
+        }
         self.boolean
             .as_ref()
             .and_then(|b| b.start)
@@ -177,11 +242,23 @@ impl ScalarVariable {
     }
 
     pub fn min(&self) -> Option<f64> {
-        self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.min)
+        match &self.enumeration {
+            Some(e) => e.min,
+            None => self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.min),
+        }
     }
 
     pub fn max(&self) -> Option<f64> {
-        self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.max)
+        match &self.enumeration {
+            Some(e) => e.max,
+            None => self.real.as_ref().or(self.integer.as_ref()).and_then(|r| r.max),
+        }
+    }
+
+    /// For an enumeration, the item a value chooses (`None` when it is no item's value, or
+    /// the variable is no enumeration).
+    pub fn item(&self, value: f64) -> Option<&EnumerationItem> {
+        self.items.iter().find(|i| i.value as f64 == value)
     }
 
     pub fn unit(&self) -> Option<&str> {
@@ -203,7 +280,22 @@ impl std::error::Error for DescriptionError {}
 
 /// Parse a model description from XML text.
 pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
-    quick_xml::de::from_str(xml).map_err(|e| DescriptionError(format!("invalid modelDescription: {e}")))
+    let mut md: ModelDescription =
+        quick_xml::de::from_str(xml).map_err(|e| DescriptionError(format!("invalid modelDescription: {e}")))?;
+    // each enumeration variable carries its declared type's items, so a value can be checked
+    // and named without the whole description
+    let types: HashMap<String, Vec<EnumerationItem>> = md
+        .type_definitions
+        .iter()
+        .flat_map(|t| &t.types)
+        .filter_map(|t| Some((t.name.clone(), t.enumeration.as_ref()?.items.clone())))
+        .collect();
+    for v in &mut md.model_variables.variables {
+        if let Some(e) = &v.enumeration {
+            v.items = types.get(&e.declared_type).cloned().unwrap_or_default();
+        }
+    }
+    Ok(md)
 }
 
 /// Read and parse a model description file.
@@ -268,8 +360,23 @@ impl ModelDescription {
                 ));
             }
             let Some(ty) = v.base_type() else {
-                return err(format!("{}: needs exactly one of Real, Integer, Boolean, String", at()));
+                return err(format!(
+                    "{}: needs exactly one of Real, Integer, Boolean, String, Enumeration",
+                    at()
+                ));
             };
+            if let Some(e) = &v.enumeration {
+                if v.items.is_empty() {
+                    return err(format!(
+                        "{}: declaredType {:?} is not an enumeration of <TypeDefinitions>",
+                        at(),
+                        e.declared_type
+                    ));
+                }
+                if let Some(s) = v.start().filter(|s| v.item(*s).is_none()) {
+                    return err(format!("{}: start {s} is not a value of {}", at(), e.declared_type));
+                }
+            }
             let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter);
             if needs_start && v.start().is_none() && ty != BaseType::String {
                 return err(format!("{}: inputs and parameters need a start value", at()));

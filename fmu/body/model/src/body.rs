@@ -59,24 +59,27 @@ pub struct BodyParams {
 
 impl Default for BodyParams {
     fn default() -> Self {
+        use crate::contract as c;
         BodyParams {
-            muscles: true,
-            all_rigid_tendons: false,
-            passive_scale: 1.0,
-            walker_knee: true,
-            contact_enabled: true,
+            muscles: c::MUSCLES_ENABLED,
+            all_rigid_tendons: c::MUSCLES_RIGID_TENDONS,
+            passive_scale: c::MUSCLES_PASSIVE_SCALE,
+            walker_knee: c::MUSCLES_WALKER_KNEE,
+            contact_enabled: c::CONTACT_ENABLED,
             contact: ContactParams::default(),
             harness: HarnessParams {
-                enabled: true,
-                stiffness: 2000.0,
-                damping: 1000.0,
+                enabled: c::HARNESS_ENABLED,
+                stiffness: c::HARNESS_STIFFNESS,
+                damping: c::HARNESS_DAMPING,
+                // the FMU places it `harness.drop` below the start height; a model alone hangs
+                // its harness here
                 rest_height: 1.3,
-                trolley_friction: 0.0,
+                trolley_friction: c::HARNESS_TROLLEY_FRICTION,
             },
             limits: LimitParams {
-                enabled: true,
-                stiffness: 5000.0,
-                damping: 20.0,
+                enabled: c::LIMITS_ENABLED,
+                stiffness: c::LIMITS_STIFFNESS,
+                damping: c::LIMITS_DAMPING,
             },
         }
     }

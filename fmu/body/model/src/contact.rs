@@ -36,22 +36,35 @@ pub enum FrictionModel {
     },
 }
 
+impl FrictionModel {
+    /// The law a `contact.friction_model` value chooses (the contract's `FrictionModel`
+    /// enumeration: 0 = the regularized Stribeck curve, 1 = the bristle).
+    pub fn of_contract(model: i64, length: f64, damping: f64) -> FrictionModel {
+        match model {
+            0 => FrictionModel::Regularized,
+            _ => FrictionModel::Bristle { length, damping },
+        }
+    }
+}
+
 /// Relaxation time (s) of a bristle out of contact.
 pub const BRISTLE_RELAXATION: f64 = 0.01;
 
 impl Default for ContactParams {
     fn default() -> Self {
+        use crate::contract as c;
         ContactParams {
-            stiffness: 1e7,
-            dissipation: 1.0,
-            static_friction: 0.9,
-            dynamic_friction: 0.8,
-            viscous_friction: 0.6,
-            transition_velocity: 0.1,
-            friction: FrictionModel::Bristle {
-                length: 0.005,
-                damping: 1.0,
-            },
+            stiffness: c::CONTACT_STIFFNESS,
+            dissipation: c::CONTACT_DISSIPATION,
+            static_friction: c::CONTACT_MU_STATIC,
+            dynamic_friction: c::CONTACT_MU_DYNAMIC,
+            viscous_friction: c::CONTACT_MU_VISCOUS,
+            transition_velocity: c::CONTACT_TRANSITION_VELOCITY,
+            friction: FrictionModel::of_contract(
+                c::CONTACT_FRICTION_MODEL,
+                c::CONTACT_BRISTLE_LENGTH,
+                c::CONTACT_BRISTLE_DAMPING,
+            ),
         }
     }
 }

@@ -2,6 +2,10 @@
 //! Simbody system calls back into for every force.
 
 pub mod body;
+/// The start values of the body FMU's parameters, from its contract (`modelDescription/body.toml`).
+pub mod contract {
+    include!(concat!(env!("OUT_DIR"), "/contract.rs"));
+}
 pub mod contact;
 pub mod curves;
 pub mod data;

@@ -25,7 +25,7 @@ mod sigmoid;
 pub mod stance;
 
 pub use network::{Inputs, Network, Outputs};
-pub use params::{CpgParams, ParamError, Params, RgParams, SensorParams, Weights};
+pub use params::{CpgParams, ParamError, Parameter, Params, RgParams, SensorParams, Weights, PARAMETERS};
 pub use reflex::ReflexParams;
 pub use sigmoid::sigmoid;
 pub use stance::StanceParams;

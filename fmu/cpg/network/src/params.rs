@@ -1,8 +1,8 @@
 //! The network's parameters: the 46 the seed optimizes ([`CpgParams`] × 4, [`Weights`]) and the
 //! fixed constants ([`RgParams`], [`SensorParams`]).
 //!
-//! `Default` gives the values of `modelDescription/cpg.xml` (a test of the FMU crate checks that
-//! they agree, so the XML stays the source of truth).
+//! Every parameter's start value, bounds and unit are the contract's (`modelDescription/cpg.toml`):
+//! `build.rs` generates [`PARAMETERS`], `Default` and `Params::get`/`set` from it.
 
 use crate::reflex::ReflexParams;
 use crate::stance::StanceParams;
@@ -50,21 +50,6 @@ pub struct RgParams {
     pub epsilon: f64,
 }
 
-impl Default for RgParams {
-    fn default() -> Self {
-        RgParams {
-            tau_m: 0.35,
-            tau_s: 3.5,
-            sigma_f: 1.5,
-            amplitude: 1.0,
-            w_inh: 0.3,
-            frequency: 0.9,
-            step: 0.001,
-            epsilon: 0.0,
-        }
-    }
-}
-
 impl RgParams {
     /// σs giving [`RgParams::frequency`]: σs = τm·τs·(2πf)² + σf − 1.
     pub fn sigma_s(&self) -> f64 {
@@ -85,22 +70,6 @@ impl RgParams {
         let z = self.sigma_f.sqrt().acosh();
         sigma_s > self.sigma_f * z.tanh() / z - 1.0
     }
-
-    pub fn validate(&self) -> Result<(), ParamError> {
-        check("rg.tau_m", self.tau_m, self.tau_m > 0.0, "> 0")?;
-        check("rg.tau_s", self.tau_s, self.tau_s > 0.0, "> 0")?;
-        check("rg.sigma_f", self.sigma_f, self.sigma_f >= 0.0, ">= 0")?;
-        check("rg.amplitude", self.amplitude, self.amplitude > 0.0, "> 0")?;
-        check("rg.w_inh", self.w_inh, self.w_inh >= 0.0, ">= 0")?;
-        check("rg.frequency", self.frequency, self.frequency > 0.0, "> 0")?;
-        check(
-            "rg.step",
-            self.step,
-            self.step > 0.0 && self.step <= 0.05,
-            "in (0, 0.05] s",
-        )?;
-        check("rg.epsilon", self.epsilon, self.epsilon >= 0.0, ">= 0")
-    }
 }
 
 /// Per CPG type (hip1, hip2, knee, ankle), the same for both legs.
@@ -118,40 +87,6 @@ pub struct CpgParams {
     pub phase: f64,
     /// Ia threshold on the stretch velocity (l_opt/s).
     pub ia_theta: f64,
-}
-
-impl CpgParams {
-    const DEFAULT: CpgParams = CpgParams {
-        pf_alpha: 5.0,
-        pf_theta: 0.0,
-        mn_alpha: 8.0,
-        mn_theta: 0.5,
-        w_ia: 0.5,
-        w_m: 1.0,
-        phase: 0.0,
-        ia_theta: 0.1,
-    };
-
-    fn validate(&self, cpg: &str) -> Result<(), ParamError> {
-        let all = [
-            ("pf.alpha", self.pf_alpha),
-            ("pf.theta", self.pf_theta),
-            ("mn.alpha", self.mn_alpha),
-            ("mn.theta", self.mn_theta),
-            ("w_ia", self.w_ia),
-            ("w_m", self.w_m),
-            ("ia.theta", self.ia_theta),
-        ];
-        // names are formatted only on failure: this runs at every FMU step
-        let named = |n: &str, x: f64, ok: bool, rule: &str| {
-            check(n, x, ok, rule).map_err(|e| ParamError(format!("{cpg}.{}", e.0)))
-        };
-        for (n, x) in all {
-            named(n, x, true, "finite")?;
-        }
-        named("w_m", self.w_m, self.w_m >= 0.0, ">= 0")?;
-        named("phase", self.phase, (0.0..=1.0).contains(&self.phase), "in [0, 1]")
-    }
 }
 
 /// The 14 inter-CPG and sensory connection weights (all ≥ 0; the sign is in the network).
@@ -173,47 +108,6 @@ pub struct Weights {
     pub ankle_gf: f64,
 }
 
-impl Weights {
-    pub fn uniform(w: f64) -> Self {
-        Weights {
-            hip1_fb: w,
-            hip1_ff: w,
-            hip1_gb: w,
-            hip1_gf: w,
-            hip2_sh1: w,
-            hip2_gb: w,
-            hip2_gf: w,
-            knee_sh2_flex: w,
-            knee_sh2_ext: w,
-            ankle_sh2: w,
-            ankle_fb: w,
-            ankle_ff: w,
-            ankle_gb: w,
-            ankle_gf: w,
-        }
-    }
-
-    /// (parameter name, value) of every weight.
-    pub fn named(&self) -> [(&'static str, f64); 14] {
-        [
-            ("hip1.w_fb", self.hip1_fb),
-            ("hip1.w_ff", self.hip1_ff),
-            ("hip1.w_gb", self.hip1_gb),
-            ("hip1.w_gf", self.hip1_gf),
-            ("hip2.w_sh1", self.hip2_sh1),
-            ("hip2.w_gb", self.hip2_gb),
-            ("hip2.w_gf", self.hip2_gf),
-            ("knee.w_sh2_flex", self.knee_sh2_flex),
-            ("knee.w_sh2_ext", self.knee_sh2_ext),
-            ("ankle.w_sh2", self.ankle_sh2),
-            ("ankle.w_fb", self.ankle_fb),
-            ("ankle.w_ff", self.ankle_ff),
-            ("ankle.w_gb", self.ankle_gb),
-            ("ankle.w_gf", self.ankle_gf),
-        ]
-    }
-}
-
 /// Sensory neurons.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SensorParams {
@@ -232,34 +126,6 @@ pub struct SensorParams {
     pub body_weight: f64,
 }
 
-impl Default for SensorParams {
-    fn default() -> Self {
-        SensorParams {
-            ia_alpha: 20.0,
-            ground_alpha: 10.0,
-            ground_theta: 0.2,
-            ground_tau: 0.01,
-            trunk_alpha: 20.0,
-            trunk_theta_back: 0.05,
-            trunk_theta_front: -0.15,
-            body_weight: 738.8,
-        }
-    }
-}
-
-impl SensorParams {
-    fn validate(&self) -> Result<(), ParamError> {
-        check("sn.ia.alpha", self.ia_alpha, true, "finite")?;
-        check("sn.ground.alpha", self.ground_alpha, true, "finite")?;
-        check("sn.ground.theta", self.ground_theta, true, "finite")?;
-        check("sn.ground.tau", self.ground_tau, self.ground_tau >= 0.0, ">= 0")?;
-        check("sn.trunk.alpha", self.trunk_alpha, true, "finite")?;
-        check("sn.trunk.theta_back", self.trunk_theta_back, true, "finite")?;
-        check("sn.trunk.theta_front", self.trunk_theta_front, true, "finite")?;
-        check("sn.body_weight", self.body_weight, self.body_weight > 0.0, "> 0")
-    }
-}
-
 /// Everything the network needs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -276,39 +142,39 @@ pub struct Params {
     pub gain: [[f64; 2]; 4],
 }
 
-impl Default for Params {
-    fn default() -> Self {
-        let mut cpg = [CpgParams::DEFAULT; 4];
-        cpg[crate::KNEE].phase = 0.95;
-        cpg[crate::ANKLE].phase = 0.05;
-        Params {
-            rg: RgParams::default(),
-            cpg,
-            weights: Weights::uniform(0.5),
-            sensors: SensorParams::default(),
-            reflex: ReflexParams::default(),
-            stance: StanceParams::default(),
-            gain: [[1.0; 2]; 4],
-        }
-    }
+/// A parameter of the network as the contract declares it: its FMI name, start value, bounds
+/// and unit; a switch is 0 or 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameter {
+    pub name: &'static str,
+    pub start: f64,
+    pub min: f64,
+    pub max: f64,
+    pub unit: &'static str,
+    pub flag: bool,
 }
 
+include!(concat!(env!("OUT_DIR"), "/parameters.rs"));
+
 impl Params {
+    /// Every value finite and within the contract's bounds, and the rules the bounds cannot say.
+    /// It runs at every FMU step: names are formatted only on failure.
     pub fn validate(&self) -> Result<(), ParamError> {
-        self.rg.validate()?;
-        for (c, p) in crate::CPGS.iter().zip(&self.cpg) {
-            p.validate(c)?;
-        }
-        for (name, w) in self.weights.named() {
-            check(name, w, w >= 0.0, ">= 0")?;
-        }
-        for (c, gains) in crate::CPGS.iter().zip(&self.gain) {
-            for (h, g) in crate::HALVES.iter().zip(gains) {
-                check(&format!("gain.{c}.{h}"), *g, *g >= 0.0, ">= 0")?;
+        for (i, p) in PARAMETERS.iter().enumerate() {
+            let x = self.get(i);
+            if !(x.is_finite() && x >= p.min && x <= p.max) {
+                let unit = if p.unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {}", p.unit)
+                };
+                return Err(ParamError(format!(
+                    "{} = {x}: must be in [{}, {}]{unit}",
+                    p.name, p.min, p.max
+                )));
             }
         }
         self.reflex.validate()?;
-        self.stance.validate()?;
-        self.sensors.validate()
+        self.stance.validate()
     }
 }

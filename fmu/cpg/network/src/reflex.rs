@@ -133,131 +133,20 @@ pub struct ReflexParams {
     pub prestim: [[f64; 2]; 4],
 }
 
-impl Default for ReflexParams {
-    fn default() -> Self {
-        ReflexParams {
-            enabled: false,
-            gate_theta: 1.0,
-            delay: [0.005, 0.010, 0.020],
-            sol_force: 1.2,
-            gas_force: 1.1,
-            vas_force: 1.15,
-            ta_length: 1.1,
-            ta_offset: 0.71,
-            sol_ta: 0.3,
-            vas_knee: 2.0,
-            vas_knee_offset: 0.17,
-            vas_contra: 1.0,
-            trunk_kp: 1.91,
-            trunk_kd: 0.2,
-            trunk_ref: 0.105,
-            swing_init: 0.25,
-            hfl_length: 0.35,
-            hfl_offset: 0.6,
-            ham_hfl: 4.0,
-            ham_offset: 0.85,
-            hfl_lean: 1.15,
-            glu_force: 0.4,
-            ham_force: 0.65,
-            swing_kp: 0.0,
-            swing_kd: 0.0,
-            swing_angle: 0.35,
-            swing_speed_gain: 0.1,
-            swing_offset_gain: 0.0,
-            swing_knee_kp: 0.0,
-            swing_knee_kd: 0.0,
-            swing_knee_angle: 1.0,
-            swing_knee_release: 0.1,
-            stumble_flexion: 0.0,
-            bfsh_gas: 1.0,
-            ta_swing_shift: 0.0,
-            vas_swing: 1.0,
-            // [hip1: HFL, GLU], [hip2: RF, HAM], [knee: GAS, VAS], [ankle: TA, SOL]
-            prestim: [[0.05, 0.05], [0.01, 0.05], [0.01, 0.09], [0.01, 0.01]],
-        }
-    }
-}
-
 impl ReflexParams {
-    /// (parameter name, value) of every real-valued parameter.
-    pub fn named(&self) -> [(&'static str, f64); 37] {
-        [
-            ("reflex.gate_theta", self.gate_theta),
-            ("reflex.delay.hip", self.delay[0]),
-            ("reflex.delay.knee", self.delay[1]),
-            ("reflex.delay.ankle", self.delay[2]),
-            ("reflex.sol_force", self.sol_force),
-            ("reflex.gas_force", self.gas_force),
-            ("reflex.vas_force", self.vas_force),
-            ("reflex.ta_length", self.ta_length),
-            ("reflex.ta_offset", self.ta_offset),
-            ("reflex.sol_ta", self.sol_ta),
-            ("reflex.vas_knee", self.vas_knee),
-            ("reflex.vas_knee_offset", self.vas_knee_offset),
-            ("reflex.vas_contra", self.vas_contra),
-            ("reflex.trunk_kp", self.trunk_kp),
-            ("reflex.trunk_kd", self.trunk_kd),
-            ("reflex.trunk_ref", self.trunk_ref),
-            ("reflex.swing_init", self.swing_init),
-            ("reflex.hfl_length", self.hfl_length),
-            ("reflex.hfl_offset", self.hfl_offset),
-            ("reflex.ham_hfl", self.ham_hfl),
-            ("reflex.ham_offset", self.ham_offset),
-            ("reflex.hfl_lean", self.hfl_lean),
-            ("reflex.glu_force", self.glu_force),
-            ("reflex.ham_force", self.ham_force),
-            ("reflex.swing_kp", self.swing_kp),
-            ("reflex.swing_kd", self.swing_kd),
-            ("reflex.swing_angle", self.swing_angle),
-            ("reflex.swing_speed_gain", self.swing_speed_gain),
-            ("reflex.swing_offset_gain", self.swing_offset_gain),
-            ("reflex.swing_knee_kp", self.swing_knee_kp),
-            ("reflex.swing_knee_kd", self.swing_knee_kd),
-            ("reflex.swing_knee_angle", self.swing_knee_angle),
-            ("reflex.swing_knee_release", self.swing_knee_release),
-            ("reflex.stumble_flexion", self.stumble_flexion),
-            ("reflex.bfsh_gas", self.bfsh_gas),
-            ("reflex.ta_swing_shift", self.ta_swing_shift),
-            ("reflex.vas_swing", self.vas_swing),
-        ]
-    }
-
+    /// The rule the contract's bounds cannot say: a delay fits the delay line.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, x) in self.named() {
-            let ok = match name {
-                "reflex.gate_theta" => x > 0.0,
-                n if n.starts_with("reflex.delay.") => (0.0..=MAX_DELAY).contains(&x),
-                n if SIGNED.contains(&n) => true,
-                "reflex.swing_knee_release" => x > 0.0,
-                "reflex.bfsh_gas" | "reflex.vas_swing" => (0.0..=1.0).contains(&x),
-                _ => x >= 0.0,
-            };
-            let rule = match name {
-                "reflex.gate_theta" | "reflex.swing_knee_release" => "> 0",
-                n if n.starts_with("reflex.delay.") => "in [0, 0.1] s",
-                "reflex.bfsh_gas" | "reflex.vas_swing" => "in [0, 1]",
-                n if SIGNED.contains(&n) => "finite",
-                _ => ">= 0",
-            };
-            check(name, x, ok, rule)?;
-        }
-        for (c, s0) in crate::CPGS.iter().zip(&self.prestim) {
-            for (h, x) in crate::HALVES.iter().zip(s0) {
-                check(&format!("prestim.{c}.{h}"), *x, (0.0..=1.0).contains(x), "in [0, 1]")?;
-            }
+        for (joint, d) in ["hip", "knee", "ankle"].iter().zip(self.delay) {
+            check(
+                &format!("reflex.delay.{joint}"),
+                d,
+                (0.0..=MAX_DELAY).contains(&d),
+                "in [0, 0.1] s",
+            )?;
         }
         Ok(())
     }
 }
-
-/// The reflex parameters of either sign (the others are gains, ≥ 0).
-const SIGNED: [&str; 5] = [
-    "reflex.trunk_ref",
-    "reflex.swing_angle",
-    "reflex.swing_speed_gain",
-    "reflex.swing_offset_gain",
-    "reflex.ta_swing_shift",
-];
 
 /// The (CPG, half-centre) groups whose representative muscle's force the reflexes read:
 /// GLU, HAM, GAS, VAS, SOL. The FMU has a `force` input for exactly these.
@@ -589,18 +478,18 @@ mod tests {
     }
 
     #[test]
-    fn a_non_finite_signed_parameter_is_refused_by_name() {
-        let p = ReflexParams {
-            swing_offset_gain: f64::NAN,
-            ..ReflexParams::default()
-        };
+    fn a_parameter_is_refused_by_name_outside_the_contracts_bounds_and_signed_ones_may_be_negative() {
+        let mut p = crate::Params::default();
+        p.reflex.swing_offset_gain = f64::NAN;
         let e = p.validate().unwrap_err().0;
-        assert!(e.contains("reflex.swing_offset_gain") && e.contains("finite"), "{e}");
-        let negative = ReflexParams {
-            swing_offset_gain: -1.0,
-            ..ReflexParams::default()
-        };
-        assert!(negative.validate().is_ok());
+        assert!(
+            e.contains("reflex.swing_offset_gain = NaN") && e.contains("[-5, 5]"),
+            "{e}"
+        );
+        p.reflex.swing_offset_gain = -1.0;
+        assert!(p.validate().is_ok());
+        p.reflex.gas_force = -0.1;
+        assert!(p.validate().unwrap_err().0.contains("reflex.gas_force"));
     }
 
     #[test]

@@ -57,37 +57,15 @@ pub struct StanceParams {
     pub keep_one: bool,
 }
 
-impl Default for StanceParams {
-    fn default() -> Self {
-        StanceParams {
-            load_on: 0.1,
-            load_off: 0.05,
-            dwell: 0.15,
-            swing_min: 0.0,
-            reset: false,
-            reset_phase: 0.0,
-            reset_contra: false,
-            keep_one: false,
-        }
-    }
-}
-
 impl StanceParams {
+    /// The rule the contract's bounds cannot say: a leg lets go of stance below the load that
+    /// made it one.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check("stance.load_on", self.load_on, self.load_on >= 0.0, ">= 0")?;
         check(
             "stance.load_off",
             self.load_off,
-            (0.0..=self.load_on).contains(&self.load_off),
-            "in [0, stance.load_on]",
-        )?;
-        check("stance.dwell", self.dwell, self.dwell >= 0.0, ">= 0")?;
-        check("stance.swing_min", self.swing_min, self.swing_min >= 0.0, ">= 0")?;
-        check(
-            "reset.phase",
-            self.reset_phase,
-            (0.0..=1.0).contains(&self.reset_phase),
-            "in [0, 1]",
+            self.load_off <= self.load_on,
+            "at most stance.load_on",
         )
     }
 }
