@@ -297,6 +297,28 @@ impl Scenario {
         out
     }
 
+    /// `gait run --params component=file.ssv` (a component's set replaced) and `--set
+    /// component.variable=value` (values on top of the scenario's; a name given twice is
+    /// refused).
+    pub fn override_with(&mut self, sets: &[String], values: &[String]) -> Result<(), String> {
+        for p in sets {
+            let (component, file) = p
+                .split_once('=')
+                .filter(|(c, f)| !c.is_empty() && !f.is_empty())
+                .ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
+            self.parameters.insert(component.to_string(), PathBuf::from(file));
+        }
+        let mut named = std::collections::BTreeSet::new();
+        for v in values {
+            let name = v.split_once('=').map_or(v.as_str(), |(n, _)| n.trim());
+            if !named.insert(name.to_string()) {
+                return Err(format!("--set {name} is given twice: say which value you mean"));
+            }
+            self.set_value(v)?;
+        }
+        Ok(())
+    }
+
     /// Set one value on top of the scenario's `[set]` (`gait run --set`): `component.variable=value`,
     /// the value a finite number or `true`/`false`. Whether the variable exists is checked when
     /// the system is built.

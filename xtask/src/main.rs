@@ -24,6 +24,12 @@ enum Task {
     Bench,
     /// Rewrite params/FMU/default.ssv from the start values of modelDescription/FMU.toml
     DefaultParams,
+    /// Run the seed's scenarios and compare their signals' SHA-256 with docs/signal-checksums.txt
+    Checksums {
+        /// record the current checksums instead of comparing
+        #[arg(long)]
+        record: bool,
+    },
 }
 
 fn main() -> anyhow::Result<()> {
@@ -38,5 +44,6 @@ fn main() -> anyhow::Result<()> {
         Task::Test => tasks::test_all(),
         Task::Bench => tasks::bench(),
         Task::DefaultParams => tasks::default_params(),
+        Task::Checksums { record } => tasks::checksums(record),
     }
 }

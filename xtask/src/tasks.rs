@@ -31,7 +31,7 @@ pub fn main_job() -> Result<()> {
     package::package(&[])?;
     run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
     let gait = package::target_dir().join("release/gait");
-    for scenario in ["normal", "freezing", "seed-normal"] {
+    for scenario in SEED_SCENARIOS {
         // the main job may redo its own output folders
         run(Command::new(&gait)
             .args(["run", scenario, "--force"])
@@ -40,6 +40,56 @@ pub fn main_job() -> Result<()> {
     run(Command::new(&gait)
         .args(["compare", "out/normal", "out/freezing"])
         .current_dir(root()))?;
+    Ok(())
+}
+
+/// The seed's experiments, with the full controller and with the seed's own: the main job runs
+/// them, and their signals are the checksums a refactoring must keep.
+const SEED_SCENARIOS: [&str; 4] = ["normal", "freezing", "seed-normal", "seed-standing"];
+
+/// Where the signals' checksums are recorded (`sha256  scenario` per line).
+const CHECKSUMS: &str = "docs/signal-checksums.txt";
+
+/// Run the seed's scenarios and compare the SHA-256 of each `signals.csv` with the recorded ones
+/// (or record them): a change meant to keep behaviour shows here bit for bit.
+pub fn checksums(record: bool) -> Result<()> {
+    use sha2::{Digest, Sha256};
+    package::package(&[])?;
+    run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
+    let gait = package::target_dir().join("release/gait");
+    let dir = tempfile::tempdir()?;
+    let mut lines = Vec::new();
+    for scenario in SEED_SCENARIOS {
+        let out = dir.path().join(scenario);
+        run(Command::new(&gait)
+            .args(["run", scenario, "--no-plots", "--quiet", "--out"])
+            .arg(&out)
+            .current_dir(root()))?;
+        let digest = Sha256::digest(std::fs::read(out.join("signals.csv"))?);
+        let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
+        lines.push(format!("{hex}  {scenario}"));
+    }
+    let path = root().join(CHECKSUMS);
+    if record {
+        std::fs::write(&path, lines.join("\n") + "\n")?;
+        println!("recorded {}", path.display());
+        return Ok(());
+    }
+    let recorded = std::fs::read_to_string(&path).unwrap_or_default();
+    let mut differ = Vec::new();
+    for line in &lines {
+        let same = recorded.lines().any(|l| l == line);
+        println!("{line}  {}", if same { "same" } else { "DIFFERS from the record" });
+        if !same {
+            differ.push(line.rsplit(' ').next().unwrap_or("").to_string());
+        }
+    }
+    if !differ.is_empty() {
+        bail!(
+            "the signals of {} differ from {CHECKSUMS} (record them with --record if the change is meant)",
+            differ.join(", ")
+        );
+    }
     Ok(())
 }
 

@@ -30,110 +30,10 @@ enum SchemeArg {
 #[derive(Subcommand)]
 enum Command {
     /// Run a scenario (a name from scenarios/ or a .toml file) into an output folder
-    Run {
-        scenario: String,
-        /// output folder (default out/SCENARIO)
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// replace an existing output folder
-        #[arg(long)]
-        force: bool,
-        /// the system structure
-        #[arg(long, default_value = "system/SystemStructure.ssd")]
-        system: PathBuf,
-        /// where the FMUs are
-        #[arg(long, default_value = "target/fmu")]
-        fmu_dir: PathBuf,
-        /// override the scenario's coupling scheme
-        #[arg(long, value_enum)]
-        scheme: Option<SchemeArg>,
-        /// start connected inputs at 0 (as fmpy's simulate_ssp) instead of the initial outputs
-        #[arg(long)]
-        zero_initial_inputs: bool,
-        /// no progress bar
-        #[arg(long)]
-        quiet: bool,
-        /// no plots
-        #[arg(long)]
-        no_plots: bool,
-        /// human reference kinematics for the similarity score
-        #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-        reference: PathBuf,
-        /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
-        #[arg(long = "params")]
-        parameter_sets: Vec<String>,
-        /// set one value on top of the scenario's, `component.variable=value` (repeatable; a
-        /// number, or true/false)
-        #[arg(long = "set")]
-        values: Vec<String>,
-    },
+    Run(RunArgs),
     /// Search CPG (or any) parameters with CMA-ES for the best gated gait score: a recipe
     /// (recipes/), or a scenario and the flags that make one
-    Optimize {
-        /// a search recipe (a name from recipes/ or a .toml file), or the scenario episodes run
-        /// (a name from scenarios/ or a .toml file; one second past its duration)
-        target: String,
-        /// parameters to search, `component.variable`, or `@file` with one name per line (`#`
-        /// comments) (default: the 46 CPG parameters)
-        #[arg(long, value_delimiter = ',')]
-        params: Option<Vec<String>>,
-        /// bounds overriding the model description's, `name=lo:hi` (repeatable)
-        #[arg(long = "bound")]
-        bounds: Vec<String>,
-        /// also score each candidate from another start: the scenario with this component's
-        /// parameter set replaced, `component=file.ssv` (repeatable; the score is the mean over
-        /// the scenario's own start and these)
-        #[arg(long = "also-start")]
-        also_start: Vec<String>,
-        /// also score each candidate in another scenario (a name from scenarios/ or a .toml file;
-        /// repeatable; its episode's score joins the mean)
-        #[arg(long = "also-scenario")]
-        also_scenario: Vec<String>,
-        /// also score each candidate's episodes (the scenario's and each --also-scenario's) with
-        /// every searched value v moved to v·(1 ± SIZE), the signs a fixed random draw
-        /// (repeatable: the k-th gets the k-th draw)
-        #[arg(long = "also-perturbed", value_name = "SIZE")]
-        also_perturbed: Vec<f64>,
-        /// start from this parameter set instead of the scenarios' own, in every episode (the
-        /// scenario's, its --also-scenario ones'), `component=file.ssv` (repeatable)
-        #[arg(long = "start")]
-        start: Vec<String>,
-        /// what the search maximizes [default: score]
-        #[arg(long, value_enum)]
-        objective: Option<orchestrator::scores::Objective>,
-        /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
-        /// same in every episode) [default: mean]
-        #[arg(long, value_enum)]
-        combine: Option<orchestrator::optimize::Combine>,
-        /// generations (overrides a recipe's) [default: 20]
-        #[arg(long)]
-        generations: Option<u64>,
-        /// population λ (overrides a recipe's; default 4 + ⌊3 ln n⌋)
-        #[arg(long)]
-        population: Option<usize>,
-        /// initial step size in the unit cube of the bounds (overrides a recipe's) [default: 0.2]
-        #[arg(long)]
-        sigma: Option<f64>,
-        /// the random seed (overrides a recipe's) [default: 1]
-        #[arg(long)]
-        seed: Option<u64>,
-        /// parallel workers (default: the cores; the results do not depend on it)
-        #[arg(long)]
-        workers: Option<usize>,
-        /// output folder: checkpoint.json, best.ssv, history.csv, recipe.toml (default
-        /// out/optimize/NAME)
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// continue the search saved in OUT/checkpoint.json
-        #[arg(long)]
-        resume: bool,
-        #[arg(long, default_value = "system/SystemStructure.ssd")]
-        system: PathBuf,
-        #[arg(long, default_value = "target/fmu")]
-        fmu_dir: PathBuf,
-        #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-        reference: PathBuf,
-    },
+    Optimize(OptimizeArgs),
     /// Plot two runs against each other (e.g. normal against freezing)
     Compare {
         a: PathBuf,
@@ -152,6 +52,112 @@ enum Command {
         #[arg(long, default_value = "target/fmu")]
         fmu_dir: PathBuf,
     },
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    scenario: String,
+    /// output folder (default out/SCENARIO)
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// replace an existing output folder
+    #[arg(long)]
+    force: bool,
+    /// the system structure
+    #[arg(long, default_value = "system/SystemStructure.ssd")]
+    system: PathBuf,
+    /// where the FMUs are
+    #[arg(long, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    /// override the scenario's coupling scheme
+    #[arg(long, value_enum)]
+    scheme: Option<SchemeArg>,
+    /// start connected inputs at 0 (as fmpy's simulate_ssp) instead of the initial outputs
+    #[arg(long)]
+    zero_initial_inputs: bool,
+    /// no progress bar
+    #[arg(long)]
+    quiet: bool,
+    /// no plots
+    #[arg(long)]
+    no_plots: bool,
+    /// human reference kinematics for the similarity score
+    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
+    reference: PathBuf,
+    /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
+    #[arg(long = "params")]
+    parameter_sets: Vec<String>,
+    /// set one value on top of the scenario's, `component.variable=value` (repeatable; a
+    /// number, or true/false)
+    #[arg(long = "set")]
+    values: Vec<String>,
+}
+
+#[derive(clap::Args)]
+struct OptimizeArgs {
+    /// a search recipe (a name from recipes/ or a .toml file), or the scenario episodes run
+    /// (a name from scenarios/ or a .toml file; one second past its duration)
+    target: String,
+    /// parameters to search, `component.variable`, or `@file` with one name per line (`#`
+    /// comments) (default: the 46 CPG parameters)
+    #[arg(long, value_delimiter = ',')]
+    params: Option<Vec<String>>,
+    /// bounds overriding the model description's, `name=lo:hi` (repeatable)
+    #[arg(long = "bound")]
+    bounds: Vec<String>,
+    /// also score each candidate from another start: the scenario with this component's
+    /// parameter set replaced, `component=file.ssv` (repeatable; the score is the mean over
+    /// the scenario's own start and these)
+    #[arg(long = "also-start")]
+    also_start: Vec<String>,
+    /// also score each candidate in another scenario (a name from scenarios/ or a .toml file;
+    /// repeatable; its episode's score joins the mean)
+    #[arg(long = "also-scenario")]
+    also_scenario: Vec<String>,
+    /// also score each candidate's episodes (the scenario's and each --also-scenario's) with
+    /// every searched value v moved to v·(1 ± SIZE), the signs a fixed random draw
+    /// (repeatable: the k-th gets the k-th draw)
+    #[arg(long = "also-perturbed", value_name = "SIZE")]
+    also_perturbed: Vec<f64>,
+    /// start from this parameter set instead of the scenarios' own, in every episode (the
+    /// scenario's, its --also-scenario ones'), `component=file.ssv` (repeatable)
+    #[arg(long = "start")]
+    start: Vec<String>,
+    /// what the search maximizes [default: score]
+    #[arg(long, value_enum)]
+    objective: Option<orchestrator::scores::Objective>,
+    /// how the episodes' scores make one: `mean`, or `geometric` (a relative gain counts the
+    /// same in every episode) [default: mean]
+    #[arg(long, value_enum)]
+    combine: Option<orchestrator::optimize::Combine>,
+    /// generations (overrides a recipe's) [default: 20]
+    #[arg(long)]
+    generations: Option<u64>,
+    /// population λ (overrides a recipe's; default 4 + ⌊3 ln n⌋)
+    #[arg(long)]
+    population: Option<usize>,
+    /// initial step size in the unit cube of the bounds (overrides a recipe's) [default: 0.2]
+    #[arg(long)]
+    sigma: Option<f64>,
+    /// the random seed (overrides a recipe's) [default: 1]
+    #[arg(long)]
+    seed: Option<u64>,
+    /// parallel workers (default: the cores; the results do not depend on it)
+    #[arg(long)]
+    workers: Option<usize>,
+    /// output folder: checkpoint.json, best.ssv, history.csv, recipe.toml (default
+    /// out/optimize/NAME)
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// continue the search saved in OUT/checkpoint.json
+    #[arg(long)]
+    resume: bool,
+    #[arg(long, default_value = "system/SystemStructure.ssd")]
+    system: PathBuf,
+    #[arg(long, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
+    reference: PathBuf,
 }
 
 fn scenario_path(s: &str) -> PathBuf {
@@ -363,6 +369,194 @@ fn stop_on_signal() -> Result<std::sync::Arc<std::sync::atomic::AtomicBool>, Str
     Ok(flag)
 }
 
+fn run_command(args: RunArgs) -> Result<(), String> {
+    let RunArgs {
+        scenario,
+        out,
+        force,
+        system,
+        fmu_dir,
+        scheme,
+        zero_initial_inputs,
+        quiet,
+        no_plots,
+        reference,
+        parameter_sets,
+        values,
+    } = args;
+    let mut sc = Scenario::read(&scenario_path(&scenario))?;
+    sc.override_with(&parameter_sets, &values)?;
+    let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
+    let opts = RunOptions {
+        system,
+        fmu_dir,
+        out: out.clone(),
+        force,
+        scheme: scheme.map(|s| match s {
+            SchemeArg::GaussSeidel => Scheme::GaussSeidel,
+            SchemeArg::Jacobi => Scheme::Jacobi,
+        }),
+        initial_inputs: if zero_initial_inputs {
+            InitialInputs::Zero
+        } else {
+            InitialInputs::FromOutputs
+        },
+        reference,
+        stop: Some(stop_on_signal()?),
+    };
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(sc.steps() as u64)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, ETA {eta}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(format!("{} ({} s)", sc.name, sc.duration));
+    let summary = run(&sc, &opts, |k, _| {
+        if k % 50 == 0 {
+            bar.set_position(k)
+        }
+    })?;
+    bar.finish_and_clear();
+    let rtf = (summary.simulated_until - summary.start) / summary.wall_seconds;
+    if summary.error.is_none() {
+        println!(
+            "{}: {} s simulated in {:.1} s ({rtf:.2}× real time) → {}",
+            sc.name,
+            summary.duration,
+            summary.wall_seconds,
+            out.display()
+        );
+    }
+    if let Some(m) = &summary.metrics {
+        println!(
+            "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, joint-limit torque {:.0} N·m, {}",
+            m.score.total,
+            m.similarity,
+            m.mean_forward_speed,
+            m.heel_strikes_right,
+            m.heel_strikes_left,
+            100.0 * m.mean_harness_share_of_body_weight,
+            m.mean_limit_torque,
+            if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
+        );
+    }
+    if !no_plots {
+        // a failed or interrupted run is plotted up to where it got
+        match orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows) {
+            Ok(plots) => {
+                orchestrator::run::note_written(&out, &plots)?;
+                for p in plots {
+                    println!("  {}", p.display());
+                }
+            }
+            Err(e) if summary.error.is_some() => eprintln!("gait: no plots of the partial run: {e}"),
+            Err(e) => return Err(e),
+        }
+    }
+    match &summary.error {
+        None => Ok(()),
+        Some(e) => Err(format!(
+            "{} {} {e}; results up to t = {} are in {}",
+            sc.name,
+            if summary.interrupted { "was" } else { "failed" },
+            summary.simulated_until,
+            out.display()
+        )),
+    }
+}
+
+fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
+    let OptimizeArgs {
+        target,
+        params,
+        bounds,
+        also_start,
+        also_scenario,
+        also_perturbed,
+        start,
+        objective,
+        combine,
+        generations,
+        population,
+        sigma,
+        seed,
+        workers,
+        out,
+        resume,
+        system,
+        fmu_dir,
+        reference,
+    } = args;
+    let path = optimize_target(&target);
+    let (mut recipe, name) = if is_recipe(&path) {
+        // the recipe is the problem: flags that would change it are refused, not merged
+        let given: Vec<&str> = [
+            ("--params", params.is_some()),
+            ("--bound", !bounds.is_empty()),
+            ("--also-start", !also_start.is_empty()),
+            ("--also-scenario", !also_scenario.is_empty()),
+            ("--also-perturbed", !also_perturbed.is_empty()),
+            ("--start", !start.is_empty()),
+            ("--objective", objective.is_some()),
+            ("--combine", combine.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(flag, on)| on.then_some(flag))
+        .collect();
+        if !given.is_empty() {
+            return Err(format!(
+                "{}: a recipe defines the search problem, so {} cannot change it: edit a copy of the recipe",
+                path.display(),
+                given.join(", ")
+            ));
+        }
+        let stem = path
+            .file_stem()
+            .map_or("recipe".into(), |s| s.to_string_lossy().into_owned());
+        (Recipe::read(&path)?, stem)
+    } else {
+        let name = Scenario::read(&path)?.name;
+        let recipe = recipe_of_flags(
+            path,
+            params,
+            &bounds,
+            &also_start,
+            &also_scenario,
+            also_perturbed,
+            &start,
+            objective,
+            combine,
+        )?;
+        (recipe, name)
+    };
+    recipe.generations = generations.unwrap_or(recipe.generations);
+    recipe.population = population.or(recipe.population);
+    recipe.sigma = sigma.unwrap_or(recipe.sigma);
+    recipe.seed = seed.unwrap_or(recipe.seed);
+    let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&name));
+    let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let opts = orchestrator::optimize::SearchOptions {
+        generations: recipe.generations,
+        population: recipe.population,
+        sigma: recipe.sigma,
+        seed: recipe.seed,
+        workers,
+        out,
+        resume,
+        recipe: Some(recipe.to_portable_toml()?),
+    };
+    let setup = Setup {
+        system,
+        fmu_dir,
+        reference,
+    };
+    optimize(&recipe, &setup, opts)
+}
+
 fn main() -> ExitCode {
     match real_main() {
         Ok(()) => ExitCode::SUCCESS,
@@ -375,214 +569,15 @@ fn main() -> ExitCode {
 
 fn real_main() -> Result<(), String> {
     match Cli::parse().command {
-        Command::Run {
-            scenario,
-            out,
-            force,
-            system,
-            fmu_dir,
-            scheme,
-            zero_initial_inputs,
-            quiet,
-            no_plots,
-            reference,
-            parameter_sets,
-            values,
-        } => {
-            let mut sc = Scenario::read(&scenario_path(&scenario))?;
-            for p in &parameter_sets {
-                let (component, file) = p
-                    .split_once('=')
-                    .ok_or_else(|| format!("--params {p:?}: expected component=file.ssv"))?;
-                sc.parameters.insert(component.to_string(), PathBuf::from(file));
-            }
-            let mut named = std::collections::BTreeSet::new();
-            for v in &values {
-                let name = v.split_once('=').map_or(v.as_str(), |(n, _)| n.trim());
-                if !named.insert(name.to_string()) {
-                    return Err(format!("--set {name} is given twice: say which value you mean"));
-                }
-                sc.set_value(v)?;
-            }
-            let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
-            let opts = RunOptions {
-                system,
-                fmu_dir,
-                out: out.clone(),
-                force,
-                scheme: scheme.map(|s| match s {
-                    SchemeArg::GaussSeidel => Scheme::GaussSeidel,
-                    SchemeArg::Jacobi => Scheme::Jacobi,
-                }),
-                initial_inputs: if zero_initial_inputs {
-                    InitialInputs::Zero
-                } else {
-                    InitialInputs::FromOutputs
-                },
-                reference,
-                stop: Some(stop_on_signal()?),
-            };
-            let bar = if quiet {
-                ProgressBar::hidden()
-            } else {
-                ProgressBar::new(sc.steps() as u64)
-            };
-            bar.set_style(
-                ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, ETA {eta}")
-                    .expect("valid template")
-                    .progress_chars("=> "),
-            );
-            bar.set_message(format!("{} ({} s)", sc.name, sc.duration));
-            let summary = run(&sc, &opts, |k, _| {
-                if k % 50 == 0 {
-                    bar.set_position(k)
-                }
-            })?;
-            bar.finish_and_clear();
-            let rtf = (summary.simulated_until - summary.start) / summary.wall_seconds;
-            if summary.error.is_none() {
-                println!(
-                    "{}: {} s simulated in {:.1} s ({rtf:.2}× real time) → {}",
-                    sc.name,
-                    summary.duration,
-                    summary.wall_seconds,
-                    out.display()
-                );
-            }
-            if let Some(m) = &summary.metrics {
-                println!(
-                    "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, joint-limit torque {:.0} N·m, {}",
-                    m.score.total,
-                    m.similarity,
-                    m.mean_forward_speed,
-                    m.heel_strikes_right,
-                    m.heel_strikes_left,
-                    100.0 * m.mean_harness_share_of_body_weight,
-                    m.mean_limit_torque,
-                    if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
-                );
-            }
-            if !no_plots {
-                // a failed or interrupted run is plotted up to where it got
-                match orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows) {
-                    Ok(plots) => {
-                        orchestrator::run::note_written(&out, &plots)?;
-                        for p in plots {
-                            println!("  {}", p.display());
-                        }
-                    }
-                    Err(e) if summary.error.is_some() => eprintln!("gait: no plots of the partial run: {e}"),
-                    Err(e) => return Err(e),
-                }
-            }
-            match &summary.error {
-                None => Ok(()),
-                Some(e) => Err(format!(
-                    "{} {} {e}; results up to t = {} are in {}",
-                    sc.name,
-                    if summary.interrupted { "was" } else { "failed" },
-                    summary.simulated_until,
-                    out.display()
-                )),
-            }
-        }
-        Command::Optimize {
-            target,
-            params,
-            bounds,
-            also_start,
-            also_scenario,
-            also_perturbed,
-            start,
-            objective,
-            combine,
-            generations,
-            population,
-            sigma,
-            seed,
-            workers,
-            out,
-            resume,
-            system,
-            fmu_dir,
-            reference,
-        } => {
-            let path = optimize_target(&target);
-            let (mut recipe, name) = if is_recipe(&path) {
-                // the recipe is the problem: flags that would change it are refused, not merged
-                let given: Vec<&str> = [
-                    ("--params", params.is_some()),
-                    ("--bound", !bounds.is_empty()),
-                    ("--also-start", !also_start.is_empty()),
-                    ("--also-scenario", !also_scenario.is_empty()),
-                    ("--also-perturbed", !also_perturbed.is_empty()),
-                    ("--start", !start.is_empty()),
-                    ("--objective", objective.is_some()),
-                    ("--combine", combine.is_some()),
-                ]
-                .into_iter()
-                .filter_map(|(flag, on)| on.then_some(flag))
-                .collect();
-                if !given.is_empty() {
-                    return Err(format!(
-                        "{}: a recipe defines the search problem, so {} cannot change it: edit a copy of the recipe",
-                        path.display(),
-                        given.join(", ")
-                    ));
-                }
-                let stem = path
-                    .file_stem()
-                    .map_or("recipe".into(), |s| s.to_string_lossy().into_owned());
-                (Recipe::read(&path)?, stem)
-            } else {
-                let name = Scenario::read(&path)?.name;
-                let recipe = recipe_of_flags(
-                    path,
-                    params,
-                    &bounds,
-                    &also_start,
-                    &also_scenario,
-                    also_perturbed,
-                    &start,
-                    objective,
-                    combine,
-                )?;
-                (recipe, name)
-            };
-            recipe.generations = generations.unwrap_or(recipe.generations);
-            recipe.population = population.or(recipe.population);
-            recipe.sigma = sigma.unwrap_or(recipe.sigma);
-            recipe.seed = seed.unwrap_or(recipe.seed);
-            let out = out.unwrap_or_else(|| Path::new("out/optimize").join(&name));
-            let workers = workers.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-            let opts = orchestrator::optimize::SearchOptions {
-                generations: recipe.generations,
-                population: recipe.population,
-                sigma: recipe.sigma,
-                seed: recipe.seed,
-                workers,
-                out,
-                resume,
-                recipe: Some(recipe.to_portable_toml()?),
-            };
-            let setup = Setup {
-                system,
-                fmu_dir,
-                reference,
-            };
-            optimize(&recipe, &setup, opts)
-        }
+        Command::Run(args) => run_command(args),
+        Command::Optimize(args) => optimize_command(args),
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;
             println!("{}", orchestrator::plots::compare(&a, &b, &out, &windows)?.display());
             Ok(())
         }
         Command::Plot { folder } => {
-            let text = std::fs::read_to_string(folder.join("summary.json"))
-                .map_err(|e| format!("{}: no summary.json ({e}): not a run folder", folder.display()))?;
-            let summary: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("summary.json: {e}"))?;
-            let windows: Vec<(f64, f64)> =
-                serde_json::from_value(summary["freeze_windows"].clone()).unwrap_or_default();
+            let windows = read_windows(&folder)?;
             let plots = orchestrator::plots::plot_run(&folder, Path::new("."), &windows)?;
             if folder.join(orchestrator::run::RUN_MARKER).exists() {
                 orchestrator::run::note_written(&folder, &plots)?;
