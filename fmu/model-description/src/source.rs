@@ -174,6 +174,11 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// ` description="…"`, or nothing without one.
+fn description_attribute(d: Option<&str>) -> String {
+    d.map_or(String::new(), |d| format!(" description=\"{}\"", escape(d)))
+}
+
 /// A Real written so that it parses back to the same f64.
 fn real(x: f64) -> String {
     format!("{x:?}")
@@ -381,17 +386,11 @@ impl Source {
         if !self.types.is_empty() {
             writeln!(w, "  <TypeDefinitions>").unwrap();
             for t in &self.types {
-                let description = t
-                    .description
-                    .as_deref()
-                    .map_or(String::new(), |d| format!(" description=\"{}\"", escape(d)));
+                let description = description_attribute(t.description.as_deref());
                 writeln!(w, "    <SimpleType name=\"{}\"{description}>", escape(&t.name)).unwrap();
                 writeln!(w, "      <Enumeration>").unwrap();
                 for i in &t.items {
-                    let description = i
-                        .description
-                        .as_deref()
-                        .map_or(String::new(), |d| format!(" description=\"{}\"", escape(d)));
+                    let description = description_attribute(i.description.as_deref());
                     writeln!(
                         w,
                         "        <Item name=\"{}\" value=\"{}\"{description}/>",
@@ -426,10 +425,11 @@ impl Source {
             let e = v.entry;
             let causality = e.causality.unwrap_or_default();
             let variability = e.variability.unwrap_or_default();
-            let mut attrs = format!("name=\"{}\" valueReference=\"{i}\"", escape(&v.name));
-            if let Some(d) = &v.description {
-                write!(attrs, " description=\"{}\"", escape(d)).unwrap();
-            }
+            let mut attrs = format!(
+                "name=\"{}\" valueReference=\"{i}\"{}",
+                escape(&v.name),
+                description_attribute(v.description.as_deref())
+            );
             write!(
                 attrs,
                 " causality=\"{}\" variability=\"{}\"",
