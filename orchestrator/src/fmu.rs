@@ -90,7 +90,8 @@ pub struct Fmu {
     name: String,
     api: Arc<Api>,
     description: ModelDescription,
-    dir: tempfile::TempDir,
+    /// the extracted archive, in the cache ([`crate::fmu_cache`])
+    dir: std::path::PathBuf,
 }
 
 fn load_error(fmu: &str, what: impl Into<String>) -> FmuError {
@@ -116,38 +117,35 @@ fn file_uri(path: &Path) -> String {
 }
 
 impl Fmu {
-    /// Extract `path` (an .fmu) to a temporary folder and load its linux64 binary.
+    /// Load `path` (an .fmu): extracted once per content into the cache ([`crate::fmu_cache`]),
+    /// its linux64 binary loaded.
     pub fn load(path: &Path) -> Result<Fmu, FmuError> {
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
         let shown = path.display().to_string();
-        let file = std::fs::File::open(path).map_err(|e| load_error(&shown, format!("cannot open the FMU: {e}")))?;
-        let mut archive =
-            zip::ZipArchive::new(file).map_err(|e| load_error(&shown, format!("not a zip archive: {e}")))?;
-        let dir = tempfile::Builder::new()
-            .prefix(&format!("fmu-{name}-"))
-            .tempdir()
-            .map_err(|e| load_error(&shown, format!("cannot make a temporary folder: {e}")))?;
-        // name the folder: a full temporary disk shows here as a bare "i/o error"
-        archive.extract(dir.path()).map_err(|e| {
-            let cause = match &e {
-                zip::result::ZipError::Io(io) => io.to_string(),
-                other => other.to_string(),
-            };
-            load_error(&shown, format!("cannot extract into {}: {cause}", dir.path().display()))
-        })?;
-        let description = fmi2_model_description::read(&dir.path().join("modelDescription.xml"))
+        let bytes = std::fs::read(path).map_err(|e| load_error(&shown, format!("cannot open the FMU: {e}")))?;
+        let mut archive = zip::ZipArchive::new(std::io::Cursor::new(&bytes[..]))
+            .map_err(|e| load_error(&shown, format!("not a zip archive: {e}")))?;
+        let dir = crate::fmu_cache::extracted(&bytes, &name, |into| {
+            // name the folder: a full disk shows here as a bare "i/o error"
+            archive.extract(into).map_err(|e| {
+                let cause = match &e {
+                    zip::result::ZipError::Io(io) => io.to_string(),
+                    other => other.to_string(),
+                };
+                format!("cannot extract into {}: {cause}", into.display())
+            })
+        })
+        .map_err(|e| load_error(&shown, e))?;
+        let description = fmi2_model_description::read(&dir.join("modelDescription.xml"))
             .map_err(|e| load_error(&shown, e.to_string()))?;
         let cs = description
             .co_simulation
             .as_ref()
             .ok_or_else(|| load_error(&shown, "not a co-simulation FMU (no <CoSimulation>)"))?;
-        let so = dir
-            .path()
-            .join("binaries/linux64")
-            .join(format!("{}.so", cs.model_identifier));
+        let so = dir.join("binaries/linux64").join(format!("{}.so", cs.model_identifier));
         // SAFETY: loading an FMU runs its initializers; that is what importing an FMU means.
         let library = unsafe { libloading::Library::new(&so) }
             .map_err(|e| load_error(&shown, format!("cannot load {}: {e}", so.display())))?;
@@ -217,7 +215,7 @@ impl Fmu {
         });
         let cname = CString::new(instance_name).map_err(|_| load_error(&self.name, "instance name contains NUL"))?;
         let guid = CString::new(self.description.guid.as_str()).expect("XML strings have no NUL");
-        let resources = CString::new(file_uri(&self.dir.path().join("resources"))).expect("no NUL");
+        let resources = CString::new(file_uri(&self.dir.join("resources"))).expect("no NUL");
         // SAFETY: arguments as the standard prescribes; `callbacks` and `sink` outlive the instance.
         let comp = unsafe {
             (self.api.instantiate)(

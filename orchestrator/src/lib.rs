@@ -7,6 +7,7 @@ pub mod episode;
 pub mod events;
 pub mod files;
 pub mod fmu;
+pub mod fmu_cache;
 pub mod json_float;
 pub mod master;
 pub mod metrics;

@@ -98,11 +98,17 @@ pub fn test_all() -> Result<()> {
     // the importer's tests load the packaged FMUs: package first
     package::package(&[])?;
     let fmu_dir = package::target_dir().join("fmu");
-    run(cargo().args(["test", "--workspace"]).env("GAIT_FMU_DIR", &fmu_dir))?;
+    // the tests' extracted FMUs (some deliberately broken) stay in the build folder
+    let cache = package::target_dir().join("fmu-cache");
+    run(cargo()
+        .args(["test", "--workspace"])
+        .env("GAIT_FMU_DIR", &fmu_dir)
+        .env("GAIT_FMU_CACHE", &cache))?;
     run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
     run(Command::new(python())
         .args(["-m", "pytest", "-q", "tests/python"])
         .env("GAIT_FMU_DIR", &fmu_dir)
+        .env("GAIT_FMU_CACHE", &cache)
         .env("GAIT_BIN", package::target_dir().join("release/gait"))
         .current_dir(root()))?;
     Ok(())

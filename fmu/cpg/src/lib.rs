@@ -22,6 +22,12 @@ mod tables {
 pub struct CpgModel {
     /// Built at initialization.
     network: Option<Network>,
+    /// the parameter values the network last took (in `PARAMETER_VRS` order): a step rebuilds
+    /// and validates the parameters only when an importer changed a tunable one (doing it every
+    /// step was 30 % of a step; a set is checked when it is made, `Model::check`). Not saved: a
+    /// restored state takes its parameters afresh.
+    #[serde(skip)]
+    applied: Vec<f64>,
 }
 
 fn per_half(v: &Values, table: &[[[u32; 2]; 4]; 2]) -> [[[f64; 2]; 4]; 2] {
@@ -95,7 +101,10 @@ impl Model for CpgModel {
     }
 
     fn new(_: &Context) -> Result<Self, String> {
-        Ok(CpgModel { network: None })
+        Ok(CpgModel {
+            network: None,
+            applied: Vec::new(),
+        })
     }
 
     fn initialize(&mut self, _start: f64, values: &mut Values, log: &Logger) -> Result<(), String> {
@@ -113,8 +122,16 @@ impl Model for CpgModel {
         let Some(net) = self.network.as_mut() else {
             return StepOutcome::Error("the network was not initialized".into());
         };
-        if let Err(e) = net.set_params(params_from(values)) {
-            return StepOutcome::Error(e.to_string());
+        let unchanged = self.applied.len() == tables::PARAMETER_VRS.len()
+            && tables::PARAMETER_VRS
+                .iter()
+                .zip(&self.applied)
+                .all(|(&r, &x)| values.get(r).to_bits() == x.to_bits());
+        if !unchanged {
+            if let Err(e) = net.set_params(params_from(values)) {
+                return StepOutcome::Error(e.to_string());
+            }
+            self.applied = tables::PARAMETER_VRS.iter().map(|&r| values.get(r)).collect();
         }
         if let Err(e) = net.step(&inputs_from(values), h) {
             return StepOutcome::Error(e.to_string());

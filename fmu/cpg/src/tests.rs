@@ -366,3 +366,39 @@ mod fuzz {
         }
     }
 }
+
+#[test]
+fn a_tunable_parameter_changed_between_steps_takes_effect_at_the_next_step() {
+    let run = |change: Option<f64>| {
+        let mut m = CpgModel::new(&Context {
+            instance_name: String::new(),
+            resources: None,
+        })
+        .unwrap();
+        let mut v = Values::from_start(&MODEL);
+        m.initialize(0.0, &mut v, &Logger::silent()).unwrap();
+        let mut excitation = Vec::new();
+        for k in 0..40 {
+            if k == 20 {
+                if let Some(w_m) = change {
+                    v.set(vr::HIP1_W_M, w_m);
+                }
+            }
+            assert_eq!(
+                m.do_step(0.001 * k as f64, 0.001, &mut v, &Logger::silent()),
+                StepOutcome::Ok
+            );
+            excitation.push(v.get(tables::EXCITATION[0][0][0]));
+        }
+        excitation
+    };
+    let (same, changed) = (run(None), run(Some(0.2)));
+    // the same until the change, different from the step after it on
+    assert_eq!(same[..20], changed[..20]);
+    assert!(
+        same[20..].iter().zip(&changed[20..]).all(|(a, b)| a != b),
+        "{same:?} {changed:?}"
+    );
+    // setting a parameter to the value it has changes nothing
+    assert_eq!(run(Some(1.0)), same);
+}
