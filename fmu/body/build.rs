@@ -37,6 +37,7 @@ fn main() {
         "length",
         "fiber_length",
         "normalized_force",
+        "metabolic_rate",
     ] {
         table(
             &format!("MUSCLE_{}", field.to_uppercase()),

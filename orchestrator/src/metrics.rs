@@ -235,6 +235,14 @@ pub struct GaitMetrics {
     /// each freeze window's stop and restart (reported apart, as `gait run`'s `freezing`)
     #[serde(skip)]
     pub freezes: Vec<FreezeMetrics>,
+    /// mean gross metabolic power over the window (W: the muscles' and the basal rate), when
+    /// the body reports it
+    pub metabolic_power: Option<f64>,
+    /// gross metabolic cost of transport over the window (J/kg/m): the gross power over body
+    /// mass × mean forward speed (none below 0.05 m/s)
+    pub cost_of_transport: Option<f64>,
+    /// the same for the muscles' power alone (the net cost: no basal share)
+    pub net_cost_of_transport: Option<f64>,
     /// the gated score (see [`Score`])
     pub score: Score,
 }
@@ -366,6 +374,19 @@ pub fn metrics(
             .map(|&(on, off)| time_to_stop(t, &speed, on, off).unwrap_or(off - on))
             .collect();
         m.freezes = holds.iter().filter_map(|&w| freeze_metrics(s, w)).collect();
+    }
+    // energetics, per kg of the body that ran and per metre it went
+    let mass = body_weight / crate::signals::STANDARD_GRAVITY;
+    let window_mean = |c: &[f64]| mean(idx.iter().map(|&i| c[i]));
+    if let (Some(gross), Some(net)) = (g("metabolics.power"), g("metabolics.muscle_power")) {
+        if !idx.is_empty() {
+            m.metabolic_power = Some(window_mean(gross));
+            if m.mean_forward_speed > 0.05 {
+                let per = mass * m.mean_forward_speed;
+                m.cost_of_transport = Some(window_mean(gross) / per);
+                m.net_cost_of_transport = Some(window_mean(net) / per);
+            }
+        }
     }
     m.score = Score::of(&m, end - t[0]);
     Some(m)

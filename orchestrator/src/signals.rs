@@ -67,6 +67,12 @@ impl Signals {
         }
     }
 
+    /// The same signals with one more column (or one replaced).
+    pub fn with_column(mut self, name: &str, values: Vec<f64>) -> Signals {
+        self.columns.insert(name.to_string(), values);
+        self
+    }
+
     /// The same signals, made by a body of this weight (N).
     pub fn with_body_weight(self, body_weight: Option<f64>) -> Signals {
         Signals { body_weight, ..self }

@@ -600,3 +600,23 @@ fn loads_are_judged_against_the_weight_of_the_body_that_walked() {
     let unknown = synthetic_walk(1.2, 0.9, 8.0).with_body_weight(None);
     assert!(metrics(&unknown, &r, &[], 2.0, &[]).is_none());
 }
+
+#[test]
+fn the_cost_of_transport_is_power_per_kg_and_metre() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let walk = synthetic_walk(1.2, 0.9, 8.0);
+    let n = walk.time.len();
+    let weight = walk.body_weight.unwrap();
+    let with_power = walk
+        .with_column("body.metabolics.power", vec![300.0; n])
+        .with_column("body.metabolics.muscle_power", vec![210.0; n]);
+    let m = metrics(&with_power, &r, &[], 2.0, &[]).unwrap();
+    let mass = weight / orchestrator::signals::STANDARD_GRAVITY;
+    let per = mass * m.mean_forward_speed;
+    assert_eq!(m.metabolic_power, Some(300.0));
+    assert!((m.cost_of_transport.unwrap() - 300.0 / per).abs() < 1e-12);
+    assert!((m.net_cost_of_transport.unwrap() - 210.0 / per).abs() < 1e-12);
+    // a body that reports no energetics has none
+    let none = metrics(&synthetic_walk(1.2, 0.9, 8.0), &r, &[], 2.0, &[]).unwrap();
+    assert_eq!((none.metabolic_power, none.cost_of_transport), (None, None));
+}

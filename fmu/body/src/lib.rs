@@ -11,6 +11,7 @@ pub mod bridge;
 use body_model::body::{BodyModel, BodyParams, HarnessParams, LimitParams, NMUSCLES};
 use body_model::contact::{ContactParams, FrictionModel};
 use body_model::kinematics::{hip, NQ, TILT, TX, TY};
+use body_model::metabolics::Model as MetabolicModel;
 use bridge::ffi;
 use fmi2_export::{state, Context, Logger, Model, ModelInfo, StepOutcome, Values};
 use serde::{Deserialize, Serialize};
@@ -247,6 +248,21 @@ impl Simulation {
                 rep.muscles[m].force / muscle.max_force,
             );
         }
+        let model = match v.get(vr::METABOLICS_MODEL) as i64 {
+            1 => MetabolicModel::Bhargava2004,
+            _ => MetabolicModel::Umberger2010,
+        };
+        let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| v.get(r)).collect();
+        let rates = self.model.metabolic_rates(model, &excitation, &rep);
+        for (m, rate) in rates.iter().enumerate() {
+            v.set(tables::MUSCLE_METABOLIC_RATE[m], *rate);
+        }
+        let muscles: f64 = rates.iter().sum();
+        v.set(vr::METABOLICS_MUSCLE_POWER, muscles);
+        v.set(
+            vr::METABOLICS_POWER,
+            muscles + v.get(vr::METABOLICS_BASAL_RATE) * self.model.mass(),
+        );
         v.set(vr::HARNESS_FORCE, rep.harness_force);
         for (k, (name, m)) in rep.markers.iter().enumerate() {
             debug_assert_eq!(name, tables::MARKER_NAMES[k]);

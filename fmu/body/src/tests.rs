@@ -395,3 +395,53 @@ mod fuzz {
         }
     }
 }
+
+#[test]
+fn the_metabolic_rates_add_up_and_follow_the_excitation() {
+    let run_with = |excitation: f64, model: f64| {
+        let mut i = instance(&[(vr::METABOLICS_MODEL, model)]);
+        for &r in &tables::MUSCLE_EXCITATION {
+            i.set("set", BaseType::Real, &[r], &[excitation]).unwrap();
+        }
+        run(&mut i, 0.05, 0.001);
+        let rates: Vec<f64> = tables::MUSCLE_METABOLIC_RATE.iter().map(|&r| get(&mut i, r)).collect();
+        let (muscles, total, mass) = (
+            get(&mut i, vr::METABOLICS_MUSCLE_POWER),
+            get(&mut i, vr::METABOLICS_POWER),
+            get(&mut i, vr::BODY_MASS),
+        );
+        (rates, muscles, total, mass)
+    };
+    for model in [0.0, 1.0] {
+        let (quiet, quiet_sum, quiet_total, mass) = run_with(0.0, model);
+        let (busy, busy_sum, _, _) = run_with(0.6, model);
+        let sum: f64 = quiet.iter().sum();
+        assert!(
+            (sum - quiet_sum).abs() < 1e-9 * sum.max(1.0),
+            "model {model}: {sum} vs {quiet_sum}"
+        );
+        // the basal share: 1.2 W/kg of the body's mass
+        assert!(
+            (quiet_total - quiet_sum - 1.2 * mass).abs() < 1e-9 * quiet_total,
+            "model {model}"
+        );
+        // a silent muscle gives off its least heat, about 1 W/kg of its own mass (less the
+        // negative work of a lengthening fiber), and never a negative total
+        let muscle_mass: f64 = BodyModel::new(BodyParams::default())
+            .unwrap()
+            .energetics
+            .iter()
+            .map(|e| e.mass)
+            .sum();
+        assert!(quiet.iter().all(|r| *r >= 0.0), "model {model}: {quiet:?}");
+        assert!(
+            (0.8 * muscle_mass..1.2 * muscle_mass).contains(&quiet_sum),
+            "model {model}: {quiet_sum} W from {muscle_mass} kg of muscle"
+        );
+        // excited muscles cost more, each of them
+        assert!(busy_sum > 5.0 * quiet_sum, "model {model}: {busy_sum} vs {quiet_sum}");
+        // all but a fiber lengthening fast under load (its negative work can cancel its heat)
+        let busier = busy.iter().zip(&quiet).filter(|(b, q)| b > q).count();
+        assert!(busier >= 40, "model {model}: {busier} of 44 busier; {busy:?} {quiet:?}");
+    }
+}

@@ -433,7 +433,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
     }
     if let Some(m) = &summary.metrics {
         println!(
-            "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, joint-limit torque {:.0} N·m, {}",
+            "  score {:.3} (S_kin {:.3}), speed {:.3} m/s, heel strikes {} right / {} left, harness {:.0} % of body weight, joint-limit torque {:.0} N·m, {}{}",
             m.score.total,
             m.similarity,
             m.mean_forward_speed,
@@ -441,7 +441,14 @@ fn run_command(args: RunArgs) -> Result<(), String> {
             m.heel_strikes_left,
             100.0 * m.mean_harness_share_of_body_weight,
             m.mean_limit_torque,
-            if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() }
+            if m.fell { format!("fell at {:.2} s", m.time_survived) } else { "no fall".into() },
+            match (m.metabolic_power, m.cost_of_transport, m.net_cost_of_transport) {
+                (Some(p), Some(gross), Some(net)) => format!(
+                    "\n  metabolic power {p:.0} W, cost of transport {gross:.2} J/kg/m gross, {net:.2} net"
+                ),
+                (Some(p), _, _) => format!("\n  metabolic power {p:.0} W"),
+                _ => String::new(),
+            }
         );
     }
     if !no_plots {

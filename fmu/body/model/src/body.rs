@@ -9,6 +9,7 @@
 use crate::contact::{sphere_contact, ContactParams, FrictionModel};
 use crate::data::{ModelData, SegmentData};
 use crate::kinematics::{foot, hip, shank, thigh, Pose, NQ, NSEG, PELVIS, TY};
+use crate::metabolics::{Energetics, Model as MetabolicModel};
 use crate::muscle::{activation_derivative, activation_derivative_and_slope, Muscle, MuscleState, MIN_ACTIVATION};
 use crate::path::PathModel;
 
@@ -173,6 +174,8 @@ pub struct BodyModel {
     pub data: ModelData,
     pub paths: PathModel,
     pub muscles: Vec<Muscle>,
+    /// Each muscle's mass and fiber types, for the metabolic rates.
+    pub energetics: Vec<Energetics>,
     /// For each muscle, the index of its fiber-length state among the compliant ones.
     fiber_state: Vec<Option<usize>>,
     pub params: BodyParams,
@@ -231,10 +234,16 @@ impl BodyModel {
             radii[k] = s.radius;
         }
         let segments = segments(&data);
+        let energetics = data
+            .muscles
+            .iter()
+            .map(|m| Energetics::new(m.max_force, m.optimal_fiber_length, m.slow_twitch))
+            .collect();
         Ok(BodyModel {
             data,
             paths,
             muscles,
+            energetics,
             fiber_state,
             params,
             spheres,
@@ -586,6 +595,21 @@ impl BodyModel {
     /// The total mass of the segments Simbody is built from (kg).
     pub fn mass(&self) -> f64 {
         self.segments.iter().map(|s| s.mass).sum()
+    }
+
+    /// Each muscle's metabolic energy rate (W) in the state `rep` reports, at `excitation`.
+    pub fn metabolic_rates(&self, model: MetabolicModel, excitation: &[f64], rep: &Report) -> Vec<f64> {
+        (0..NMUSCLES)
+            .map(|m| {
+                let s = self.muscles[m].metabolic_instant(
+                    excitation[m],
+                    rep.activation[m],
+                    &rep.muscles[m],
+                    self.params.muscles,
+                );
+                crate::metabolics::rate(model, &self.energetics[m], &s)
+            })
+            .collect()
     }
 
     /// The mass matrix at q (the same segments Simbody is built from).

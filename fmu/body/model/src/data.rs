@@ -12,6 +12,7 @@ const SEGMENTS: &str = include_str!("../../data/planar_segments.csv");
 const SPHERES: &str = include_str!("../../data/foot_contact_spheres.csv");
 const JOINT_AXES: &str = include_str!("../../data/custom_joint_axes.csv");
 const JOINTS: &str = include_str!("../../data/joints.csv");
+const ENERGETICS: &str = include_str!("../../data/muscle_energetics.csv");
 /// OpenSim 4.6 MTU lengths and moment arms of the right-leg muscles at four poses (test oracle).
 pub const OPENSIM_GEOMETRY: &str = include_str!("../../data/opensim_muscle_geometry.csv");
 
@@ -38,6 +39,13 @@ struct MuscleRow {
     fiber_damping: f64,
     ignore_tendon_compliance: bool,
     passive_strain_at_one_norm_force: f64,
+}
+
+/// A row of `muscle_energetics.csv`.
+#[derive(Debug, Deserialize)]
+struct EnergeticsRow {
+    muscle: String,
+    slow_twitch_ratio: f64,
 }
 
 #[derive(Debug, Deserialize)]
@@ -126,6 +134,8 @@ pub struct MuscleData {
     pub damping: f64,
     pub rigid_tendon: bool,
     pub passive_strain: f64,
+    /// fraction of slow-twitch fibers (`muscle_energetics.csv`), for the metabolic rates
+    pub slow_twitch: f64,
     pub points: Vec<(String, [f64; 3])>,
     /// (wrap object, first and last path point of its range, 1-based; None = whole path)
     pub wraps: Vec<(String, Option<(usize, usize)>)>,
@@ -214,6 +224,7 @@ impl ModelData {
         let points: Vec<PointRow> = rows("path_points.csv", PATH_POINTS);
         let uses: Vec<WrapUseRow> = rows("path_wraps.csv", PATH_WRAPS);
         let objects: Vec<WrapObjectRow> = rows("wrap_objects.csv", WRAP_OBJECTS);
+        let energetics: Vec<EnergeticsRow> = rows("muscle_energetics.csv", ENERGETICS);
         let chosen: Vec<&SelectionRow> = selection.iter().filter(|s| s.in_default_22_set == "yes").collect();
         let mut muscles = Vec::new();
         for side in ["r", "l"] {
@@ -241,6 +252,11 @@ impl ModelData {
                     damping: p.fiber_damping,
                     rigid_tendon: p.ignore_tendon_compliance,
                     passive_strain: p.passive_strain_at_one_norm_force,
+                    slow_twitch: energetics
+                        .iter()
+                        .find(|e| e.muscle == base)
+                        .unwrap_or_else(|| panic!("muscle_energetics.csv has no {base}"))
+                        .slow_twitch_ratio,
                     points: pts.iter().map(|r| (r.body.clone(), vec3(&r.location_xyz_m))).collect(),
                     wraps: uses
                         .iter()

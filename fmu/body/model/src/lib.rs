@@ -10,6 +10,7 @@ pub mod contact;
 pub mod curves;
 pub mod data;
 pub mod kinematics;
+pub mod metabolics;
 pub mod muscle;
 pub mod path;
 pub mod spline;

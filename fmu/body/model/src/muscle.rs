@@ -82,6 +82,34 @@ impl Muscle {
         a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0)) + self.passive(l) + self.damping * v
     }
 
+    /// What the metabolic rates need of this muscle in `state` at activation `a` and
+    /// `excitation`: the fiber's active and passive forces and its force-length multiplier (no
+    /// force at all when the muscles are off).
+    pub fn metabolic_instant(
+        &self,
+        excitation: f64,
+        a: f64,
+        state: &MuscleState,
+        forces_on: bool,
+    ) -> crate::metabolics::Instant {
+        let l = state.fiber_length / self.optimal_length;
+        let fl = active_force_length(l);
+        let on = if forces_on { 1.0 } else { 0.0 };
+        crate::metabolics::Instant {
+            excitation,
+            activation: a,
+            normalized_length: l,
+            velocity: state.fiber_velocity * self.optimal_length,
+            active_force: on
+                * self.max_force
+                * a
+                * fl
+                * force_velocity((state.fiber_velocity / MAX_CONTRACTION_VELOCITY).clamp(-1.0, 1.0)),
+            passive_force: on * self.max_force * self.passive(l),
+            force_length: fl,
+        }
+    }
+
     /// Rigid tendon: state from the MTU length and lengthening speed.
     pub fn rigid_state(&self, a: f64, mtu_length: f64, mtu_speed: f64) -> MuscleState {
         let x = (mtu_length - self.slack_length).max(1e-4 * self.optimal_length);
