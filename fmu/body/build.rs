@@ -44,6 +44,24 @@ fn main() {
             muscles.iter().map(|m| format!("muscle.{m}.{field}")).collect(),
         );
     }
+    // the contract's strength groups are the model's, in its order
+    let groups = fmi2_model_description::source::list(&xml, "group").unwrap_or_else(|e| panic!("{e}"));
+    let code = |g: &str| {
+        let (joint, half) = g.split_once('.').expect("joint.half");
+        let j = match joint {
+            "hip1" => "H1",
+            "hip2" => "H2",
+            "knee" => "K",
+            _ => "A",
+        };
+        format!("{j}{}", if half == "flex" { "F" } else { "E" })
+    };
+    let codes: Vec<String> = groups.iter().map(|g| code(g)).collect();
+    assert_eq!(codes, body_model::body::GROUPS, "{}: list group differs from the model's groups", xml.display());
+    table(
+        "SCALE_STRENGTH_GROUP",
+        groups.iter().map(|g| format!("scale.strength.{g}")).collect(),
+    );
     for field in ["angle", "speed", "limit_torque"] {
         table(
             &format!("JOINT_{}", field.to_uppercase()),

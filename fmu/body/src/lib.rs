@@ -8,7 +8,7 @@
 
 pub mod bridge;
 
-use body_model::body::{BodyModel, BodyParams, HarnessParams, LimitParams, NMUSCLES};
+use body_model::body::{BodyModel, BodyParams, BodyScale, HarnessParams, LimitParams, NMUSCLES};
 use body_model::contact::{ContactParams, FrictionModel};
 use body_model::kinematics::{hip, NQ, TILT, TX, TY};
 use body_model::metabolics::Model as MetabolicModel;
@@ -69,6 +69,11 @@ pub fn body_params(v: &Values) -> BodyParams {
             enabled: flag(v, vr::LIMITS_ENABLED),
             stiffness: v.get(vr::LIMITS_STIFFNESS),
             damping: v.get(vr::LIMITS_DAMPING),
+        },
+        scale: BodyScale {
+            mass: v.get(vr::SCALE_MASS),
+            strength: v.get(vr::SCALE_STRENGTH),
+            group_strength: tables::SCALE_STRENGTH_GROUP.map(|r| v.get(r)),
         },
     }
 }

@@ -445,3 +445,41 @@ fn the_metabolic_rates_add_up_and_follow_the_excitation() {
         assert!(busier >= 40, "model {model}: {busier} of 44 busier; {busy:?} {quiet:?}");
     }
 }
+
+#[test]
+fn the_body_scales_its_mass_and_its_muscles_strength() {
+    let plain = instance(&[]);
+    let mut heavy = instance(&[(vr::SCALE_MASS, 1.1)]);
+    let mut plain = plain;
+    let (m0, m1) = (get(&mut plain, vr::BODY_MASS), get(&mut heavy, vr::BODY_MASS));
+    assert!((m1 / m0 - 1.1).abs() < 1e-12, "{m0} kg → {m1} kg");
+    // the soleus group (ankle.ext) at 1 % of its strength pulls about 1 % as hard; the others
+    // as before
+    let settings = |scale: f64| {
+        let mut s = vec![(tables::SCALE_STRENGTH_GROUP[7], scale)];
+        s.extend(tables::MUSCLE_EXCITATION.iter().map(|&r| (r, 0.5)));
+        s
+    };
+    let mut weak = instance(&settings(0.01));
+    let mut full = instance(&settings(1.0));
+    run(&mut weak, 0.02, 0.001);
+    run(&mut full, 0.02, 0.001);
+    let soleus = MODEL.variables.iter().position(|v| v.name == "muscle.soleus_r.force").unwrap() as u32;
+    let iliacus = MODEL.variables.iter().position(|v| v.name == "muscle.iliacus_r.force").unwrap() as u32;
+    let (weak_soleus, full_soleus) = (get(&mut weak, soleus), get(&mut full, soleus));
+    assert!(full_soleus > 100.0, "{full_soleus} N");
+    assert!(weak_soleus < 0.03 * full_soleus, "{weak_soleus} N of {full_soleus} N");
+    let (weak_iliacus, full_iliacus) = (get(&mut weak, iliacus), get(&mut full, iliacus));
+    assert!((weak_iliacus - full_iliacus).abs() < 0.05 * full_iliacus, "{weak_iliacus} vs {full_iliacus}");
+    // a scale out of its range is refused by name
+    let mut i: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "body".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
+    let e = i.set("set", BaseType::Real, &[vr::SCALE_MASS], &[-1.0]).unwrap_err();
+    assert!(format!("{e:?}").contains("scale.mass"), "{e:?}");
+}

@@ -43,6 +43,20 @@ pub struct LimitParams {
 }
 
 /// Switches and constants of the force model.
+/// The body made heavier or stronger than Rajagopal's: every segment's mass and inertia by
+/// `mass`, every muscle's Fmax by `strength` and its group's factor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BodyScale {
+    pub mass: f64,
+    pub strength: f64,
+    /// per CPG group, in [`GROUPS`]' order
+    pub group_strength: [f64; 8],
+}
+
+/// The seed's muscle groups (`seed_muscle_selection.csv` codes), in the order of the CPG's
+/// `{cpg}.{half}` (hip1.flex, hip1.ext, …, ankle.ext).
+pub const GROUPS: [&str; 8] = ["H1F", "H1E", "H2F", "H2E", "KF", "KE", "AF", "AE"];
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyParams {
     pub muscles: bool,
@@ -56,6 +70,7 @@ pub struct BodyParams {
     pub contact: ContactParams,
     pub harness: HarnessParams,
     pub limits: LimitParams,
+    pub scale: BodyScale,
 }
 
 impl Default for BodyParams {
@@ -81,6 +96,20 @@ impl Default for BodyParams {
                 enabled: c::LIMITS_ENABLED,
                 stiffness: c::LIMITS_STIFFNESS,
                 damping: c::LIMITS_DAMPING,
+            },
+            scale: BodyScale {
+                mass: c::SCALE_MASS,
+                strength: c::SCALE_STRENGTH,
+                group_strength: [
+                    c::SCALE_STRENGTH_HIP1_FLEX,
+                    c::SCALE_STRENGTH_HIP1_EXT,
+                    c::SCALE_STRENGTH_HIP2_FLEX,
+                    c::SCALE_STRENGTH_HIP2_EXT,
+                    c::SCALE_STRENGTH_KNEE_FLEX,
+                    c::SCALE_STRENGTH_KNEE_EXT,
+                    c::SCALE_STRENGTH_ANKLE_FLEX,
+                    c::SCALE_STRENGTH_ANKLE_EXT,
+                ],
             },
         }
     }
@@ -191,6 +220,22 @@ pub fn segments(d: &ModelData) -> [SegmentData; NSEG] {
     [d.hat, d.thigh, d.shank, d.foot, d.thigh, d.shank, d.foot]
 }
 
+impl BodyScale {
+    /// The model data of the scaled body: masses and inertias (the same geometry, a denser
+    /// body), and each muscle's Fmax.
+    pub fn applied(&self, mut data: ModelData) -> ModelData {
+        for s in [&mut data.hat, &mut data.thigh, &mut data.shank, &mut data.foot] {
+            s.mass *= self.mass;
+            s.izz *= self.mass;
+        }
+        for m in &mut data.muscles {
+            let group = GROUPS.iter().position(|g| *g == m.group).unwrap_or(4);
+            m.max_force *= self.strength * self.group_strength[group];
+        }
+        data
+    }
+}
+
 fn limit_torque(p: &LimitParams, q: f64, qd: f64, (lo, hi): (f64, f64)) -> f64 {
     let fade = |d: f64| (d / DEG).min(1.0);
     if q > hi {
@@ -206,7 +251,7 @@ fn limit_torque(p: &LimitParams, q: f64, qd: f64, (lo, hi): (f64, f64)) -> f64 {
 
 impl BodyModel {
     pub fn new(params: BodyParams) -> Result<BodyModel, String> {
-        let data = ModelData::load();
+        let data = params.scale.applied(ModelData::load());
         let paths = PathModel::new(&data, params.walker_knee)?;
         let muscles: Vec<Muscle> = data
             .muscles
