@@ -57,7 +57,12 @@ fn main() {
         format!("{j}{}", if half == "flex" { "F" } else { "E" })
     };
     let codes: Vec<String> = groups.iter().map(|g| code(g)).collect();
-    assert_eq!(codes, body_model::body::GROUPS, "{}: list group differs from the model's groups", xml.display());
+    assert_eq!(
+        codes,
+        body_model::body::GROUPS,
+        "{}: list group differs from the model's groups",
+        xml.display()
+    );
     table(
         "SCALE_STRENGTH_GROUP",
         groups.iter().map(|g| format!("scale.strength.{g}")).collect(),

@@ -85,6 +85,8 @@ pub struct ForceModel {
     pub nanos: Arc<std::sync::atomic::AtomicU64>,
     /// evaluations that were not answered from the last one, for the benchmark
     pub full_evaluations: Arc<std::sync::atomic::AtomicU64>,
+    /// the external force at the pelvis (N, x and y) held over the current step
+    pub push: Arc<std::sync::Mutex<[f64; 2]>>,
 }
 
 /// Copy a matrix's rows into a flat row-major slice.
@@ -227,6 +229,9 @@ impl ForceModel {
             _ if reuse => BodyModel::activation_rates(excitation, z, zdot),
             _ => {}
         }
+        // the push is held over the step: added to the evaluation (kept without it), never cached
+        let push = *self.push.lock().unwrap_or_else(|e| e.into_inner());
+        self.model.add_pelvis_push(q, push, g);
         g.iter().chain(zdot.iter()).all(|x| x.is_finite())
     }
 }

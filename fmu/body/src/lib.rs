@@ -108,6 +108,8 @@ struct Simulation {
     force_nanos: Arc<std::sync::atomic::AtomicU64>,
     full_evaluations: Arc<std::sync::atomic::AtomicU64>,
     last: Arc<std::sync::Mutex<bridge::LastEvaluation>>,
+    /// the pelvis push the force model adds, set from the inputs before each step
+    push: Arc<std::sync::Mutex<[f64; 2]>>,
 }
 
 /// The FMU state of the simulation.
@@ -162,11 +164,13 @@ impl Simulation {
         let force_nanos = Arc::new(std::sync::atomic::AtomicU64::new(0));
         let full_evaluations = Arc::new(std::sync::atomic::AtomicU64::new(0));
         let last = Arc::new(std::sync::Mutex::new(bridge::LastEvaluation::default()));
+        let push = Arc::new(std::sync::Mutex::new([0.0; 2]));
         let forces = bridge::ForceModel {
             model: model.clone(),
             last: last.clone(),
             nanos: force_nanos.clone(),
             full_evaluations: full_evaluations.clone(),
+            push: push.clone(),
         };
         let system =
             ffi::new_body_system(&spec, Box::new(forces)).map_err(|e| format!("building the Simbody system: {e}"))?;
@@ -178,6 +182,7 @@ impl Simulation {
             force_nanos,
             full_evaluations,
             last,
+            push,
         })
     }
 
@@ -371,6 +376,8 @@ impl Model for BodyFmu {
         };
         let before = sim.state();
         let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| values.get(r)).collect();
+        *sim.push.lock().unwrap_or_else(|e| e.into_inner()) =
+            [values.get(vr::PELVIS_PUSH_X), values.get(vr::PELVIS_PUSH_Y)];
         let t_end = before.time + h;
         match sim.system.pin_mut().advance(t_end, &excitation) {
             Ok(n) => sim.steps += n,

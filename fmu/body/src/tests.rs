@@ -464,13 +464,24 @@ fn the_body_scales_its_mass_and_its_muscles_strength() {
     let mut full = instance(&settings(1.0));
     run(&mut weak, 0.02, 0.001);
     run(&mut full, 0.02, 0.001);
-    let soleus = MODEL.variables.iter().position(|v| v.name == "muscle.soleus_r.force").unwrap() as u32;
-    let iliacus = MODEL.variables.iter().position(|v| v.name == "muscle.iliacus_r.force").unwrap() as u32;
+    let soleus = MODEL
+        .variables
+        .iter()
+        .position(|v| v.name == "muscle.soleus_r.force")
+        .unwrap() as u32;
+    let iliacus = MODEL
+        .variables
+        .iter()
+        .position(|v| v.name == "muscle.iliacus_r.force")
+        .unwrap() as u32;
     let (weak_soleus, full_soleus) = (get(&mut weak, soleus), get(&mut full, soleus));
     assert!(full_soleus > 100.0, "{full_soleus} N");
     assert!(weak_soleus < 0.03 * full_soleus, "{weak_soleus} N of {full_soleus} N");
     let (weak_iliacus, full_iliacus) = (get(&mut weak, iliacus), get(&mut full, iliacus));
-    assert!((weak_iliacus - full_iliacus).abs() < 0.05 * full_iliacus, "{weak_iliacus} vs {full_iliacus}");
+    assert!(
+        (weak_iliacus - full_iliacus).abs() < 0.05 * full_iliacus,
+        "{weak_iliacus} vs {full_iliacus}"
+    );
     // a scale out of its range is refused by name
     let mut i: Instance<BodyFmu> = Instance::new(
         Context {
@@ -482,4 +493,49 @@ fn the_body_scales_its_mass_and_its_muscles_strength() {
     .unwrap();
     let e = i.set("set", BaseType::Real, &[vr::SCALE_MASS], &[-1.0]).unwrap_err();
     assert!(format!("{e:?}").contains("scale.mass"), "{e:?}");
+}
+
+#[test]
+fn a_push_at_the_pelvis_moves_the_centre_of_mass_by_its_impulse() {
+    // no gravity, ground or harness: the push is the only external force; against the same body
+    // unpushed, the difference in the centre of mass' speed is the impulse over the mass
+    let floating = [
+        (vr::GRAVITY, 0.0),
+        (vr::CONTACT_ENABLED, 0.0),
+        (vr::HARNESS_ENABLED, 0.0),
+        (vr::INIT_ON_GROUND, 0.0),
+    ];
+    let (mut pushed, mut still) = (instance(&floating), instance(&floating));
+    let mass = get(&mut pushed, vr::BODY_MASS);
+    pushed
+        .set(
+            "set",
+            BaseType::Real,
+            &[vr::PELVIS_PUSH_X, vr::PELVIS_PUSH_Y],
+            &[60.0, -30.0],
+        )
+        .unwrap();
+    run(&mut pushed, 0.2, 0.001);
+    pushed
+        .set(
+            "set",
+            BaseType::Real,
+            &[vr::PELVIS_PUSH_X, vr::PELVIS_PUSH_Y],
+            &[0.0, 0.0],
+        )
+        .unwrap();
+    run(&mut pushed, 0.1, 0.001);
+    run(&mut still, 0.3, 0.001);
+    let (dvx, dvy) = (
+        get(&mut pushed, vr::COM_VX) - get(&mut still, vr::COM_VX),
+        get(&mut pushed, vr::COM_Y) - get(&mut still, vr::COM_Y),
+    );
+    // 60 N × 0.2 s over the body's mass
+    let expected = 12.0 / mass;
+    assert!(
+        (dvx - expected).abs() < 0.01 * expected,
+        "Δv {dvx} m/s, impulse over mass {expected}"
+    );
+    // pushed down: lower after the push (−30 N over 0.2 s, then 0.1 s coasting)
+    assert!(dvy < -0.5 * 30.0 / mass * 0.2 * 0.2, "Δy {dvy} m");
 }

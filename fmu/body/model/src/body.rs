@@ -642,6 +642,14 @@ impl BodyModel {
         self.segments.iter().map(|s| s.mass).sum()
     }
 
+    /// Add the generalized forces of a force `f` (N; x forward, y up) pushing at the pelvis
+    /// origin (nothing for no force, so a run without pushes is bit-identical).
+    pub fn add_pelvis_push(&self, q: &[f64; NQ], f: [f64; 2], gen: &mut [f64; NQ]) {
+        if f != [0.0, 0.0] {
+            self.pose(q).add_point_force(PELVIS, [0.0, 0.0], f, gen);
+        }
+    }
+
     /// Each muscle's metabolic energy rate (W) in the state `rep` reports, at `excitation`.
     pub fn metabolic_rates(&self, model: MetabolicModel, excitation: &[f64], rep: &Report) -> Vec<f64> {
         (0..NMUSCLES)
