@@ -67,12 +67,12 @@ fn main() {
         "SCALE_STRENGTH_GROUP",
         groups.iter().map(|g| format!("scale.strength.{g}")).collect(),
     );
-    for field in ["angle", "speed", "limit_torque"] {
+    for field in ["angle", "speed", "limit_torque", "moment", "power"] {
         table(
             &format!("JOINT_{}", field.to_uppercase()),
             JOINTS.iter().map(|j| format!("joint.{j}.{field}")).collect(),
         );
-        if field != "limit_torque" {
+        if matches!(field, "angle" | "speed") {
             table(
                 &format!("INIT_JOINT_{}", field.to_uppercase()),
                 JOINTS.iter().map(|j| format!("init.{j}.{field}")).collect(),

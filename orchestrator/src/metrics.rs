@@ -243,8 +243,37 @@ pub struct GaitMetrics {
     pub cost_of_transport: Option<f64>,
     /// the same for the muscles' power alone (the net cost: no basal share)
     pub net_cost_of_transport: Option<f64>,
+    /// per joint (hip, knee, ankle of each leg): the muscles' positive and negative work per
+    /// stride over the window, when the body reports joint powers and the leg has strides
+    pub joint_work: Vec<JointWork>,
+    /// the right foot's vertical ground force (body weights): its peak over the window, and on
+    /// its mean stance from heel strike the two humps and the dip between them (human: humps
+    /// ≈ 1.1–1.2, dip ≈ 0.7–0.8)
+    pub vertical_grf: Option<VerticalGrf>,
     /// the gated score (see [`Score`])
     pub score: Score,
+}
+
+/// The shape of a foot's vertical ground force over stance, in body weights.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct VerticalGrf {
+    /// the highest value over the window (a heel-strike transient shows here)
+    pub peak: f64,
+    /// the mean cycle's highest value over 0–30 % of the cycle (loading)
+    pub first_hump: f64,
+    /// its lowest value between the humps
+    pub mid_stance_dip: f64,
+    /// its highest value over 30–65 % (push-off)
+    pub second_hump: f64,
+}
+
+/// The muscles' work at one joint over a stride (J), from its power.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct JointWork {
+    /// `hip_r`, `knee_r`, … `ankle_l`
+    pub joint: String,
+    pub positive: f64,
+    pub negative: f64,
 }
 
 /// Metrics of a run's signals; `None` when they have no body.
@@ -374,6 +403,54 @@ pub fn metrics(
             .map(|&(on, off)| time_to_stop(t, &speed, on, off).unwrap_or(off - on))
             .collect();
         m.freezes = holds.iter().filter_map(|&w| freeze_metrics(s, w)).collect();
+    }
+    // the right foot's vertical ground force over its cycles
+    if sr.len() >= 2 && !idx.is_empty() {
+        let fy: Vec<f64> = lr.iter().map(|f| f / body_weight).collect();
+        let cycle = mean_cycle(t, &fy, &sr);
+        let over = |a: usize, b: usize| cycle[a..b].iter().cloned().enumerate().map(move |(i, v)| (a + i, v));
+        let best = |it: &mut dyn Iterator<Item = (usize, f64)>| {
+            it.fold((0, f64::NEG_INFINITY), |m, x| if x.1 > m.1 { x } else { m })
+        };
+        let (i1, first) = best(&mut over(0, N * 30 / 100));
+        let (i2, second) = best(&mut over(N * 30 / 100, N * 65 / 100));
+        let dip = cycle[i1..=i2.max(i1)].iter().cloned().fold(f64::INFINITY, f64::min);
+        m.vertical_grf = Some(VerticalGrf {
+            peak: idx.iter().map(|&i| fy[i]).fold(f64::NEG_INFINITY, f64::max),
+            first_hump: first,
+            mid_stance_dip: dip,
+            second_hump: second,
+        });
+    }
+    // joint work per stride of each leg, from the window's mean stride
+    let strides = [mean_stride(&sr), mean_stride(&sl)];
+    for (side, stride) in ["r", "l"].iter().zip(strides) {
+        let (Some(stride), Some((&a, &b))) = (stride, idx.first().zip(idx.last())) else {
+            continue;
+        };
+        if t[b] <= t[a] {
+            continue;
+        }
+        for joint in JOINTS {
+            let Some(p) = g(&format!("joint.{joint}_{side}.power")) else {
+                continue;
+            };
+            let (mut positive, mut negative) = (0.0, 0.0);
+            for w in idx.windows(2) {
+                let e = p[w[1]] * (t[w[1]] - t[w[0]]);
+                if e > 0.0 {
+                    positive += e;
+                } else {
+                    negative += e;
+                }
+            }
+            let per_stride = stride / (t[b] - t[a]);
+            m.joint_work.push(JointWork {
+                joint: format!("{joint}_{side}"),
+                positive: positive * per_stride,
+                negative: negative * per_stride,
+            });
+        }
     }
     // energetics, per kg of the body that ran and per metre it went
     let mass = body_weight / crate::signals::STANDARD_GRAVITY;

@@ -305,7 +305,78 @@ fn reference(root: &Path) -> Result<Vec<ReferenceRow>, String> {
     Ok(out)
 }
 
-fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+/// The right heel strikes from `from` on: the cycles the per-cycle plots average.
+fn right_strikes(s: &Signals, from: f64) -> Result<Vec<f64>, String> {
+    let weight = s
+        .body_weight
+        .ok_or("the run's summary records no body weight: no gait cycles to plot")?;
+    Ok(heel_strikes(
+        &s.time,
+        need(s, "body.foot_r.heel.force")?,
+        need(s, "body.foot_r.toe.force")?,
+        weight,
+    )
+    .into_iter()
+    .filter(|t| *t >= from)
+    .collect())
+}
+
+/// A signal over each cycle between consecutive `strikes`, on 0, 2, …, 100 % of the cycle.
+fn cycles(s: &Signals, v: &[f64], strikes: &[f64]) -> Vec<Vec<f64>> {
+    strikes
+        .windows(2)
+        .map(|w| {
+            (0..=50)
+                .map(|p| {
+                    let t = w[0] + (w[1] - w[0]) * p as f64 / 50.0;
+                    v[s.time.partition_point(|x| *x < t).min(v.len() - 1)]
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// One panel of a signal's cycles (red) over a human mean (grey) ± SD (band), on 0..100 %.
+fn cycle_panel(
+    area: &Area,
+    title: &str,
+    pct: &[f64],
+    human: (&[f64], &[f64]),
+    cycles: &[Vec<f64>],
+) -> Result<(), String> {
+    let band_lo: Vec<f64> = human.0.iter().zip(human.1).map(|(m, sd)| m - sd).collect();
+    let band_hi: Vec<f64> = human.0.iter().zip(human.1).map(|(m, sd)| m + sd).collect();
+    let mut all: Vec<&[f64]> = vec![&band_lo, &band_hi];
+    all.extend(cycles.iter().map(|c| c.as_slice()));
+    let (y0, y1) = range(&all);
+    let mut chart = chart(area, title, 0.0..100.0, y0..y1)?;
+    let poly: Vec<(f64, f64)> = pct
+        .iter()
+        .zip(&band_hi)
+        .map(|(a, b)| (*a, *b))
+        .chain(pct.iter().zip(&band_lo).rev().map(|(a, b)| (*a, *b)))
+        .collect();
+    chart
+        .draw_series(std::iter::once(Polygon::new(poly, RGBColor(200, 200, 200).filled())))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            pct.iter().zip(human.0).map(|(p, m)| (*p, *m)),
+            GREY.stroke_width(2),
+        ))
+        .map_err(err)?;
+    for c in cycles {
+        chart
+            .draw_series(LineSeries::new(
+                c.iter().enumerate().map(|(i, v)| (i as f64 * 2.0, *v)),
+                RED.stroke_width(1),
+            ))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)], from: f64) -> Result<PathBuf, String> {
     let deg = 180.0 / std::f64::consts::PI;
     let joints = ["hip", "knee", "ankle"];
     let angle = |j: &str, side: &str| -> Result<Vec<f64>, String> {
@@ -315,15 +386,7 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
             .collect())
     };
     let refs = reference(repo)?;
-    let strikes: Vec<f64> = heel_strikes(
-        &s.time,
-        need(s, "body.foot_r.heel.force")?,
-        need(s, "body.foot_r.toe.force")?,
-        738.8,
-    )
-    .into_iter()
-    .filter(|t| *t >= 2.0)
-    .collect();
+    let strikes = right_strikes(s, from)?;
     save(&dir.join("joint_angles.png"), 1500, 800, |root| {
         let cells = root.split_evenly((2, 3));
         for (k, j) in joints.iter().enumerate() {
@@ -336,54 +399,51 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> R
                 shade,
             )?;
             // one gait cycle: right heel strike to right heel strike, human mean ± SD behind
-            let area = &cells[3 + k];
-            let band_lo: Vec<f64> = refs.iter().map(|x| x.1[k] - x.2[k]).collect();
-            let band_hi: Vec<f64> = refs.iter().map(|x| x.1[k] + x.2[k]).collect();
-            let mut cycles: Vec<Vec<f64>> = Vec::new();
-            for w in strikes.windows(2) {
-                let (a, b) = (w[0], w[1]);
-                let cycle: Vec<f64> = (0..=50)
-                    .map(|p| {
-                        let t = a + (b - a) * p as f64 / 50.0;
-                        let i = s.time.partition_point(|x| *x < t).min(r.len() - 1);
-                        r[i]
-                    })
-                    .collect();
-                cycles.push(cycle);
-            }
-            let mut all: Vec<&[f64]> = vec![&band_lo, &band_hi];
-            all.extend(cycles.iter().map(|c| c.as_slice()));
-            let (y0, y1) = range(&all);
-            let title = if cycles.is_empty() {
-                format!("{j}: no complete gait cycle after 2 s (human mean ± SD)")
-            } else {
-                format!("{j}: {} right cycles after 2 s vs human mean ± SD", cycles.len())
-            };
-            let mut chart = chart(area, &title, 0.0..100.0, y0..y1)?;
             let pct: Vec<f64> = refs.iter().map(|x| x.0).collect();
-            let poly: Vec<(f64, f64)> = pct
+            let (mean, sd): (Vec<f64>, Vec<f64>) = refs.iter().map(|x| (x.1[k], x.2[k])).unzip();
+            let cycles = cycles(s, &r, &strikes);
+            let title = if cycles.is_empty() {
+                format!("{j}: no complete gait cycle after {from} s (human mean ± SD)")
+            } else {
+                format!("{j}: {} right cycles after {from} s vs human mean ± SD", cycles.len())
+            };
+            cycle_panel(&cells[3 + k], &title, &pct, (&mean, &sd), &cycles)?;
+        }
+        Ok(())
+    })
+}
+
+/// The right foot's ground force over its cycles (vertical and fore-aft, in body weights)
+/// against Winter's mean ± SD (`data/gait/grf_winter_normal_cadence.csv`).
+fn ground_forces(s: &Signals, dir: &Path, repo: &Path, from: f64) -> Result<PathBuf, String> {
+    let path = repo.join("data/gait/grf_winter_normal_cadence.csv");
+    let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let mut human: Vec<[f64; 5]> = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| e.to_string())?;
+        let f = |i: usize| rec.get(i).and_then(|x| x.parse::<f64>().ok()).unwrap_or(f64::NAN);
+        human.push([f(0), f(1), f(2), f(4), f(5)]);
+    }
+    let weight = s.body_weight.ok_or("the run's summary records no body weight")?;
+    let strikes = right_strikes(s, from)?;
+    let pct: Vec<f64> = human.iter().map(|h| h[0]).collect();
+    save(&dir.join("ground_forces.png"), 1200, 500, |root| {
+        let cells = root.split_evenly((1, 2));
+        for (k, (name, what, mean, sd)) in [("grf.y", "vertical", 1, 2), ("grf.x", "fore-aft", 3, 4)]
+            .iter()
+            .enumerate()
+        {
+            let v: Vec<f64> = need(s, &format!("body.foot_r.{name}"))?
                 .iter()
-                .zip(&band_hi)
-                .map(|(a, b)| (*a, *b))
-                .chain(pct.iter().zip(&band_lo).rev().map(|(a, b)| (*a, *b)))
+                .map(|f| f / weight)
                 .collect();
-            chart
-                .draw_series(std::iter::once(Polygon::new(poly, RGBColor(200, 200, 200).filled())))
-                .map_err(err)?;
-            chart
-                .draw_series(LineSeries::new(
-                    pct.iter().zip(refs.iter()).map(|(p, x)| (*p, x.1[k])),
-                    GREY.stroke_width(2),
-                ))
-                .map_err(err)?;
-            for c in &cycles {
-                chart
-                    .draw_series(LineSeries::new(
-                        c.iter().enumerate().map(|(i, v)| (i as f64 * 2.0, *v)),
-                        RED.stroke_width(1),
-                    ))
-                    .map_err(err)?;
-            }
+            let cycles = cycles(s, &v, &strikes);
+            let (m, d): (Vec<f64>, Vec<f64>) = human.iter().map(|h| (h[*mean], h[*sd])).unzip();
+            let title = format!(
+                "right foot, {what} force (body weights): {} cycles after {from} s vs Winter",
+                cycles.len()
+            );
+            cycle_panel(&cells[k], &title, &pct, (&m, &d), &cycles)?;
         }
         Ok(())
     })
@@ -578,7 +638,13 @@ pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<P
 /// `data/gait/` is.
 pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
     register_font()?;
-    let s = Signals::read(&dir.join("signals.csv"))?;
+    let s = Signals::read_run(dir)?;
+    // the cycles from the run's scoring window on
+    let from = std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|v| v["metrics"]["window_start"].as_f64())
+        .unwrap_or(2.0);
     if s.time.len() < 2 {
         return Err(format!("{}: too few samples to plot", dir.display()));
     }
@@ -590,7 +656,8 @@ pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<Pat
     if s.get("body.pelvis.ty").is_some() {
         out.push(activations(&s, dir, shade)?);
         out.push(pelvis(&s, dir, shade)?);
-        out.push(joint_angles(&s, dir, repo, shade)?);
+        out.push(joint_angles(&s, dir, repo, shade, from)?);
+        out.push(ground_forces(&s, dir, repo, from)?);
         out.push(filmstrip(&s, dir)?);
     }
     Ok(out)

@@ -44,12 +44,13 @@ fn walk_scenario(dir: &Path, name: &str, duration: f64) -> PathBuf {
 }
 
 /// The pictures `gait run` and `gait plot` draw of a run.
-const PLOTS: [&str; 6] = [
+const PLOTS: [&str; 7] = [
     "cpg_layers",
     "sensors",
     "activations",
     "pelvis",
     "joint_angles",
+    "ground_forces",
     "filmstrip",
 ];
 

@@ -620,3 +620,78 @@ fn the_cost_of_transport_is_power_per_kg_and_metre() {
     let none = metrics(&synthetic_walk(1.2, 0.9, 8.0), &r, &[], 2.0, &[]).unwrap();
     assert_eq!((none.metabolic_power, none.cost_of_transport), (None, None));
 }
+
+#[test]
+fn joint_work_per_stride_splits_positive_and_negative_power() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let walk = synthetic_walk(1.2, 0.9, 8.0);
+    let t = walk.time.clone();
+    // 10 W generated at the right hip; the right knee absorbing 20 W in every other second
+    let knee: Vec<f64> = t
+        .iter()
+        .map(|x| if (*x as i64) % 2 == 0 { -20.0 } else { 0.0 })
+        .collect();
+    let with = walk
+        .with_column("body.joint.hip_r.power", vec![10.0; t.len()])
+        .with_column("body.joint.knee_r.power", knee);
+    let m = metrics(&with, &r, &[], 2.0, &[]).unwrap();
+    let stride = m.stride_time.unwrap();
+    let of = |j: &str| m.joint_work.iter().find(|w| w.joint == j).unwrap().clone();
+    let hip = of("hip_r");
+    assert!(
+        (hip.positive - 10.0 * stride).abs() < 0.01 * 10.0 * stride,
+        "{hip:?} stride {stride}"
+    );
+    assert_eq!(hip.negative, 0.0);
+    let knee = of("knee_r");
+    assert_eq!(knee.positive, 0.0);
+    // half the window at −20 W: −10 W on average
+    assert!((knee.negative + 10.0 * stride).abs() < 0.05 * 10.0 * stride, "{knee:?}");
+    // joints without a power signal are left out
+    assert!(m.joint_work.iter().all(|w| w.joint == "hip_r" || w.joint == "knee_r"));
+}
+
+#[test]
+fn the_vertical_ground_force_shows_its_humps_and_dip() {
+    let r = Reference::read(&data("kinematics_winter_normal_cadence.csv")).unwrap();
+    let walk = synthetic_walk(1.2, 0.9, 8.0);
+    let bw = walk.body_weight.unwrap();
+    let strikes = orchestrator::events::heel_strikes(
+        &walk.time,
+        walk.get("body.foot_r.heel.force").unwrap(),
+        walk.get("body.foot_r.toe.force").unwrap(),
+        bw,
+    );
+    // a human-like stance: loading hump 1.15, dip 0.75, push-off hump 1.1, swing unloaded
+    let shape = [
+        (0.0, 0.0),
+        (0.15, 1.15),
+        (0.32, 0.75),
+        (0.5, 1.1),
+        (0.62, 0.0),
+        (1.0, 0.0),
+    ];
+    let at = |phase: f64| {
+        let k = shape.iter().position(|p| p.0 > phase).unwrap_or(shape.len() - 1).max(1);
+        let ((x0, y0), (x1, y1)) = (shape[k - 1], shape[k]);
+        y0 + (y1 - y0) * (phase - x0) / (x1 - x0)
+    };
+    let fy: Vec<f64> = walk
+        .time
+        .iter()
+        .map(|t| match strikes.windows(2).find(|w| *t >= w[0] && *t < w[1]) {
+            Some(w) => bw * at((t - w[0]) / (w[1] - w[0])),
+            None => 0.0,
+        })
+        .collect();
+    let m = metrics(&walk.with_column("body.foot_r.grf.y", fy), &r, &[], 2.0, &[]).unwrap();
+    let g = m.vertical_grf.expect("a vertical force profile");
+    for (what, got, want) in [
+        ("peak", g.peak, 1.15),
+        ("first hump", g.first_hump, 1.15),
+        ("dip", g.mid_stance_dip, 0.75),
+        ("second hump", g.second_hump, 1.1),
+    ] {
+        assert!((got - want).abs() < 0.03, "{what}: {got} (want {want})");
+    }
+}

@@ -72,7 +72,7 @@ pub struct LastEvaluation {
     pub z: Vec<f64>,
     pub gen: Vec<f64>,
     pub zdot: Vec<f64>,
-    pub muscles: Vec<(body_model::muscle::MuscleState, f64)>,
+    pub muscles: Vec<body_model::body::RecordedMuscle>,
     /// when the evaluation was asked for it
     pub linearization: Option<Linearization>,
 }

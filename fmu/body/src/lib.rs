@@ -217,6 +217,8 @@ impl Simulation {
             v.set(tables::JOINT_ANGLE[j], q[i]);
             v.set(tables::JOINT_SPEED[j], u[i]);
             v.set(tables::JOINT_LIMIT_TORQUE[j], rep.limit_torque[j]);
+            v.set(tables::JOINT_MOMENT[j], rep.muscle_moment[j]);
+            v.set(tables::JOINT_POWER[j], rep.muscle_moment[j] * u[i]);
         }
         v.set(vr::PELVIS_TILT, q[TILT]);
         v.set(vr::PELVIS_TX, q[TX]);

@@ -539,3 +539,34 @@ fn a_push_at_the_pelvis_moves_the_centre_of_mass_by_its_impulse() {
     // pushed down: lower after the push (−30 N over 0.2 s, then 0.1 s coasting)
     assert!(dvy < -0.5 * 30.0 / mass * 0.2 * 0.2, "Δy {dvy} m");
 }
+
+#[test]
+fn joint_moments_are_the_muscles_and_powers_their_product_with_the_joint_speed() {
+    let name = |n: &str| MODEL.variables.iter().position(|v| v.name == n).unwrap() as u32;
+    // the right soleus alone, strongly: it plantarflexes the right ankle
+    let mut i = instance(&[(name("muscle.soleus_r.excitation"), 1.0)]);
+    run(&mut i, 0.03, 0.001);
+    let ankle = get(&mut i, tables::JOINT_MOMENT[2]);
+    assert!(ankle < -20.0, "right ankle moment {ankle} N·m");
+    for j in 0..6 {
+        let (m, p, w) = (
+            get(&mut i, tables::JOINT_MOMENT[j]),
+            get(&mut i, tables::JOINT_POWER[j]),
+            get(&mut i, tables::JOINT_SPEED[j]),
+        );
+        assert_eq!(p, m * w, "joint {j}");
+    }
+    // the same from the model's own report of the state, evaluated afresh
+    let model = BodyModel::new(BodyParams::default()).unwrap();
+    let s = i.model().sim.as_ref().unwrap().state();
+    let q: [f64; NQ] = s.q.clone().try_into().unwrap();
+    let u: [f64; NQ] = s.u.clone().try_into().unwrap();
+    let fresh = model.report(&q, &u, &s.z);
+    for j in 0..6 {
+        let reported = get(&mut i, tables::JOINT_MOMENT[j]);
+        assert!(
+            (fresh.muscle_moment[j] - reported).abs() < 1e-9 * reported.abs().max(1.0),
+            "joint {j}"
+        );
+    }
+}

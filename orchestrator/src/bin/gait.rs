@@ -450,6 +450,31 @@ fn run_command(args: RunArgs) -> Result<(), String> {
                 _ => String::new(),
             }
         );
+        let right: Vec<String> = m
+            .joint_work
+            .iter()
+            .filter(|w| w.joint.ends_with("_r"))
+            .map(|w| {
+                format!(
+                    "{} {:+.0}/{:+.0} J",
+                    w.joint.trim_end_matches("_r"),
+                    w.positive,
+                    w.negative
+                )
+            })
+            .collect();
+        if !right.is_empty() {
+            println!(
+                "  muscle work per stride, right leg (positive/negative): {}",
+                right.join(", ")
+            );
+        }
+        if let Some(g) = &m.vertical_grf {
+            println!(
+                "  right foot's vertical ground force: peak {:.2} body weights; humps {:.2} and {:.2}, dip {:.2}",
+                g.peak, g.first_hump, g.second_hump, g.mid_stance_dip
+            );
+        }
     }
     if !no_plots {
         // a failed or interrupted run is plotted up to where it got

@@ -178,6 +178,22 @@ impl Linearization {
     }
 }
 
+/// A muscle's results of one force evaluation, kept for the report at the same state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RecordedMuscle {
+    pub state: MuscleState,
+    /// MTU length (m)
+    pub length: f64,
+    /// its moment about each joint (hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l; N·m, + in
+    /// the coordinate's + direction)
+    pub joint_moment: [f64; 6],
+}
+
+/// A muscle's moments about the six joints from its force and its path's gradient.
+fn joint_moments(force: f64, gradient: &[f64; NQ]) -> [f64; 6] {
+    std::array::from_fn(|j| -force * gradient[hip(j / 3) + j % 3])
+}
+
 /// Everything worth reporting at one state.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Report {
@@ -192,6 +208,8 @@ pub struct Report {
     pub harness_force: f64,
     /// Per joint hip_r, knee_r, ankle_r, hip_l, knee_l, ankle_l (OpenSim signs).
     pub limit_torque: [f64; 6],
+    /// The muscles' net moment about each joint (same order and signs).
+    pub muscle_moment: [f64; 6],
     pub com: [f64; 2],
     pub com_velocity: [f64; 2],
     /// head, then per side hip, knee, ankle, heel, toe: (x, y, vx).
@@ -361,7 +379,7 @@ impl BodyModel {
         excitation: &[f64],
         gen: &mut [f64; NQ],
         zdot: &mut [f64],
-        mut record: Option<&mut Vec<(MuscleState, f64)>>,
+        mut record: Option<&mut Vec<RecordedMuscle>>,
         mut lin: Option<&mut Linearization>,
     ) {
         let pose = self.pose(q);
@@ -382,7 +400,11 @@ impl BodyModel {
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
                 let s = self.muscle_state(m, z[m], path.length, speed, z);
                 if let Some(r) = record.as_deref_mut() {
-                    r.push((s, path.length));
+                    r.push(RecordedMuscle {
+                        state: s,
+                        length: path.length,
+                        joint_moment: joint_moments(s.force, &path.gradient),
+                    });
                 }
                 for (g, d) in gen.iter_mut().zip(&path.gradient) {
                     *g -= s.force * d;
@@ -540,21 +562,20 @@ impl BodyModel {
 
     /// [`BodyModel::report`], reusing muscle states recorded by
     /// [`BodyModel::dynamics_recorded`] at exactly this state.
-    pub fn report_with(
-        &self,
-        q: &[f64; NQ],
-        u: &[f64; NQ],
-        z: &[f64],
-        recorded: Option<&[(MuscleState, f64)]>,
-    ) -> Report {
+    pub fn report_with(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64], recorded: Option<&[RecordedMuscle]>) -> Report {
         let pose = self.pose(q);
         let mut rep = Report {
             activation: z[..NMUSCLES].to_vec(),
             ..Report::default()
         };
         if let Some(r) = recorded.filter(|r| r.len() == NMUSCLES && self.params.muscles) {
-            rep.muscles = r.iter().map(|(s, _)| *s).collect();
-            rep.mtu_length = r.iter().map(|(_, l)| *l).collect();
+            rep.muscles = r.iter().map(|m| m.state).collect();
+            rep.mtu_length = r.iter().map(|m| m.length).collect();
+            for m in r {
+                for (total, one) in rep.muscle_moment.iter_mut().zip(m.joint_moment) {
+                    *total += one;
+                }
+            }
         }
         for m in 0..NMUSCLES {
             if rep.muscles.len() == NMUSCLES {
@@ -570,6 +591,9 @@ impl BodyModel {
                     ..self.muscle_state(m, z[m], path.length, speed, z)
                 }
             };
+            for (total, one) in rep.muscle_moment.iter_mut().zip(joint_moments(s.force, &path.gradient)) {
+                *total += one;
+            }
             rep.muscles.push(s);
             rep.mtu_length.push(path.length);
         }
