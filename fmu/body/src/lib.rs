@@ -8,7 +8,7 @@
 
 pub mod bridge;
 
-use body_model::body::{BodyModel, BodyParams, BodyScale, HarnessParams, LimitParams, NMUSCLES};
+use body_model::body::{BodyModel, BodyParams, BodyScale, Ground, HarnessParams, LimitParams, NMUSCLES};
 use body_model::contact::{ContactParams, FrictionModel};
 use body_model::kinematics::{hip, NQ, TILT, TX, TY};
 use body_model::metabolics::Model as MetabolicModel;
@@ -69,6 +69,11 @@ pub fn body_params(v: &Values) -> BodyParams {
             enabled: flag(v, vr::LIMITS_ENABLED),
             stiffness: v.get(vr::LIMITS_STIFFNESS),
             damping: v.get(vr::LIMITS_DAMPING),
+        },
+        ground: Ground {
+            step_x: v.get(vr::GROUND_STEP_X),
+            step_height: v.get(vr::GROUND_STEP_HEIGHT),
+            slope: v.get(vr::GROUND_SLOPE),
         },
         scale: BodyScale {
             mass: v.get(vr::SCALE_MASS),

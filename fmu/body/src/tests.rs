@@ -570,3 +570,59 @@ fn joint_moments_are_the_muscles_and_powers_their_product_with_the_joint_speed()
         );
     }
 }
+
+#[test]
+fn the_feet_meet_a_raised_ground_and_a_step_through_them_is_refused() {
+    // the whole walkway 8 cm up (the step begins far behind): the body stands 8 cm higher,
+    // carried the same
+    let raised = [(vr::GROUND_STEP_X, -10.0), (vr::GROUND_STEP_HEIGHT, 0.08)];
+    let (mut level, mut up) = (instance(&[]), instance(&raised));
+    let (y0, y1) = (get(&mut level, vr::PELVIS_TY), get(&mut up, vr::PELVIS_TY));
+    assert!((y1 - y0 - 0.08).abs() < 1e-9, "pelvis at {y0} and {y1} m");
+    run(&mut level, 0.5, 1e-3);
+    run(&mut up, 0.5, 1e-3);
+    let load = |i: &mut Instance<BodyFmu>| get(i, tables::FOOT_GRF_Y[0]) + get(i, tables::FOOT_GRF_Y[1]);
+    let (l0, l1) = (load(&mut level), load(&mut up));
+    assert!((l1 - l0).abs() < 1e-6 * l0, "ground force {l0} N level, {l1} N raised");
+    assert!((get(&mut up, vr::PELVIS_TY) - get(&mut level, vr::PELVIS_TY) - 0.08).abs() < 1e-6);
+    // placed by hand on a step that rises through its feet: refused with the depth
+    let mut i: Instance<BodyFmu> = Instance::new(
+        Context {
+            instance_name: "x".into(),
+            resources: None,
+        },
+        Logger::silent(),
+    )
+    .unwrap();
+    i.set("s", BaseType::Boolean, &[vr::INIT_ON_GROUND], &[0.0]).unwrap();
+    for (r, x) in raised {
+        i.set("s", BaseType::Real, &[r], &[x]).unwrap();
+    }
+    let standing = y0;
+    i.set("s", BaseType::Real, &[vr::INIT_PELVIS_TY], &[standing]).unwrap();
+    i.enter_initialization_mode().unwrap();
+    let e = i.exit_initialization_mode().unwrap_err();
+    assert!(e.message.contains("through the floor"), "{}", e.message);
+}
+
+#[test]
+fn on_a_slope_the_ground_pushes_along_its_normal() {
+    // without friction the ground can only push along the slope's normal: fx/fy = −tan θ
+    let frictionless = [
+        (vr::GROUND_SLOPE, 0.1),
+        (vr::CONTACT_FRICTION_MODEL, 0.0),
+        (vr::CONTACT_MU_STATIC, 0.0),
+        (vr::CONTACT_MU_DYNAMIC, 0.0),
+        (vr::CONTACT_MU_VISCOUS, 0.0),
+    ];
+    let mut i = instance(&frictionless);
+    run(&mut i, 0.1, 1e-3);
+    for side in 0..2 {
+        let (fx, fy) = (
+            get(&mut i, tables::FOOT_GRF_X[side]),
+            get(&mut i, tables::FOOT_GRF_Y[side]),
+        );
+        assert!(fy > 50.0, "side {side}: {fy} N");
+        assert!((fx / fy + 0.1f64.tan()).abs() < 1e-9, "side {side}: {fx} N / {fy} N");
+    }
+}

@@ -53,6 +53,28 @@ pub struct BodyScale {
     pub group_strength: [f64; 8],
 }
 
+/// The ground the feet meet: level at height 0, or a slope through the origin, with a step of
+/// `step_height` (+ up) from `step_x` on. A step is a change of height: a sphere meets the
+/// surface under its centre (the riser's face is not a wall).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Ground {
+    pub step_x: f64,
+    pub step_height: f64,
+    /// rad, + = uphill forward
+    pub slope: f64,
+}
+
+impl Ground {
+    pub fn is_level(&self) -> bool {
+        self.step_height == 0.0 && self.slope == 0.0
+    }
+
+    /// The surface height under x.
+    pub fn height(&self, x: f64) -> f64 {
+        x * self.slope.tan() + if x >= self.step_x { self.step_height } else { 0.0 }
+    }
+}
+
 /// The seed's muscle groups (`seed_muscle_selection.csv` codes), in the order of the CPG's
 /// `{cpg}.{half}` (hip1.flex, hip1.ext, …, ankle.ext).
 pub const GROUPS: [&str; 8] = ["H1F", "H1E", "H2F", "H2E", "KF", "KE", "AF", "AE"];
@@ -71,6 +93,7 @@ pub struct BodyParams {
     pub harness: HarnessParams,
     pub limits: LimitParams,
     pub scale: BodyScale,
+    pub ground: Ground,
 }
 
 impl Default for BodyParams {
@@ -96,6 +119,11 @@ impl Default for BodyParams {
                 enabled: c::LIMITS_ENABLED,
                 stiffness: c::LIMITS_STIFFNESS,
                 damping: c::LIMITS_DAMPING,
+            },
+            ground: Ground {
+                step_x: c::GROUND_STEP_X,
+                step_height: c::GROUND_STEP_HEIGHT,
+                slope: c::GROUND_SLOPE,
             },
             scale: BodyScale {
                 mass: c::SCALE_MASS,
@@ -473,7 +501,17 @@ impl BodyModel {
                     let centre = pose.point(foot(side), [c[0], c[1]]);
                     let r = self.radii[k];
                     let s = bristles.map_or(0.0, |b| z[b + 3 * side + k]);
-                    if centre[1] >= r {
+                    // the surface frame under the sphere: tangent t, normal n (the level ground's
+                    // own arithmetic when level, so that a level run is bit-identical)
+                    let ground = &self.params.ground;
+                    let level = ground.is_level();
+                    let (sin, cos) = ground.slope.sin_cos();
+                    let above = if level {
+                        centre[1]
+                    } else {
+                        (centre[1] - ground.height(centre[0])) * cos
+                    };
+                    if above >= r {
                         if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
                             zd[b + 3 * side + k] = -s / crate::contact::BRISTLE_RELAXATION;
                         }
@@ -482,10 +520,20 @@ impl BodyModel {
                         }
                         continue;
                     }
-                    let bottom = [centre[0], centre[1] - r];
+                    let bottom = if level {
+                        [centre[0], centre[1] - r]
+                    } else {
+                        [centre[0] + r * sin, centre[1] - r * cos]
+                    };
                     let v = velocity(foot(side), bottom);
-                    let contact =
-                        |vx: f64, vy: f64, s: f64| sphere_contact(&self.params.contact, r, centre[1], vx, vy, s);
+                    let contact = |vx: f64, vy: f64, s: f64| {
+                        if level {
+                            return sphere_contact(&self.params.contact, r, centre[1], vx, vy, s);
+                        }
+                        let (vt, vn) = (vx * cos + vy * sin, -vx * sin + vy * cos);
+                        let ([ft, fn_], sdot) = sphere_contact(&self.params.contact, r, above, vt, vn, s);
+                        ([ft * cos - fn_ * sin, ft * sin + fn_ * cos], sdot)
+                    };
                     let (f, sdot) = contact(v[0], v[1], s);
                     if let (Some(b), Some(zd)) = (bristles, zdot.as_deref_mut()) {
                         zd[b + 3 * side + k] = sdot;
@@ -694,15 +742,22 @@ impl BodyModel {
         self.pose(q).mass_matrix(&self.segments)
     }
 
-    /// Height of each contact sphere's lowest point at q: per side (right, left), heel then
-    /// the two toe spheres.
+    /// Height of each contact sphere's lowest point over the ground under its centre at q: per
+    /// side (right, left), heel then the two toe spheres.
     pub fn sphere_bottoms(&self, q: &[f64; NQ]) -> [[f64; 3]; 2] {
         let pose = self.pose(q);
         let mut h = [[0.0; 3]; 2];
         for (side, row) in h.iter_mut().enumerate() {
             for (k, x) in row.iter_mut().enumerate() {
                 let c = self.spheres[side][k];
-                *x = pose.point(foot(side), [c[0], c[1]])[1] - self.radii[k];
+                let centre = pose.point(foot(side), [c[0], c[1]]);
+                let ground = &self.params.ground;
+                let under = if ground.is_level() {
+                    0.0
+                } else {
+                    ground.height(centre[0])
+                };
+                *x = centre[1] - self.radii[k] - under;
             }
         }
         h
