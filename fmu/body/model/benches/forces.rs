@@ -29,6 +29,12 @@ fn main() {
         model.dynamics(black_box(&q), &u, &z, &e, &mut g, &mut zdot);
         black_box(g);
     });
+    // what a communication point's new outputs cost (the FMU computes them once per step)
+    let report = model.report(&q, &u, &z);
+    let umberger = body_model::metabolics::Model::Umberger2010;
+    time("44 metabolic rates (Umberger 2010, per output step)", 100_000, || {
+        black_box(model.metabolic_rates(umberger, black_box(&e), &report));
+    });
     let pose = model.pose(&q);
     time("44 path evaluations", 20_000, || {
         for m in 0..NMUSCLES {
