@@ -3,15 +3,20 @@
 use super::*;
 use fmi2_export::{BaseType, Instance};
 
-pub(crate) fn instance(settings: &[(u32, f64)]) -> Instance<BodyFmu> {
-    let mut i: Instance<BodyFmu> = Instance::new(
+/// A body instance before its initialization.
+pub(crate) fn uninitialized(name: &str) -> Instance<BodyFmu> {
+    Instance::new(
         Context {
-            instance_name: "body".into(),
+            instance_name: name.into(),
             resources: None,
         },
         Logger::silent(),
     )
-    .unwrap();
+    .unwrap()
+}
+
+pub(crate) fn instance(settings: &[(u32, f64)]) -> Instance<BodyFmu> {
+    let mut i = uninitialized("body");
     for &(r, x) in settings {
         let ty = MODEL.variables[r as usize].base_type;
         i.set("set", ty, &[r], &[x]).unwrap();
@@ -181,14 +186,7 @@ fn two_instances_are_independent_and_runs_deterministic() {
 
 #[test]
 fn feet_through_the_floor_are_refused_with_the_depth() {
-    let mut i: Instance<BodyFmu> = Instance::new(
-        Context {
-            instance_name: "x".into(),
-            resources: None,
-        },
-        Logger::silent(),
-    )
-    .unwrap();
+    let mut i = uninitialized("x");
     i.set("s", BaseType::Boolean, &[vr::INIT_ON_GROUND], &[0.0]).unwrap();
     i.set("s", BaseType::Real, &[vr::INIT_PELVIS_TY], &[0.8]).unwrap();
     i.enter_initialization_mode().unwrap();
@@ -483,14 +481,7 @@ fn the_body_scales_its_mass_and_its_muscles_strength() {
         "{weak_iliacus} vs {full_iliacus}"
     );
     // a scale out of its range is refused by name
-    let mut i: Instance<BodyFmu> = Instance::new(
-        Context {
-            instance_name: "body".into(),
-            resources: None,
-        },
-        Logger::silent(),
-    )
-    .unwrap();
+    let mut i = uninitialized("body");
     let e = i.set("set", BaseType::Real, &[vr::SCALE_MASS], &[-1.0]).unwrap_err();
     assert!(format!("{e:?}").contains("scale.mass"), "{e:?}");
 }
@@ -586,14 +577,7 @@ fn the_feet_meet_a_raised_ground_and_a_step_through_them_is_refused() {
     assert!((l1 - l0).abs() < 1e-6 * l0, "ground force {l0} N level, {l1} N raised");
     assert!((get(&mut up, vr::PELVIS_TY) - get(&mut level, vr::PELVIS_TY) - 0.08).abs() < 1e-6);
     // placed by hand on a step that rises through its feet: refused with the depth
-    let mut i: Instance<BodyFmu> = Instance::new(
-        Context {
-            instance_name: "x".into(),
-            resources: None,
-        },
-        Logger::silent(),
-    )
-    .unwrap();
+    let mut i = uninitialized("x");
     i.set("s", BaseType::Boolean, &[vr::INIT_ON_GROUND], &[0.0]).unwrap();
     for (r, x) in raised {
         i.set("s", BaseType::Real, &[r], &[x]).unwrap();
