@@ -21,7 +21,15 @@ enum Task {
     /// Every test: cargo tests, then the cross-tool tests with fmpy on the packaged FMUs
     Test,
     /// Benchmarks that print numbers (nothing is asserted)
-    Bench,
+    Bench {
+        /// instead, the body against a peer simulator (`opensim`: OpenSim 4.6, installed into
+        /// the venv on demand) in one run, as ratios
+        #[arg(long)]
+        peer: Option<String>,
+        /// the peer's model file
+        #[arg(long, default_value = "../shared/data/rajagopal2016/Rajagopal2016.osim")]
+        model: std::path::PathBuf,
+    },
     /// Rewrite params/FMU/default.ssv from the start values of modelDescription/FMU.toml
     DefaultParams,
     /// Run the seed's scenarios and compare their signals' SHA-256 with docs/signal-checksums.txt
@@ -42,7 +50,11 @@ fn main() -> anyhow::Result<()> {
         }
         Task::Main => tasks::main_job(),
         Task::Test => tasks::test_all(),
-        Task::Bench => tasks::bench(),
+        Task::Bench { peer: None, .. } => tasks::bench(),
+        Task::Bench {
+            peer: Some(peer),
+            model,
+        } => tasks::peer_bench(&peer, &model),
         Task::DefaultParams => tasks::default_params(),
         Task::Checksums { record } => tasks::checksums(record),
     }

@@ -139,6 +139,75 @@ pub fn bench() -> Result<()> {
     Ok(())
 }
 
+/// The body against a peer simulator in one run: this project's body.fmu bench (the default
+/// integrator, 1 ms steps) alternated with OpenSim 4.6 on the same reduced Rajagopal model
+/// (`tools/opensim_peer_bench.py`), in its 1 ms tick loop and in one integrate call; the ratios
+/// of wall time per simulated second.
+pub fn peer_bench(peer: &str, model: &std::path::Path) -> Result<()> {
+    if peer != "opensim" {
+        bail!("--peer {peer}: the peer simulator this bench knows is opensim");
+    }
+    let model = if model.is_absolute() {
+        model.to_path_buf()
+    } else {
+        root().join(model)
+    };
+    if !model.is_file() {
+        bail!(
+            "--model {}: no such file (the Rajagopal 2016 model, shared/data/rajagopal2016)",
+            model.display()
+        );
+    }
+    let has_opensim = Command::new(python())
+        .args(["-c", "import opensim"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    if !has_opensim {
+        run(Command::new(python()).args(["-m", "pip", "install", "opensim==4.6"]))?;
+    }
+    run(cargo().args(["build", "--release", "-p", "body-fmu", "--example", "bench_body"]))?;
+    let bench_body = package::target_dir().join("release/examples/bench_body");
+    let output = |c: &mut Command| -> Result<String> {
+        let o = c.output()?;
+        if !o.status.success() {
+            bail!("{:?} failed: {}", c, String::from_utf8_lossy(&o.stderr));
+        }
+        Ok(String::from_utf8_lossy(&o.stdout).into_owned())
+    };
+    let number_after = |text: &str, key: &str| -> Result<f64> {
+        let at = text.find(key).ok_or_else(|| anyhow::anyhow!("no {key:?} in {text}"))?;
+        let rest = &text[at + key.len()..];
+        let end = rest
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap_or(rest.len());
+        Ok(rest[..end].parse()?)
+    };
+    let peer_run = |mode: &str, seconds: &str| -> Result<f64> {
+        let text = output(
+            Command::new(python())
+                .arg(root().join("tools/opensim_peer_bench.py"))
+                .arg(&model)
+                .args([seconds, mode]),
+        )?;
+        number_after(&text, "wall seconds per simulated second: ")
+    };
+    for round in 1..=2 {
+        let ours = output(Command::new(&bench_body).arg("(default)"))?;
+        let factor = number_after(&ours, "real-time factor ")?;
+        let ours_per_second = 1.0 / factor;
+        let tick = peer_run("tick", "0.5")?;
+        let integrate = peer_run("integrate", "1.0")?;
+        println!(
+            "round {round}: body.fmu {ours_per_second:.4} s per simulated second ({factor:.1}× real time); \
+             OpenSim 4.6 tick loop {tick:.2} s ({:.0}× slower), one integrate call {integrate:.2} s ({:.0}× slower)",
+            tick / ours_per_second,
+            integrate / ours_per_second
+        );
+    }
+    Ok(())
+}
+
 pub fn default_params() -> Result<()> {
     for f in package::FMUS {
         let md =
