@@ -3,6 +3,7 @@
 //! algorithm ([`master`]) and runs with their results ([`run`]).
 
 pub mod cmaes;
+pub mod csv_writer;
 pub mod episode;
 pub mod events;
 pub mod files;

@@ -1,6 +1,7 @@
 //! A scenario run: system + scenario → master → one output folder with every signal as CSV
 //! (written as the run goes, so a failed run keeps what it computed) and a JSON summary.
 
+use crate::csv_writer::CsvWriter;
 use crate::episode::{settings, End, Episode, EpisodeOptions, Sink};
 use crate::master::{InitialInputs, Master};
 use crate::metrics::{GaitMetrics, Reference};
@@ -8,7 +9,6 @@ use crate::scenario::{Scenario, Scheme};
 use crate::ssd::SystemStructure;
 use crate::system::System;
 use serde::Serialize;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -121,15 +121,12 @@ pub fn note_written(out: &Path, files: &[PathBuf]) -> Result<(), String> {
     std::fs::write(&marker, names.join("\n") + "\n").map_err(|e| format!("cannot write {}: {e}", marker.display()))
 }
 
-/// Streams every output of every component to CSV, one row per communication point (the
-/// episode keeps the same values in memory for the run's metrics, so the file need not be
-/// parsed back), and keeps `summary.json` up to date once per simulated second. Floats are
-/// written with `ryu` (shortest round-trip form, as `Display` but ≈ 3× faster: formatting was a
-/// quarter of a run's time); parsing the file gives the recorded values bit for bit.
+/// Streams every output of every component to CSV ([`CsvWriter`], on its own thread), one row
+/// per communication point (the episode keeps the same values in memory for the run's metrics,
+/// so the file need not be parsed back), and keeps `summary.json` up to date once per simulated
+/// second.
 struct CsvSink<'a, P: FnMut(u64, u64)> {
-    file: std::io::BufWriter<std::fs::File>,
-    line: String,
-    number: ryu::Buffer,
+    writer: CsvWriter,
     summary: &'a mut Summary,
     out: &'a Path,
     wall: Instant,
@@ -140,15 +137,10 @@ struct CsvSink<'a, P: FnMut(u64, u64)> {
 
 impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
     fn new(path: &Path, m: &Master, summary: &'a mut Summary, out: &'a Path, progress: P) -> Result<Self, String> {
-        let file = std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        let mut file = std::io::BufWriter::new(file);
         let names: Vec<String> = (0..m.system.components.len()).flat_map(|c| m.output_names(c)).collect();
-        writeln!(file, "time,{}", names.join(",")).map_err(|e| e.to_string())?;
         let step = summary.step;
         Ok(CsvSink {
-            file,
-            line: String::new(),
-            number: ryu::Buffer::new(),
+            writer: CsvWriter::create(path, &names)?,
             summary,
             out,
             wall: Instant::now(),
@@ -158,7 +150,12 @@ impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
     }
 
     fn flush(&mut self) -> Result<(), String> {
-        self.file.flush().map_err(|e| format!("writing the signals: {e}"))
+        self.writer.flush()
+    }
+
+    /// Every row in the file, the writer ended.
+    fn finish(self) -> Result<(), String> {
+        self.writer.finish()
     }
 
     /// How far the run got, in case it is killed: the summary says it did not finish.
@@ -176,18 +173,8 @@ impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
 
 impl<P: FnMut(u64, u64)> Sink for CsvSink<'_, P> {
     fn row(&mut self, m: &Master) -> Result<(), String> {
-        self.line.clear();
-        self.line.push_str(self.number.format(m.time()));
-        for c in 0..m.system.components.len() {
-            for &v in m.outputs(c) {
-                self.line.push(',');
-                self.line.push_str(self.number.format(v));
-            }
-        }
-        self.line.push('\n');
-        self.file
-            .write_all(self.line.as_bytes())
-            .map_err(|e| format!("writing the signals: {e}"))
+        let values = (0..m.system.components.len()).flat_map(|c| m.outputs(c).iter().copied());
+        self.writer.row(m.time(), values)
     }
 
     fn stepped(&mut self, master: &Master, k: u64, steps: u64) -> Result<(), String> {
@@ -246,8 +233,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
     let mut sink = CsvSink::new(&signals, episode.master(), &mut summary, &opts.out, progress)?;
     sink.provisional(episode.master())?;
     let outcome = episode.run(&mut sink, opts.stop.as_deref())?;
-    sink.flush()?;
-    drop(sink);
+    sink.finish()?;
     let recorded = &outcome.signals;
     let error = match &outcome.end {
         End::Completed | End::Fell => None,
