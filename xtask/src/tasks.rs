@@ -15,13 +15,17 @@ fn python() -> PathBuf {
     }
 }
 
-fn check_python_packages() -> Result<()> {
-    let ok = Command::new(python())
-        .args(["-c", "import fmpy, pytest, matplotlib"])
+/// Whether the project's Python imports `modules` (a comma-separated list).
+fn python_has(modules: &str) -> bool {
+    Command::new(python())
+        .args(["-c", &format!("import {modules}")])
         .status()
         .map(|s| s.success())
-        .unwrap_or(false);
-    if !ok {
+        .unwrap_or(false)
+}
+
+fn check_python_packages() -> Result<()> {
+    if !python_has("fmpy, pytest, matplotlib") {
         bail!("the Python tools (fmpy, pytest, matplotlib) are missing: run tools/setup.sh first");
     }
     Ok(())
@@ -158,12 +162,7 @@ pub fn peer_bench(peer: &str, model: &std::path::Path) -> Result<()> {
             model.display()
         );
     }
-    let has_opensim = Command::new(python())
-        .args(["-c", "import opensim"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if !has_opensim {
+    if !python_has("opensim") {
         run(Command::new(python()).args(["-m", "pip", "install", "opensim==4.6"]))?;
     }
     run(cargo().args(["build", "--release", "-p", "body-fmu", "--example", "bench_body"]))?;
