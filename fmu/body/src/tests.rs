@@ -350,7 +350,7 @@ fn the_body_reports_the_mass_it_is_built_from() {
 /// fails with an error.
 mod fuzz {
     use super::*;
-    use fmi2_export::state::{decode_instance, encode_instance};
+    use fmi2_export::forge::{restore_forged, Forgery};
     use proptest::prelude::*;
 
     fn value() -> impl Strategy<Value = f64> {
@@ -367,29 +367,8 @@ mod fuzz {
         ) {
             let mut i = instance(&[]);
             run(&mut i, 0.01, 1e-3);
-            let mut saved = decode_instance(i.save_state().bytes(), MODEL.guid).unwrap();
-            for (at, v) in &edits {
-                let n = saved.values.len();
-                saved.values[at % n] = *v;
-            }
-            for (at, b) in &model_edits {
-                let n = saved.model.len();
-                saved.model[at % n] ^= b;
-            }
-            if let Some(c) = cut {
-                let n = saved.model.len();
-                saved.model.truncate(c % n);
-            }
-            let forged = encode_instance(&saved);
-            let before = i.values().clone();
-            if let Ok(snapshot) = Instance::<BodyFmu>::check_serialized(&forged) {
-                if i.restore_state(&snapshot).is_ok() {
-                    let t = i.time();
-                    let _ = i.do_step(t, 1e-3);
-                } else {
-                    prop_assert_eq!(i.values(), &before);
-                }
-            }
+            let forgery = Forgery { values: edits, model_bytes: model_edits, cut };
+            prop_assert_eq!(restore_forged(&mut i, &forgery), Ok(()));
         }
     }
 }

@@ -310,7 +310,7 @@ fn a_tunable_threshold_set_across_its_partner_is_refused_at_the_set() {
 /// accepted steps or fails with an error.
 mod fuzz {
     use super::*;
-    use fmi2_export::state::{decode_instance, encode_instance};
+    use fmi2_export::forge::{restore_forged, Forgery};
     use proptest::prelude::*;
 
     fn stepped() -> Instance<CpgModel> {
@@ -336,33 +336,8 @@ mod fuzz {
             cut in proptest::option::of(any::<usize>()),
         ) {
             let mut i = stepped();
-            let bytes = i.save_state().bytes().to_vec();
-            let mut saved = decode_instance(&bytes, MODEL.guid).unwrap();
-            for (at, v) in &edits {
-                let n = saved.values.len();
-                saved.values[at % n] = *v;
-            }
-            for (at, b) in &model_edits {
-                let n = saved.model.len();
-                saved.model[at % n] ^= b;
-            }
-            if let Some(c) = cut {
-                let n = saved.model.len();
-                saved.model.truncate(c % n);
-            }
-            let forged = encode_instance(&saved);
-            let before = i.values().clone();
-            match fmi2_export::Instance::<CpgModel>::check_serialized(&forged) {
-                Err(_) => {}
-                Ok(snapshot) => {
-                    if i.restore_state(&snapshot).is_ok() {
-                        let t = i.time();
-                        let _ = i.do_step(t, 1e-3);
-                    } else {
-                        prop_assert_eq!(i.values(), &before);
-                    }
-                }
-            }
+            let forgery = Forgery { values: edits, model_bytes: model_edits, cut };
+            prop_assert_eq!(restore_forged(&mut i, &forgery), Ok(()));
         }
     }
 }

@@ -19,6 +19,7 @@
 pub mod api;
 mod export;
 pub mod ffi;
+pub mod forge;
 mod instance;
 pub mod logger;
 mod model;
