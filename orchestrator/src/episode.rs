@@ -64,7 +64,8 @@ pub struct Outcome {
     /// every output over the scenario's own duration (not the overtime)
     pub signals: Signals,
     pub end: End,
-    /// when the body first fell (watched when the system has a body), overtime included
+    /// when the body first fell, overtime included (watched only when the episode stops at a
+    /// fall or runs overtime)
     pub fell_at: Option<f64>,
     /// the master's time at the end
     pub until: f64,
@@ -83,6 +84,8 @@ pub struct Episode<'a> {
     master: Master,
     options: EpisodeOptions,
     extra_steps: usize,
+    /// the scenario's duration with the overtime
+    duration: f64,
     body_weight: Option<f64>,
 }
 
@@ -172,6 +175,7 @@ impl<'a> Episode<'a> {
             master,
             options,
             extra_steps,
+            duration,
             body_weight,
         })
     }
@@ -186,28 +190,24 @@ impl<'a> Episode<'a> {
         &self.master
     }
 
-    /// The fall rule on the body's outputs; an error when a fall must be watched for and the
-    /// system has no body to watch.
+    /// The fall rule on the body's outputs, when the episode stops at a fall or runs past its
+    /// end; an error when the system has no body to watch then.
     fn body_watch(&self) -> Result<Option<BodyWatch>, String> {
-        let must = self.options.stop_at_fall || self.options.overtime;
+        // a run to the end judges its falls from the recorded signals: nothing to watch
+        if !(self.options.stop_at_fall || self.options.overtime) {
+            return Ok(None);
+        }
         let m = &self.master;
-        let Some(body) = m.system.component("body") else {
-            return if must {
-                Err("the system has no component \"body\"".into())
-            } else {
-                Ok(None)
-            };
-        };
+        let body = m
+            .system
+            .component("body")
+            .ok_or("the system has no component \"body\"")?;
         let names = m.output_names(body);
         let find = |n: &str| names.iter().position(|x| x == n);
         let (Some(height), Some(harness), Some(weight)) =
             (find("body.pelvis.ty"), find("body.harness.force"), self.body_weight)
         else {
-            return if must {
-                Err("the body has no body.pelvis.ty, body.harness.force or body.mass to watch for a fall".into())
-            } else {
-                Ok(None)
-            };
+            return Err("the body has no body.pelvis.ty, body.harness.force or body.mass to watch for a fall".into());
         };
         let watch = FallWatch::new(m.outputs(body)[height], &self.scenario.freeze_windows(), weight);
         Ok(Some(BodyWatch {
@@ -227,6 +227,7 @@ impl<'a> Episode<'a> {
             mut master,
             options,
             extra_steps,
+            duration,
             body_weight,
         } = self;
         let names: Vec<String> = (0..master.system.components.len())
@@ -247,7 +248,6 @@ impl<'a> Episode<'a> {
         record(&master, &mut columns, &mut time);
         sink.row(&master)?;
         let steps = (scenario.steps() + extra_steps) as u64;
-        let duration = scenario.duration + extra_steps as f64 * scenario.step;
         // the overtime is not recorded: it only checks that the gait does not end in a fall
         let recorded_until = scenario.start + scenario.duration + 1e-9;
         let (mut end, mut fell_at) = (End::Completed, None);
