@@ -23,7 +23,7 @@
 //! "cpg.gain.ankle.flex" = [0.0, 2.0]
 //! ```
 
-use super::problem::{expand_parameter_files, Also, Combine, ProblemSpec};
+use super::problem::{Also, Combine, ProblemSpec};
 use crate::scenario::{joined, Scenario};
 use crate::scores::Objective;
 use serde::{Deserialize, Serialize};
@@ -162,14 +162,9 @@ impl Recipe {
 
     /// The search problem the recipe describes, its scenario read.
     pub fn spec(&self) -> Result<ProblemSpec, String> {
-        let params = self
-            .parameters
-            .as_ref()
-            .map(|p| expand_parameter_files(p))
-            .transpose()?;
         Ok(ProblemSpec {
             scenario: Scenario::read(&self.scenario)?,
-            params,
+            params: self.parameters.clone(),
             bounds: self.bounds.iter().map(|(n, [lo, hi])| (n.clone(), *lo, *hi)).collect(),
             also: self.also(),
             start_sets: self.start.iter().map(|(c, p)| (c.clone(), p.clone())).collect(),
