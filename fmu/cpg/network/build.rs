@@ -4,6 +4,7 @@
 //! [`Params::validate`] checks, and `Params::get`/`set` by table index (the FMU maps its
 //! parameters through them), so none of these is written by hand.
 
+use fmi2_model_description::codegen::f64_literal;
 use fmi2_model_description::{source, BaseType};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -117,19 +118,19 @@ fn main() {
         let start = v
             .start()
             .unwrap_or_else(|| panic!("{name}: a parameter needs a start value"));
-        let bound = |x: Option<f64>, inf: &str| x.map_or(inf.to_string(), |x| format!("{x:?}"));
         writeln!(
             table,
-            "    Parameter {{ name: {name:?}, start: {start:?}, min: {}, max: {}, unit: {:?}, flag: {flag} }},",
-            bound(v.min(), "f64::NEG_INFINITY"),
-            bound(v.max(), "f64::INFINITY"),
+            "    Parameter {{ name: {name:?}, start: {}, min: {}, max: {}, unit: {:?}, flag: {flag} }},",
+            f64_literal(start),
+            f64_literal(v.min().unwrap_or(f64::NEG_INFINITY)),
+            f64_literal(v.max().unwrap_or(f64::INFINITY)),
             v.unit().unwrap_or("")
         )
         .unwrap();
         let leaf = if flag {
             (start != 0.0).to_string()
         } else {
-            format!("{start:?}")
+            f64_literal(start)
         };
         insert(&mut root, &steps(field), leaf, field);
         if flag {

@@ -30,7 +30,8 @@ pub fn const_name(name: &str) -> String {
     s
 }
 
-fn f64_literal(x: f64) -> String {
+/// A Rust literal of `x` that compiles to the same f64 (the infinities by name).
+pub fn f64_literal(x: f64) -> String {
     if x == f64::INFINITY {
         "f64::INFINITY".into()
     } else if x == f64::NEG_INFINITY {
