@@ -352,9 +352,20 @@ impl Model for BodyFmu {
         } else {
             let low = probe.lowest_foot_point(&q);
             if low < -MAX_INITIAL_PENETRATION {
+                // a shaped ground is named too: a step or slope under the feet is as likely the cause
+                let ground = if probe.params.ground.is_level() {
+                    String::new()
+                } else {
+                    format!(
+                        " (the ground there: ground.step_x = {} m, ground.step_height = {} m, ground.slope = {} rad)",
+                        values.get(vr::GROUND_STEP_X),
+                        values.get(vr::GROUND_STEP_HEIGHT),
+                        values.get(vr::GROUND_SLOPE)
+                    )
+                };
                 return Err(format!(
-                    "the initial pose puts a foot {:.1} cm through the floor (at most {:.0} cm allowed; \
-                     raise init.pelvis_ty or set init.on_ground)",
+                    "the initial pose puts a foot {:.1} cm through the floor{ground} (at most {:.0} cm allowed; \
+                     raise init.pelvis_ty, move the ground or set init.on_ground)",
                     -low * 100.0,
                     MAX_INITIAL_PENETRATION * 100.0
                 ));

@@ -566,6 +566,7 @@ fn the_feet_meet_a_raised_ground_and_a_step_through_them_is_refused() {
     i.enter_initialization_mode().unwrap();
     let e = i.exit_initialization_mode().unwrap_err();
     assert!(e.message.contains("through the floor"), "{}", e.message);
+    assert!(e.message.contains("ground.step_height = 0.08"), "{}", e.message);
 }
 
 #[test]

@@ -63,18 +63,23 @@ struct OracleRow {
     knee_angle_deg: f64,
     ankle_angle_deg: f64,
     muscle: String,
-    mtu_length_m: f64,
+    /// the length of the path OpenSim holds at the pose (its points and wrap arcs): what its
+    /// forces and moment arms act along
+    path_length_m: f64,
     moment_arm_hip_m: f64,
     moment_arm_knee_m: f64,
     moment_arm_ankle_m: f64,
 }
 
-/// Muscles whose OpenSim geometry the model does not reproduce within 2 mm / 3 mm, with the
-/// reason (see fmu/body/README.md). With the Walker knee's motion in the paths (the default),
-/// only the gastrocnemii: their lengths are 2.6 mm (lateral) and 6.2 mm (medial) long already at
-/// the neutral pose, where the knee adds nothing: their two wraps (Gastroc_at_condyles, and
-/// GasMed_at_shank for the medial head) are not reproduced exactly.
-const KNOWN_MISSES: &[&str] = &["gaslat_r", "gasmed_r"];
+/// Muscles whose OpenSim geometry the model does not reproduce within 2 mm / 3 mm with the
+/// Walker knee's motion in the paths (the default): none, at the 67 oracle poses.
+///
+/// The lengths are held to the length of OpenSim's own path (`path_length_m`), not to
+/// `GeometryPath.getLength`: for the gastrocnemii, the only paths with two wraps, OpenSim's
+/// reported length is up to 6.2 mm (medial) and 2.6 mm (lateral) shorter than the path it
+/// holds and applies its forces along (`tools/geometry_oracle.py` writes both); for every
+/// other muscle the two agree to 1 µm.
+const KNOWN_MISSES: &[&str] = &[];
 /// On the pin alone (`walker_knee` off) every muscle that crosses the knee at the back or over
 /// the patella misses: OpenSim's Walker knee translates the tibia up to 6.8 mm and rotates it up
 /// to 15° about its long axis as the knee flexes.
@@ -109,6 +114,7 @@ fn check_against_opensim((d, p): (ModelData, PathModel), known_misses: &[&str]) 
         .unwrap();
     let mut report = Vec::new();
     let mut misses = std::collections::BTreeSet::new();
+    let mut worst = (0.0f64, 0.0f64);
     for r in &rows {
         let m = d
             .muscles
@@ -125,7 +131,7 @@ fn check_against_opensim((d, p): (ModelData, PathModel), known_misses: &[&str]) 
         // OpenSim's moment arm is −∂L/∂q
         let arms = [-s.gradient[hip(0)], -s.gradient[hip(0) + 1], -s.gradient[hip(0) + 2]];
         let want = [r.moment_arm_hip_m, r.moment_arm_knee_m, r.moment_arm_ankle_m];
-        let dl = s.length - r.mtu_length_m;
+        let dl = s.length - r.path_length_m;
         let da: Vec<f64> = arms.iter().zip(&want).map(|(a, b)| a - b).collect();
         let bad = dl.abs() > 2e-3 || da.iter().any(|x| x.abs() > 3e-3);
         report.push(format!(
@@ -143,6 +149,8 @@ fn check_against_opensim((d, p): (ModelData, PathModel), known_misses: &[&str]) 
         if bad {
             misses.insert(r.muscle.clone());
         }
+        worst.0 = worst.0.max(dl.abs());
+        worst.1 = da.iter().fold(worst.1, |w, x| w.max(x.abs()));
         assert!(
             dl.abs() < MISS_BOUNDS.0 && da.iter().all(|x| x.abs() < MISS_BOUNDS.1),
             "{} beyond even the known-miss bounds: {}",
@@ -150,6 +158,12 @@ fn check_against_opensim((d, p): (ModelData, PathModel), known_misses: &[&str]) 
             report.last().unwrap()
         );
     }
+    println!(
+        "{} rows: worst ΔL {:.2} mm, worst Δ moment arm {:.2} mm",
+        rows.len(),
+        worst.0 * 1e3,
+        worst.1 * 1e3
+    );
     let unexpected: Vec<&String> = misses.iter().filter(|m| !known_misses.contains(&m.as_str())).collect();
     assert!(
         unexpected.is_empty(),
