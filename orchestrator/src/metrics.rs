@@ -20,16 +20,24 @@ use std::path::Path;
 
 const JOINTS: [&str; 3] = ["hip", "knee", "ankle"];
 
-/// The human reference: per joint (hip, knee, ankle) the mean over one cycle, N points, degrees.
+/// The human reference: per joint (hip, knee, ankle) the mean over one cycle, N points, degrees;
+/// and the vertical ground force over the cycle from heel strike, N points, body weights.
 #[derive(Debug, Clone)]
 pub struct Reference {
     pub mean: [Vec<f64>; 3],
+    pub grf_vertical: Vec<f64>,
 }
+
+/// Winter's ground forces, beside the kinematics table a [`Reference`] is read from.
+pub const GRF_FILE: &str = "grf_winter_normal_cadence.csv";
+/// Perry's EMG timing ([`read_emg_norms`]), in the same folder.
+pub const EMG_FILE: &str = "emg_onoff_timing_normative.csv";
 
 impl Reference {
     /// Read a reference table (columns: percent of the cycle, then mean, SD, flag for hip, knee
     /// and ankle, as `data/gait/kinematics_winter_normal_cadence.csv`), remove its linear drift
-    /// and resample it to N points.
+    /// and resample it to N points; the ground forces from [`GRF_FILE`] in the same folder
+    /// (percent of the cycle, then the vertical mean in body weights).
     pub fn read(path: &Path) -> Result<Reference, String> {
         let mut r = csv::Reader::from_path(path).map_err(|e| format!("reference {}: {e}", path.display()))?;
         let mut pct = Vec::new();
@@ -43,7 +51,23 @@ impl Reference {
             }
         }
         let mean = cols.map(|c| resample_periodic(&pct, &detrend(&pct, &c)));
-        Ok(Reference { mean })
+        let grf_path = path.with_file_name(GRF_FILE);
+        let mut r = csv::Reader::from_path(&grf_path).map_err(|e| format!("reference {}: {e}", grf_path.display()))?;
+        let (mut pct, mut fy) = (Vec::new(), Vec::new());
+        for rec in r.records() {
+            let rec = rec.map_err(|e| format!("reference {}: {e}", grf_path.display()))?;
+            let f = |i: usize| {
+                rec.get(i)
+                    .and_then(|x| x.parse::<f64>().ok())
+                    .ok_or_else(|| format!("{}: bad number in column {}", grf_path.display(), i + 1))
+            };
+            pct.push(f(0)? / 100.0);
+            fy.push(f(1)?);
+        }
+        Ok(Reference {
+            mean,
+            grf_vertical: resample_periodic(&pct, &fy),
+        })
     }
 }
 
@@ -55,6 +79,51 @@ pub struct EmgMatch {
     pub normative_on: String,
     /// share of the cycle where "activation ≥ 25 % of its in-cycle peak" agrees with the table
     pub agreement: f64,
+    /// the balanced agreement: the mean of the hit rate on the table's "on" bins and the rest
+    /// rate on its "off" bins, "on" meaning activation ≥ 25 % of the in-cycle peak and ≥
+    /// [`EMG_ON_FLOOR`]: a silent or an always-on muscle scores 0.5
+    pub balanced: f64,
+}
+
+/// Activation below this counts as off in [`EmgMatch::balanced`], whatever the muscle's peak: a
+/// muscle idling at the model's floor (0.01) has no timing.
+pub const EMG_ON_FLOOR: f64 = 0.02;
+
+/// The muscle groups whose Perry timing the physiological objective and issue 22's checks judge,
+/// each the muscles of [`EMG_MAP`] it averages.
+pub const EMG_GROUPS: [(&str, &[&str]); 7] = [
+    ("soleus", &["soleus"]),
+    ("gastrocnemii", &["gasmed", "gaslat"]),
+    ("tibialis_anterior", &["tibant"]),
+    ("vasti", &["vasint", "vaslat"]),
+    ("glutei", &["glmax1", "glmax2", "glmax3", "glmed1", "glmed2", "glmed3"]),
+    ("hamstrings", &["bflh", "semimem", "semiten"]),
+    ("iliopsoas", &["iliacus"]),
+];
+
+/// A group's balanced agreement with Perry ([`EmgMatch::balanced`], averaged over its muscles).
+#[derive(Debug, Clone, Serialize)]
+pub struct GroupTiming {
+    pub group: String,
+    pub balanced: f64,
+}
+
+/// The groups of [`EMG_GROUPS`] from the per-muscle matches (a group without a match is left out).
+pub fn group_timing(matches: &[EmgMatch]) -> Vec<GroupTiming> {
+    EMG_GROUPS
+        .iter()
+        .filter_map(|(group, muscles)| {
+            let of: Vec<f64> = matches
+                .iter()
+                .filter(|e| muscles.iter().any(|m| e.muscle == format!("{m}_r")))
+                .map(|e| e.balanced)
+                .collect();
+            (!of.is_empty()).then(|| GroupTiming {
+                group: group.to_string(),
+                balanced: of.iter().sum::<f64>() / of.len() as f64,
+            })
+        })
+        .collect()
 }
 
 /// (our muscle, Perry's name in `emg_onoff_timing_normative.csv`)
@@ -109,6 +178,27 @@ fn on_mask(intervals: &str) -> Option<Vec<bool>> {
     Some(mask)
 }
 
+/// [`EmgMatch::balanced`] of one mean cycle against an on mask.
+fn balanced_agreement(cycle: &[f64], norm: &[bool]) -> f64 {
+    let peak = cycle.iter().cloned().fold(0.0, f64::max);
+    let threshold = (0.25 * peak).max(EMG_ON_FLOOR);
+    let rate = |want: bool| {
+        let bins: Vec<bool> = cycle
+            .iter()
+            .zip(norm)
+            .filter(|(_, n)| **n == want)
+            .map(|(x, _)| (*x >= threshold) == want)
+            .collect();
+        // a table without bins of this kind cannot be missed
+        if bins.is_empty() {
+            1.0
+        } else {
+            bins.iter().filter(|b| **b).count() as f64 / bins.len() as f64
+        }
+    };
+    0.5 * (rate(true) + rate(false))
+}
+
 fn emg_timing(s: &Signals, strikes: &[f64], norms: &[(String, String)]) -> Vec<EmgMatch> {
     let mut out = Vec::new();
     for (ours, perry) in EMG_MAP {
@@ -130,6 +220,7 @@ fn emg_timing(s: &Signals, strikes: &[f64], norms: &[(String, String)]) -> Vec<E
             muscle: format!("{ours}_r"),
             normative_on: on.clone(),
             agreement: agree as f64 / N as f64,
+            balanced: balanced_agreement(&cycle, &norm),
         });
     }
     out
@@ -229,6 +320,14 @@ pub struct GaitMetrics {
     /// activation timing of the right leg against Perry 1992 (empty without complete cycles)
     pub emg_timing: Vec<EmgMatch>,
     pub emg_timing_agreement: f64,
+    /// the balanced agreement of each group of [`EMG_GROUPS`], and their mean (0 without timing)
+    pub emg_groups: Vec<GroupTiming>,
+    pub emg_balanced_agreement: f64,
+    /// Pearson r of the right foot's mean vertical ground force over the cycle (from heel
+    /// strike) with Winter's
+    pub grf_shape: Option<f64>,
+    /// mean of Σ Fmax·a³ over the window (N), when the body reports it
+    pub mean_activation_cubed: Option<f64>,
     /// for each freeze window, how long after its start the body stopped ([`time_to_stop`]; the
     /// window's length if it did not), s: the score's g_stop
     pub freeze_stop_times: Vec<f64>,
@@ -395,6 +494,10 @@ pub fn metrics(
         m.joints = joints;
         m.emg_timing = emg_timing(s, &sr, emg_norms);
         m.emg_timing_agreement = mean(m.emg_timing.iter().map(|e| e.agreement));
+        m.emg_groups = group_timing(&m.emg_timing);
+        if !m.emg_groups.is_empty() {
+            m.emg_balanced_agreement = mean(m.emg_groups.iter().map(|g| g.balanced));
+        }
     }
     if !holds.is_empty() {
         let speed = moving_average(t, g("pelvis.vx")?, 0.5);
@@ -415,6 +518,7 @@ pub fn metrics(
         let (i1, first) = best(&mut over(0, N * 30 / 100));
         let (i2, second) = best(&mut over(N * 30 / 100, N * 65 / 100));
         let dip = cycle[i1..=i2.max(i1)].iter().cloned().fold(f64::INFINITY, f64::min);
+        m.grf_shape = Some(pearson(&cycle, &reference.grf_vertical));
         m.vertical_grf = Some(VerticalGrf {
             peak: idx.iter().map(|&i| fy[i]).fold(f64::NEG_INFINITY, f64::max),
             first_hump: first,
@@ -455,6 +559,9 @@ pub fn metrics(
     // energetics, per kg of the body that ran and per metre it went
     let mass = body_weight / crate::signals::STANDARD_GRAVITY;
     let window_mean = |c: &[f64]| mean(idx.iter().map(|&i| c[i]));
+    if let (Some(cubed), false) = (g("effort.activation_cubed"), idx.is_empty()) {
+        m.mean_activation_cubed = Some(window_mean(cubed));
+    }
     if let (Some(gross), Some(net)) = (g("metabolics.power"), g("metabolics.muscle_power")) {
         if !idx.is_empty() {
             m.metabolic_power = Some(window_mean(gross));
@@ -560,6 +667,37 @@ mod tests {
         for (_, perry) in EMG_MAP {
             assert!(norms.iter().any(|(n, _)| n == perry), "{perry} not in the table");
         }
+    }
+
+    #[test]
+    fn the_balanced_agreement_gives_silent_and_always_on_muscles_one_half() {
+        let norm = on_mask("0-24;94-100").unwrap();
+        let silent = vec![0.01; N];
+        let always = vec![0.8; N];
+        assert_eq!(balanced_agreement(&silent, &norm), 0.5);
+        assert_eq!(balanced_agreement(&always, &norm), 0.5);
+        let exact: Vec<f64> = norm.iter().map(|&on| if on { 0.6 } else { 0.05 }).collect();
+        assert_eq!(balanced_agreement(&exact, &norm), 1.0);
+        let inverse: Vec<f64> = norm.iter().map(|&on| if on { 0.05 } else { 0.6 }).collect();
+        assert_eq!(balanced_agreement(&inverse, &norm), 0.0);
+        // on for half its bins and off everywhere else: hit ½, rest 1
+        let mut half = vec![0.01; N];
+        let on_bins: Vec<usize> = (0..N).filter(|&k| norm[k]).collect();
+        for &k in &on_bins[..on_bins.len() / 2] {
+            half[k] = 0.5;
+        }
+        let b = balanced_agreement(&half, &norm);
+        assert!((b - 0.75).abs() < 0.01, "{b}");
+    }
+
+    #[test]
+    fn the_reference_carries_winters_vertical_ground_force() {
+        let r = reference();
+        assert_eq!(r.grf_vertical.len(), N);
+        // two humps above one body weight around a mid-stance dip, nothing in swing
+        let peak = r.grf_vertical.iter().cloned().fold(0.0, f64::max);
+        assert!((1.0..1.3).contains(&peak), "peak {peak} BW");
+        assert!(r.grf_vertical[30] < 0.9 && r.grf_vertical[80].abs() < 0.02, "{:?}", r.grf_vertical);
     }
 
     #[test]

@@ -449,6 +449,32 @@ fn ground_forces(s: &Signals, dir: &Path, repo: &Path, from: f64) -> Result<Path
     })
 }
 
+/// The right leg's net muscle moment (N·m/kg) and power (W/kg) at hip, knee and ankle over its
+/// cycles, signed as the joint's coordinate (hip and knee flexion, ankle dorsiflexion +). No
+/// human band: Winter's moments and powers are not in `data/` (no machine-readable table under
+/// a licence this project could use was found; see `data/README.md`).
+fn joint_mechanics(s: &Signals, dir: &Path, from: f64) -> Result<PathBuf, String> {
+    let weight = s.body_weight.ok_or("the run's summary records no body weight")?;
+    let mass = weight / crate::signals::STANDARD_GRAVITY;
+    let strikes = right_strikes(s, from)?;
+    let pct: Vec<f64> = (0..=50).map(|p| 2.0 * p as f64).collect();
+    save(&dir.join("joint_mechanics.png"), 1500, 800, |root| {
+        let cells = root.split_evenly((2, 3));
+        for (k, joint) in ["hip", "knee", "ankle"].iter().enumerate() {
+            for (row, (what, unit)) in [("moment", "N·m/kg"), ("power", "W/kg")].iter().enumerate() {
+                let v: Vec<f64> = need(s, &format!("body.joint.{joint}_r.{what}"))?
+                    .iter()
+                    .map(|x| x / mass)
+                    .collect();
+                let cycles = cycles(s, &v, &strikes);
+                let title = format!("right {joint} muscle {what} ({unit}): {} cycles after {from} s", cycles.len());
+                cycle_panel(&cells[3 * row + k], &title, &pct, (&[], &[]), &cycles)?;
+            }
+        }
+        Ok(())
+    })
+}
+
 /// A stick figure every 0.25 s, side by side, muscles coloured by activation (white → red).
 fn filmstrip(s: &Signals, dir: &Path) -> Result<PathBuf, String> {
     let frames: Vec<usize> = {
@@ -658,6 +684,9 @@ pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<Pat
         out.push(pelvis(&s, dir, shade)?);
         out.push(joint_angles(&s, dir, repo, shade, from)?);
         out.push(ground_forces(&s, dir, repo, from)?);
+        if s.get("body.joint.hip_r.moment").is_some() {
+            out.push(joint_mechanics(&s, dir, from)?);
+        }
         out.push(filmstrip(&s, dir)?);
     }
     Ok(out)

@@ -199,7 +199,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
     let settings = settings(&system, scenario)?;
     let scheme = opts.scheme.unwrap_or(scenario.scheme);
     let reference = Reference::read(&opts.reference)?;
-    let emg_norms = crate::metrics::read_emg_norms(&opts.reference.with_file_name("emg_onoff_timing_normative.csv"))?;
+    let emg_norms = crate::metrics::read_emg_norms(&opts.reference.with_file_name(crate::metrics::EMG_FILE))?;
     let wall = Instant::now();
     let options = EpisodeOptions {
         scheme: Some(scheme),

@@ -82,6 +82,21 @@ pub const WALK_SIMILARITY: Hinge = Hinge::at_least(0.76, 0.02);
 pub const WALK_EXCURSION: Hinge = Hinge::at_most(0.075, 0.01);
 pub const WALK_HARNESS: Hinge = Hinge::at_most(0.25, 0.05);
 
+/// [`Objective::Physiological`]: the required speed (issue 22: 1.1–1.4 m/s), ...
+pub const PHYSIOLOGICAL_SPEED_MIN: Hinge = Hinge::at_least(1.1, 0.1);
+pub const PHYSIOLOGICAL_SPEED_MAX: Hinge = Hinge::at_most(1.4, 0.1);
+/// ... the effort: the gross metabolic cost of transport (J/kg/m) halves the score at this value
+/// (issue 22's limit 4.5; humans 3.2–3.6), and Σ Fmax·a³ (N) at this one where a body reports no
+/// metabolic rate ...
+pub const EFFORT_COST_OF_TRANSPORT: f64 = 4.5;
+pub const EFFORT_ACTIVATION_CUBED: f64 = 500.0;
+/// ... the ground force: its peak (body weights; humans 1.1–1.3, a heel-strike transient below
+/// 1.5) ...
+pub const PHYSIOLOGICAL_GRF_PEAK: Hinge = Hinge::at_most(1.5, 0.5);
+/// ... and the gait's phases: stance and double support in % of the cycle (humans 60–62 and 20–25).
+pub const PHYSIOLOGICAL_STANCE: Hinge = Hinge::at_least(57.0, 3.0);
+pub const PHYSIOLOGICAL_DOUBLE_SUPPORT: Hinge = Hinge::at_least(14.0, 5.0);
+
 /// [`freeze_must_hold`]: the freezing checks, each with a margin (a set found at the limit
 /// itself stopped 20 ms inside it, which another start or machine can undo).
 pub const FREEZE_STOP: Hinge = Hinge::at_most(1.9, 0.2);
@@ -156,6 +171,12 @@ pub struct Score {
     /// g_must (1 under the gait score)
     #[serde(skip)]
     pub must_hold: f64,
+    /// [`Objective::Physiological`]'s factors (1 under the other objectives): g_effort, g_grf
+    /// (shape and peak), g_timing (Perry) and g_phases (stance and double support)
+    pub effort: f64,
+    pub ground_force: f64,
+    pub timing: f64,
+    pub phases: f64,
 }
 
 /// What a search maximizes (`gait optimize --objective`): the gait score [`Score`], or the same
@@ -175,6 +196,44 @@ pub enum Objective {
     /// every run by its must-holds alone, the walk's ([`walk_must_hold`]) as the freeze's: 1
     /// when a candidate passes every check with a margin (a search for one set that does both)
     Checks,
+    /// a human-like walk at low effort ([`physiological`]): the gait score's stages, its
+    /// quality S_kin times effort, ground-force shape, muscle timing and gait phases, at 1.1–1.4 m/s
+    Physiological,
+}
+
+/// The factors [`Objective::Physiological`] multiplies into the gait score's last stage, each in
+/// (0, 1]:
+/// - g_effort = 1/(1 + (CoT/4.5 J/kg/m)²), CoT the gross metabolic cost of transport (with no
+///   metabolic rate: 1/(1 + (Σ Fmax·a³ / 500 N)²)): effort is what removes co-contraction
+///   and saturation (`shared/design/physiology.md`); 0.5 at issue 22's limit, 0.64 at a human 3.4;
+/// - g_grf = max(0.05, r_grf) · h(peak; 1.5 BW, 0.5 BW), r_grf the correlation of the right
+///   foot's mean vertical ground force with Winter's over the cycle: two humps and a dip, no
+///   heel-strike spike;
+/// - g_timing = the mean balanced agreement with Perry over the seven groups of
+///   [`crate::metrics::EMG_GROUPS`] (a silent or always-on muscle 0.5, so it never zeroes a
+///   candidate that has not learnt timing yet);
+/// - g_phases = h(−stance; −57 %, 3 %) · h(−double support; −14 %, 5 %).
+///
+/// The required speed: h(−v̄; −1.1, 0.1) · h(v̄; 1.4, 0.1) multiplies the whole, as the
+/// excursion limit (8 cm) and slip limit of [`Objective::Similarity`] do.
+pub fn physiological(m: &GaitMetrics) -> (f64, f64, f64, f64) {
+    let effort = match (m.cost_of_transport, m.mean_activation_cubed) {
+        (Some(cot), _) => 1.0 / (1.0 + (cot / EFFORT_COST_OF_TRANSPORT).powi(2)),
+        (None, Some(cubed)) => 1.0 / (1.0 + (cubed / EFFORT_ACTIVATION_CUBED).powi(2)),
+        (None, None) => 1.0,
+    };
+    let ground_force = match (m.grf_shape, &m.vertical_grf) {
+        (Some(r), Some(v)) => r.max(0.05) * PHYSIOLOGICAL_GRF_PEAK.of(v.peak),
+        _ => 0.05,
+    };
+    let timing = if m.emg_groups.is_empty() {
+        0.5
+    } else {
+        m.emg_balanced_agreement
+    };
+    let phases = PHYSIOLOGICAL_STANCE.of(m.stance_percent.unwrap_or(0.0))
+        * PHYSIOLOGICAL_DOUBLE_SUPPORT.of(m.double_support_percent.unwrap_or(0.0));
+    (effort, ground_force, timing, phases)
 }
 
 /// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
@@ -246,15 +305,27 @@ impl Score {
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = match objective {
             Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / SLIP_SCALE).powi(2)),
-            Objective::Similarity | Objective::MustHold | Objective::Checks => SIMILARITY_SLIP.of(m.stance_foot_slip),
+            Objective::Similarity | Objective::MustHold | Objective::Checks | Objective::Physiological => {
+                SIMILARITY_SLIP.of(m.stance_foot_slip)
+            }
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
         // and the body hanging lower in the harness
-        let must_hold = if objective != Objective::Score && m.freeze_stop_times.is_empty() {
+        let must_hold = if objective == Objective::Physiological && m.freeze_stop_times.is_empty() {
+            PHYSIOLOGICAL_SPEED_MIN.of(m.mean_forward_speed)
+                * PHYSIOLOGICAL_SPEED_MAX.of(m.mean_forward_speed)
+                * SIMILARITY_EXCURSION.of(m.pelvis_vertical_excursion)
+        } else if objective != Objective::Score && m.freeze_stop_times.is_empty() {
             SIMILARITY_SPEED.of(m.mean_forward_speed) * SIMILARITY_EXCURSION.of(m.pelvis_vertical_excursion)
         } else {
             1.0
         };
+        let (effort, ground_force, timing, phases) = if objective == Objective::Physiological {
+            physiological(m)
+        } else {
+            (1.0, 1.0, 1.0, 1.0)
+        };
+        let quality = m.similarity * effort * ground_force * timing * phases;
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);
         let limits = 1.0 / (1.0 + (m.mean_limit_torque / LIMIT_TORQUE_SCALE).powi(2));
@@ -269,7 +340,7 @@ impl Score {
         } else if objective == Objective::Checks {
             walk_must_hold(m, survive, steps)
         } else {
-            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * m.similarity)
+            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * quality)
         };
         Score {
             total,
@@ -281,6 +352,10 @@ impl Score {
             limits,
             stop,
             must_hold,
+            effort,
+            ground_force,
+            timing,
+            phases,
         }
     }
 }

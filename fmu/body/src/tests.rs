@@ -382,6 +382,22 @@ fn the_metabolic_rates_add_up_and_follow_the_excitation() {
         }
         run(&mut i, 0.05, 0.001);
         let rates: Vec<f64> = tables::MUSCLE_METABOLIC_RATE.iter().map(|&r| get(&mut i, r)).collect();
+        // Σ Fmax·a³ from the muscles' own outputs (Fmax = force / normalized force)
+        let cubed: f64 = (0..tables::MUSCLE_ACTIVATION.len())
+            .map(|m| {
+                let (f, n) = (get(&mut i, tables::MUSCLE_FORCE[m]), get(&mut i, tables::MUSCLE_NORMALIZED_FORCE[m]));
+                let a = get(&mut i, tables::MUSCLE_ACTIVATION[m]);
+                if n > 0.0 { f / n * a.powi(3) } else { 0.0 }
+            })
+            .sum();
+        let reported = get(&mut i, vr::EFFORT_ACTIVATION_CUBED);
+        assert!(
+            (cubed - reported).abs() < 1e-6 * reported.max(1.0),
+            "Σ Fmax·a³ {reported} N, from the muscle outputs {cubed} N"
+        );
+        if excitation > 0.0 {
+            assert!(reported > 1.0, "Σ Fmax·a³ {reported} N at excitation {excitation}");
+        }
         let (muscles, total, mass) = (
             get(&mut i, vr::METABOLICS_MUSCLE_POWER),
             get(&mut i, vr::METABOLICS_POWER),

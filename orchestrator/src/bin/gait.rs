@@ -475,6 +475,21 @@ fn run_command(args: RunArgs) -> Result<(), String> {
                 g.peak, g.first_hump, g.second_hump, g.mid_stance_dip
             );
         }
+        if let Some(r) = m.grf_shape {
+            println!("  its shape against Winter's: r = {r:.2}");
+        }
+        if !m.emg_groups.is_empty() {
+            let groups: Vec<String> = m
+                .emg_groups
+                .iter()
+                .map(|g| format!("{} {:.2}", g.group, g.balanced))
+                .collect();
+            println!(
+                "  muscle timing against Perry (balanced; 0.5 = silent or always on): {:.2} — {}",
+                m.emg_balanced_agreement,
+                groups.join(", ")
+            );
+        }
     }
     if !no_plots {
         // a failed or interrupted run is plotted up to where it got

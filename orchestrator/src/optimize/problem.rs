@@ -157,6 +157,8 @@ pub struct Problem {
     pub system_file: PathBuf,
     pub fmu_dir: PathBuf,
     pub reference: Reference,
+    /// Perry's muscle timing, for the objectives that judge it
+    pub emg_norms: Vec<(String, String)>,
     /// the system's component names, by index (settings name their component by its index)
     pub components: Vec<String>,
     /// the scenario's settings (its parameter sets, then its values) under the searched ones
@@ -327,7 +329,7 @@ impl Problem {
         let mut gm: GaitMetrics = metrics(
             &outcome.signals,
             &self.reference,
-            &[],
+            &self.emg_norms,
             sc.scoring_window_start(),
             &sc.freeze_windows(),
         )
@@ -451,6 +453,7 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
         system_file: system_file.clone(),
         fmu_dir: fmu_dir.clone(),
         reference: Reference::read(reference)?,
+        emg_norms: crate::metrics::read_emg_norms(&reference.with_file_name(crate::metrics::EMG_FILE))?,
         components: system.components.iter().map(|c| c.name.clone()).collect(),
         base: base_settings,
         targets,
