@@ -15,6 +15,7 @@ pub mod metrics;
 pub mod motion;
 pub mod optimize;
 pub mod plots;
+pub mod robustness;
 pub mod run;
 pub mod scenario;
 pub mod scores;

@@ -697,7 +697,11 @@ mod tests {
         // two humps above one body weight around a mid-stance dip, nothing in swing
         let peak = r.grf_vertical.iter().cloned().fold(0.0, f64::max);
         assert!((1.0..1.3).contains(&peak), "peak {peak} BW");
-        assert!(r.grf_vertical[30] < 0.9 && r.grf_vertical[80].abs() < 0.02, "{:?}", r.grf_vertical);
+        assert!(
+            r.grf_vertical[30] < 0.9 && r.grf_vertical[80].abs() < 0.02,
+            "{:?}",
+            r.grf_vertical
+        );
     }
 
     #[test]

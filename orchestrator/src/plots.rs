@@ -467,7 +467,10 @@ fn joint_mechanics(s: &Signals, dir: &Path, from: f64) -> Result<PathBuf, String
                     .map(|x| x / mass)
                     .collect();
                 let cycles = cycles(s, &v, &strikes);
-                let title = format!("right {joint} muscle {what} ({unit}): {} cycles after {from} s", cycles.len());
+                let title = format!(
+                    "right {joint} muscle {what} ({unit}): {} cycles after {from} s",
+                    cycles.len()
+                );
                 cycle_panel(&cells[3 * row + k], &title, &pct, (&[], &[]), &cycles)?;
             }
         }

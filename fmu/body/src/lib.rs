@@ -280,7 +280,9 @@ impl Simulation {
             vr::METABOLICS_POWER,
             muscles + v.get(vr::METABOLICS_BASAL_RATE) * self.model.mass(),
         );
-        let cubed = (0..NMUSCLES).map(|m| self.model.muscles[m].max_force * rep.activation[m].powi(3)).sum();
+        let cubed = (0..NMUSCLES)
+            .map(|m| self.model.muscles[m].max_force * rep.activation[m].powi(3))
+            .sum();
         v.set(vr::EFFORT_ACTIVATION_CUBED, cubed);
         v.set(vr::HARNESS_FORCE, rep.harness_force);
         for (k, (name, m)) in rep.markers.iter().enumerate() {

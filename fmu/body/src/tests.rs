@@ -385,9 +385,16 @@ fn the_metabolic_rates_add_up_and_follow_the_excitation() {
         // Σ Fmax·a³ from the muscles' own outputs (Fmax = force / normalized force)
         let cubed: f64 = (0..tables::MUSCLE_ACTIVATION.len())
             .map(|m| {
-                let (f, n) = (get(&mut i, tables::MUSCLE_FORCE[m]), get(&mut i, tables::MUSCLE_NORMALIZED_FORCE[m]));
+                let (f, n) = (
+                    get(&mut i, tables::MUSCLE_FORCE[m]),
+                    get(&mut i, tables::MUSCLE_NORMALIZED_FORCE[m]),
+                );
                 let a = get(&mut i, tables::MUSCLE_ACTIVATION[m]);
-                if n > 0.0 { f / n * a.powi(3) } else { 0.0 }
+                if n > 0.0 {
+                    f / n * a.powi(3)
+                } else {
+                    0.0
+                }
             })
             .sum();
         let reported = get(&mut i, vr::EFFORT_ACTIVATION_CUBED);

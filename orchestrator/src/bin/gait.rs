@@ -34,6 +34,9 @@ enum Command {
     /// Search CPG (or any) parameters with CMA-ES for the best gated gait score: a recipe
     /// (recipes/), or a scenario and the flags that make one
     Optimize(OptimizeArgs),
+    /// Run a scenario again under value draws, pushes, ground steps and body scales, and
+    /// write a table of what walked (robustness.csv, robustness.md)
+    Robustness(RobustnessArgs),
     /// Plot two runs against each other (e.g. normal against freezing)
     Compare {
         a: PathBuf,
@@ -52,6 +55,96 @@ enum Command {
         #[arg(long, default_value = "target/fmu")]
         fmu_dir: PathBuf,
     },
+}
+
+#[derive(clap::Args)]
+struct RobustnessArgs {
+    /// a name from scenarios/ or a .toml file
+    scenario: String,
+    /// output folder (default out/robustness/SCENARIO)
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// replace an existing report
+    #[arg(long)]
+    force: bool,
+    /// value draws per size
+    #[arg(long, default_value_t = 30)]
+    draws: usize,
+    /// shares by which every CPG value moves (uniform in ±size), comma-separated
+    #[arg(long, value_delimiter = ',', default_values_t = vec![0.01, 0.02, 0.05])]
+    sizes: Vec<f64>,
+    /// push force at the pelvis (N, held 0.2 s)
+    #[arg(long, default_value_t = 60.0)]
+    push: f64,
+    /// ground step height (m)
+    #[arg(long, default_value_t = 0.02)]
+    step: f64,
+    /// how long each trial runs (s; default: the scenario's duration)
+    #[arg(long)]
+    seconds: Option<f64>,
+    /// parallel workers (default: the cores; the results do not depend on it)
+    #[arg(long)]
+    workers: Option<usize>,
+    #[arg(long, default_value = "system/SystemStructure.ssd")]
+    system: PathBuf,
+    #[arg(long, default_value = "target/fmu")]
+    fmu_dir: PathBuf,
+    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
+    reference: PathBuf,
+    /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
+    #[arg(long = "params", value_name = "PARAMETER_SETS")]
+    parameter_sets: Vec<String>,
+}
+
+fn robustness_command(args: RobustnessArgs) -> Result<(), String> {
+    use orchestrator::robustness::{report, write, RobustnessOptions};
+    let mut sc = Scenario::read(&scenario_path(&args.scenario))?;
+    sc.override_with(&args.parameter_sets, &[])?;
+    if let Some(seconds) = args.seconds {
+        if !(seconds.is_finite() && seconds > sc.scoring_window_start() - sc.start) {
+            return Err(format!(
+                "--seconds {seconds}: expected a duration past the scoring window's start ({} s)",
+                sc.scoring_window_start() - sc.start
+            ));
+        }
+        sc.duration = (seconds / sc.step).round() * sc.step;
+    }
+    let out = args.out.unwrap_or_else(|| Path::new("out/robustness").join(&sc.name));
+    for f in ["robustness.csv", "robustness.md"] {
+        if out.join(f).exists() && !args.force {
+            return Err(format!("{} exists: give --force to replace it", out.join(f).display()));
+        }
+    }
+    let opts = RobustnessOptions {
+        system: args.system,
+        fmu_dir: args.fmu_dir,
+        reference: args.reference,
+        draws: args.draws,
+        sizes: args.sizes,
+        push: args.push,
+        step: args.step,
+        workers: args
+            .workers
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+    };
+    let results = report(&sc, &opts, |n, total, r| {
+        eprintln!(
+            "[{n}/{total}] {} {}: {}",
+            r.kind,
+            r.value,
+            match (r.fell_at, &r.error) {
+                (_, Some(e)) => format!("did not run: {e}"),
+                (Some(t), None) => format!("fell at {t:.2} s"),
+                (None, None) => format!("walked, {:.2} m/s", r.speed),
+            }
+        )
+    })?;
+    let files = write(&out, &sc.name, &results, args.force)?;
+    print!("{}", orchestrator::robustness::to_markdown(&sc.name, &results));
+    for f in files {
+        println!("  {}", f.display());
+    }
+    Ok(())
 }
 
 #[derive(clap::Args)]
@@ -617,6 +710,7 @@ fn main() -> ExitCode {
 fn real_main() -> Result<(), String> {
     match Cli::parse().command {
         Command::Run(args) => run_command(args),
+        Command::Robustness(args) => robustness_command(args),
         Command::Optimize(args) => optimize_command(args),
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;

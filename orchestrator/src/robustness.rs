@@ -1,0 +1,440 @@
+//! The robustness report (`gait robustness`): one scenario run again under what a gait must
+//! survive, each trial one episode stopped at its first fall:
+//! - **value draws**: every number of the scenario's `cpg` parameter set moved by its own random
+//!   share, uniform in ±size (draws from their own seed stream, so no search's fixed perturbations
+//!   are among them: out of sample);
+//! - **pushes**: ±`push` N at the pelvis for 0.2 s, forward and backward, at 8 phases of the
+//!   nominal run's right stride from its first right heel strike after 4 s;
+//! - **ground steps**: the ground up or down by `step` m, 0.5 m ahead of where the pelvis was at 4 s;
+//! - **body**: total mass and muscle strength ×0.9 and ×1.1.
+//!
+//! A trial walked when it did not fall within the scenario's duration.
+
+use crate::episode::{settings, Episode, EpisodeOptions, NoSink};
+use crate::master::InitialInputs;
+use crate::metrics::{metrics, Reference};
+use crate::scenario::{Scenario, Schedule, ScheduleKind};
+use crate::ssd::SystemStructure;
+use crate::ssv::ParameterSet;
+use crate::system::System;
+use crate::values::Written;
+use std::path::{Path, PathBuf};
+
+/// What the report varies, and where it runs.
+#[derive(Debug, Clone)]
+pub struct RobustnessOptions {
+    pub system: PathBuf,
+    pub fmu_dir: PathBuf,
+    pub reference: PathBuf,
+    /// value draws per size
+    pub draws: usize,
+    /// shares by which each value moves (uniform in ±size)
+    pub sizes: Vec<f64>,
+    /// push force (N), held 0.2 s
+    pub push: f64,
+    /// ground step height (m)
+    pub step: f64,
+    pub workers: usize,
+}
+
+/// The time a push lasts (s).
+pub const PUSH_SECONDS: f64 = 0.2;
+/// Pushes and steps are placed from this time of the nominal run on (s): past the start-up.
+pub const SETTLED_AT: f64 = 4.0;
+
+/// One trial: its kind, the value it varies, and its scenario.
+#[derive(Debug, Clone)]
+pub struct Trial {
+    pub kind: String,
+    pub value: String,
+    pub scenario: Scenario,
+}
+
+/// How a trial went.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct TrialResult {
+    pub kind: String,
+    pub value: String,
+    pub walked: bool,
+    /// when it fell (s), if it did
+    pub fell_at: Option<f64>,
+    /// mean forward speed over the scenario's scoring window (m/s; up to the fall)
+    pub speed: f64,
+    /// why the trial could not run (it counts as not walked)
+    pub error: Option<String>,
+}
+
+/// Run one trial (an episode to the end or the first fall) on `system`.
+fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(TrialResult, System), String> {
+    let sc = &trial.scenario;
+    let all = settings(&system, sc)?;
+    let options = EpisodeOptions {
+        scheme: None,
+        initial_inputs: InitialInputs::FromOutputs,
+        overtime: false,
+        stop_at_fall: true,
+    };
+    let outcome = Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)?;
+    let m = metrics(
+        &outcome.signals,
+        reference,
+        &[],
+        sc.scoring_window_start(),
+        &sc.freeze_windows(),
+    )
+    .ok_or("the run has no body signals")?;
+    let fell_at = outcome.fell_at.or(m.fell.then_some(sc.start + m.time_survived));
+    let result = TrialResult {
+        kind: trial.kind.clone(),
+        value: trial.value.clone(),
+        walked: fell_at.is_none() && outcome.simulated >= outcome.duration - 1e-9,
+        fell_at,
+        speed: m.mean_forward_speed,
+        error: None,
+    };
+    Ok((result, outcome.system))
+}
+
+/// A nominal run's timing: its right stride (s), its first right heel strike after
+/// [`SETTLED_AT`] (s), and the pelvis position at [`SETTLED_AT`] (m).
+pub type Timing = (f64, f64, f64);
+
+/// The nominal run's [`Timing`] (None when it has no two strides after [`SETTLED_AT`]).
+fn timing(system: System, sc: &Scenario) -> Result<(Option<Timing>, System), String> {
+    let all = settings(&system, sc)?;
+    let options = EpisodeOptions {
+        scheme: None,
+        initial_inputs: InitialInputs::FromOutputs,
+        overtime: false,
+        stop_at_fall: true,
+    };
+    let outcome = Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)?;
+    let s = &outcome.signals;
+    let (Some(heel), Some(toe), Some(tx), Some(weight)) = (
+        s.get("body.foot_r.heel.force"),
+        s.get("body.foot_r.toe.force"),
+        s.get("body.pelvis.tx"),
+        s.body_weight,
+    ) else {
+        return Ok((None, outcome.system));
+    };
+    let strikes: Vec<f64> = crate::events::heel_strikes(&s.time, heel, toe, weight)
+        .into_iter()
+        .filter(|t| *t >= SETTLED_AT)
+        .collect();
+    let found = crate::events::mean_stride(&strikes).map(|stride| {
+        let at = s.time.partition_point(|t| *t < SETTLED_AT).min(tx.len() - 1);
+        (stride, strikes[0], tx[at])
+    });
+    Ok((found, outcome.system))
+}
+
+/// The trials of a report on scenario `sc` (the nominal first), given the nominal run's timing;
+/// `real` gives the bounds of each Real parameter of the CPG (flags and integers are not drawn;
+/// a drawn value is clamped into its bounds, which the FMU would refuse to leave).
+pub fn trials(
+    sc: &Scenario,
+    opts: &RobustnessOptions,
+    timing: Option<Timing>,
+    real: &dyn Fn(&str) -> Option<(f64, f64)>,
+) -> Result<Vec<Trial>, String> {
+    let mut out = vec![Trial {
+        kind: "nominal".into(),
+        value: String::new(),
+        scenario: sc.clone(),
+    }];
+    let cpg_file = sc
+        .parameters
+        .get("cpg")
+        .ok_or_else(|| format!("scenario {:?} gives no cpg parameter set to draw values from", sc.name))?;
+    let set = ParameterSet::read(cpg_file)?;
+    for &size in &opts.sizes {
+        if !(size.is_finite() && size > 0.0 && size < 1.0) {
+            return Err(format!("--sizes {size}: expected a share in (0, 1), e.g. 0.05"));
+        }
+        for draw in 0..opts.draws {
+            use rand::{Rng, SeedableRng};
+            // a stream of its own: the searches' perturbations use another seed
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x0b57_ac1e_0000 + draw as u64);
+            let mut trial = sc.clone();
+            for ((name, v), (written, _)) in set.values.iter().zip(&set.written) {
+                let u: f64 = rng.gen_range(-1.0..1.0);
+                if let (Written::Number(_), true, Some((lo, hi))) = (written, *v != 0.0, real(name)) {
+                    let moved = (v * (1.0 + size * u)).clamp(lo, hi);
+                    trial.set.insert(format!("cpg.{name}"), Written::Number(moved));
+                }
+            }
+            out.push(Trial {
+                kind: format!("values ±{}%", size * 100.0),
+                value: format!("draw {draw}"),
+                scenario: trial,
+            });
+        }
+    }
+    let (stride, first, x_settled) = timing.unwrap_or((1.0, SETTLED_AT, 0.0));
+    for sign in [1.0, -1.0] {
+        for phase in 0..8 {
+            let t = first + stride * phase as f64 / 8.0;
+            let mut trial = sc.clone();
+            trial.schedules.retain(|s| s.variable != "body.pelvis.push.x");
+            trial.schedules.push(Schedule {
+                variable: "body.pelvis.push.x".into(),
+                kind: ScheduleKind::PiecewiseConstant,
+                points: vec![(0.0, 0.0), (t, sign * opts.push), (t + PUSH_SECONDS, 0.0)],
+            });
+            out.push(Trial {
+                kind: format!("push {}", if sign > 0.0 { "forward" } else { "backward" }),
+                value: format!("{}% of the stride", phase * 100 / 8),
+                scenario: trial,
+            });
+        }
+    }
+    for sign in [1.0, -1.0] {
+        let mut trial = sc.clone();
+        trial
+            .set
+            .insert("body.ground.step_x".into(), Written::Number(x_settled + 0.5));
+        trial
+            .set
+            .insert("body.ground.step_height".into(), Written::Number(sign * opts.step));
+        out.push(Trial {
+            kind: "ground step".into(),
+            value: format!("{:+.0} cm", sign * opts.step * 100.0),
+            scenario: trial,
+        });
+    }
+    for (name, what) in [("body.scale.mass", "mass"), ("body.scale.strength", "strength")] {
+        for scale in [0.9, 1.1] {
+            let mut trial = sc.clone();
+            trial.set.insert(name.into(), Written::Number(scale));
+            out.push(Trial {
+                kind: what.into(),
+                value: format!("×{scale}"),
+                scenario: trial,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// Run the report on `sc`: the nominal run for the timing, then every trial on `workers`
+/// threads, `progress` told of each result as it comes; the results in trial order.
+pub fn report(
+    sc: &Scenario,
+    opts: &RobustnessOptions,
+    progress: impl Fn(usize, usize, &TrialResult) + Sync,
+) -> Result<Vec<TrialResult>, String> {
+    let reference = Reference::read(&opts.reference)?;
+    let load = || System::load(&SystemStructure::read(&opts.system)?, &opts.fmu_dir);
+    let (timing, system) = timing(load()?, sc)?;
+    let cpg = system.component("cpg").ok_or("the system has no component \"cpg\"")?;
+    let real: std::collections::BTreeMap<String, (f64, f64)> = system.components[cpg]
+        .fmu
+        .description()
+        .variables()
+        .iter()
+        .filter(|v| v.base_type() == Some(fmi2_model_description::BaseType::Real))
+        .map(|v| {
+            let bounds = (v.min().unwrap_or(f64::NEG_INFINITY), v.max().unwrap_or(f64::INFINITY));
+            (v.name.clone(), bounds)
+        })
+        .collect();
+    let trials = trials(sc, opts, timing, &|name| real.get(name).copied())?;
+    let workers = opts.workers.max(1).min(trials.len());
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let mut results: Vec<Option<Result<TrialResult, String>>> = vec![None; trials.len()];
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers)
+            .map(|w| {
+                let (trials, reference, done, progress) = (&trials, &reference, &done, &progress);
+                scope.spawn(move || {
+                    let mut mine = Vec::new();
+                    let mut system = match load() {
+                        Ok(s) => Some(s),
+                        Err(e) => return vec![(w, Err(e))],
+                    };
+                    for k in (w..trials.len()).step_by(workers) {
+                        let Some(sys) = system.take() else { break };
+                        match run_trial(sys, &trials[k], reference) {
+                            Ok((r, sys)) => {
+                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                                progress(n, trials.len(), &r);
+                                mine.push((k, Ok(r)));
+                                system = Some(sys);
+                            }
+                            Err(e) => {
+                                // the report goes on: the trial counts as not walked, with its reason
+                                let r = TrialResult {
+                                    kind: trials[k].kind.clone(),
+                                    value: trials[k].value.clone(),
+                                    walked: false,
+                                    fell_at: None,
+                                    speed: 0.0,
+                                    error: Some(e),
+                                };
+                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                                progress(n, trials.len(), &r);
+                                mine.push((k, Ok(r)));
+                                system = load().ok();
+                            }
+                        }
+                    }
+                    mine
+                })
+            })
+            .collect();
+        for h in handles {
+            for (k, r) in h.join().unwrap_or_default() {
+                results[k] = Some(r);
+            }
+        }
+    });
+    results
+        .into_iter()
+        .enumerate()
+        .map(|(k, r)| r.unwrap_or_else(|| Err(format!("trial {k} did not run"))))
+        .collect()
+}
+
+/// The results as CSV (one row per trial).
+pub fn to_csv(results: &[TrialResult]) -> String {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let _ = w.write_record(["kind", "value", "walked", "fell_at_s", "speed_m_per_s", "error"]);
+    for r in results {
+        let _ = w.write_record([
+            r.kind.clone(),
+            r.value.clone(),
+            r.walked.to_string(),
+            r.fell_at.map_or(String::new(), |t| format!("{t:.3}")),
+            format!("{:.4}", r.speed),
+            r.error.clone().unwrap_or_default(),
+        ]);
+    }
+    String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+}
+
+/// The results summarized per kind as a Markdown table: how many walked, and the earliest fall.
+pub fn to_markdown(name: &str, results: &[TrialResult]) -> String {
+    let mut kinds: Vec<&str> = Vec::new();
+    for r in results {
+        if !kinds.contains(&r.kind.as_str()) {
+            kinds.push(&r.kind);
+        }
+    }
+    let mut s = format!("# Robustness of `{name}`\n\n| trials | walked | earliest fall | falls |\n|---|---|---|---|\n");
+    for kind in kinds {
+        let of: Vec<&TrialResult> = results.iter().filter(|r| r.kind == kind).collect();
+        let walked = of.iter().filter(|r| r.walked).count();
+        let earliest = of.iter().filter_map(|r| r.fell_at).fold(f64::INFINITY, f64::min);
+        let falls: Vec<String> = of
+            .iter()
+            .filter(|r| !r.walked)
+            .map(|r| match (r.fell_at, &r.error) {
+                (Some(t), _) => format!("{} ({t:.2} s)", r.value),
+                (None, Some(_)) => format!("{} (did not run: see the CSV)", r.value),
+                (None, None) => r.value.clone(),
+            })
+            .collect();
+        s.push_str(&format!(
+            "| {kind} | {walked} of {} | {} | {} |\n",
+            of.len(),
+            if earliest.is_finite() {
+                format!("{earliest:.2} s")
+            } else {
+                "—".into()
+            },
+            if falls.is_empty() {
+                "—".into()
+            } else {
+                falls.join(", ")
+            }
+        ));
+    }
+    s
+}
+
+/// Write `robustness.csv` and `robustness.md` into `dir` (created; refused if it holds them
+/// already, unless `force`).
+pub fn write(dir: &Path, name: &str, results: &[TrialResult], force: bool) -> Result<Vec<PathBuf>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
+    let files = [
+        (dir.join("robustness.csv"), to_csv(results)),
+        (dir.join("robustness.md"), to_markdown(name, results)),
+    ];
+    for (path, _) in &files {
+        if path.exists() && !force {
+            return Err(format!("{} exists: give --force to replace it", path.display()));
+        }
+    }
+    for (path, text) in &files {
+        crate::files::write_atomically(path, text.as_bytes())
+            .map_err(|e| format!("writing {}: {e}", path.display()))?;
+    }
+    Ok(files.into_iter().map(|(p, _)| p).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_trials_cover_every_kind_and_the_draws_differ() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/normal.toml");
+        let sc = Scenario::read(Path::new(dir)).unwrap();
+        let opts = RobustnessOptions {
+            system: PathBuf::new(),
+            fmu_dir: PathBuf::new(),
+            reference: PathBuf::new(),
+            draws: 3,
+            sizes: vec![0.05],
+            push: 60.0,
+            step: 0.02,
+            workers: 1,
+        };
+        let bounds = |name: &str| match name {
+            "reflex.enabled" => None,
+            "reflex.ta_offset" => Some((0.3, 0.3)),
+            _ => Some((f64::NEG_INFINITY, f64::INFINITY)),
+        };
+        let t = trials(&sc, &opts, Some((1.1, 4.2, 3.0)), &bounds).unwrap();
+        assert_eq!(
+            t[1].scenario.set.get("cpg.reflex.ta_offset"),
+            Some(&Written::Number(0.3))
+        );
+        assert!(
+            !t[1].scenario.set.contains_key("cpg.reflex.enabled"),
+            "a flag was drawn"
+        );
+        // nominal, 3 draws, 16 pushes, 2 steps, 4 body scales
+        assert_eq!(t.len(), 1 + 3 + 16 + 2 + 4);
+        let draw = |k: usize| t[1 + k].scenario.set.get("cpg.reflex.sol_force").cloned();
+        assert!(draw(0).is_some() && draw(0) != draw(1), "{:?} {:?}", draw(0), draw(1));
+        // each moved by at most 5 %, and not all by the same share
+        let base = ParameterSet::read(&sc.parameters["cpg"]).unwrap();
+        for (name, v) in base.values.iter().filter(|(_, v)| *v != 0.0) {
+            if let Some(Written::Number(x)) = t[1].scenario.set.get(&format!("cpg.{name}")) {
+                assert!((x / v - 1.0).abs() <= 0.05 + 1e-12, "{name}: {v} → {x}");
+            }
+        }
+        // the pushes start at 8 phases of the stride from the first strike
+        let starts: Vec<f64> = t[4..12]
+            .iter()
+            .map(|x| x.scenario.schedules.last().unwrap().points[1].0)
+            .collect();
+        assert!(
+            (starts[0] - 4.2).abs() < 1e-12 && (starts[4] - (4.2 + 0.55)).abs() < 1e-12,
+            "{starts:?}"
+        );
+        assert_eq!(t[12].scenario.schedules.last().unwrap().points[1].1, -60.0);
+        // the step 0.5 m ahead of the pelvis at 4 s
+        assert_eq!(
+            t[20].scenario.set.get("body.ground.step_x"),
+            Some(&Written::Number(3.5))
+        );
+        let bad = RobustnessOptions {
+            sizes: vec![1.5],
+            ..opts
+        };
+        assert!(trials(&sc, &bad, None, &bounds).unwrap_err().contains("--sizes 1.5"));
+    }
+}
