@@ -44,13 +44,14 @@ fn walk_scenario(dir: &Path, name: &str, duration: f64) -> PathBuf {
 }
 
 /// The pictures `gait run` and `gait plot` draw of a run.
-const PLOTS: [&str; 7] = [
+const PLOTS: [&str; 8] = [
     "cpg_layers",
     "sensors",
     "activations",
     "pelvis",
     "joint_angles",
     "ground_forces",
+    "joint_mechanics",
     "filmstrip",
 ];
 
