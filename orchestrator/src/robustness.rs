@@ -64,9 +64,8 @@ pub struct TrialResult {
     pub error: Option<String>,
 }
 
-/// Run one trial (an episode to the end or the first fall) on `system`.
-fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(TrialResult, System), String> {
-    let sc = &trial.scenario;
+/// One episode of `sc` on `system`, to its end or its first fall.
+fn run_to_fall(system: System, sc: &Scenario) -> Result<crate::episode::Outcome, String> {
     let all = settings(&system, sc)?;
     let options = EpisodeOptions {
         scheme: None,
@@ -74,7 +73,13 @@ fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(Tr
         overtime: false,
         stop_at_fall: true,
     };
-    let outcome = Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)?;
+    Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)
+}
+
+/// Run one trial (an episode to the end or the first fall) on `system`.
+fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(TrialResult, System), String> {
+    let sc = &trial.scenario;
+    let outcome = run_to_fall(system, sc)?;
     let m = metrics(
         &outcome.signals,
         reference,
@@ -101,14 +106,7 @@ pub type Timing = (f64, f64, f64);
 
 /// The nominal run's [`Timing`] (None when it has no two strides after [`SETTLED_AT`]).
 fn timing(system: System, sc: &Scenario) -> Result<(Option<Timing>, System), String> {
-    let all = settings(&system, sc)?;
-    let options = EpisodeOptions {
-        scheme: None,
-        initial_inputs: InitialInputs::FromOutputs,
-        overtime: false,
-        stop_at_fall: true,
-    };
-    let outcome = Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)?;
+    let outcome = run_to_fall(system, sc)?;
     let s = &outcome.signals;
     let (Some(heel), Some(toe), Some(tx), Some(weight)) = (
         s.get("body.foot_r.heel.force"),
