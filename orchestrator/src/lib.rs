@@ -25,3 +25,4 @@ pub mod ssp;
 pub mod ssv;
 pub mod system;
 pub mod values;
+pub mod workers;

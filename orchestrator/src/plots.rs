@@ -416,7 +416,7 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)], from
 /// The right foot's ground force over its cycles (vertical and fore-aft, in body weights)
 /// against Winter's mean ± SD (`data/gait/grf_winter_normal_cadence.csv`).
 fn ground_forces(s: &Signals, dir: &Path, repo: &Path, from: f64) -> Result<PathBuf, String> {
-    let path = repo.join("data/gait/grf_winter_normal_cadence.csv");
+    let path = repo.join("data/gait").join(crate::metrics::GRF_FILE);
     let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut human: Vec<[f64; 5]> = Vec::new();
     for rec in r.records() {

@@ -10,22 +10,23 @@
 //!
 //! A trial walked when it did not fall within the scenario's duration.
 
-use crate::episode::{settings, Episode, EpisodeOptions, NoSink};
+use crate::episode::{settings, Episode, EpisodeOptions, NoSink, Outcome};
 use crate::master::InitialInputs;
 use crate::metrics::{metrics, Reference};
+use crate::optimize::problem::Setup;
 use crate::scenario::{Scenario, Schedule, ScheduleKind};
+use crate::signals::Signals;
 use crate::ssd::SystemStructure;
 use crate::ssv::ParameterSet;
 use crate::system::System;
 use crate::values::Written;
+use crate::workers::on_workers;
 use std::path::{Path, PathBuf};
 
 /// What the report varies, and where it runs.
 #[derive(Debug, Clone)]
 pub struct RobustnessOptions {
-    pub system: PathBuf,
-    pub fmu_dir: PathBuf,
-    pub reference: PathBuf,
+    pub setup: Setup,
     /// value draws per size
     pub draws: usize,
     /// shares by which each value moves (uniform in ±size)
@@ -76,10 +77,9 @@ fn run_to_fall(system: System, sc: &Scenario) -> Result<crate::episode::Outcome,
     Episode::new(system, sc, &all, options)?.run(&mut NoSink, None)
 }
 
-/// Run one trial (an episode to the end or the first fall) on `system`.
-fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(TrialResult, System), String> {
+/// How `trial`'s episode went, from its outcome.
+fn judge(trial: &Trial, outcome: &Outcome, reference: &Reference) -> Result<TrialResult, String> {
     let sc = &trial.scenario;
-    let outcome = run_to_fall(system, sc)?;
     let m = metrics(
         &outcome.signals,
         reference,
@@ -89,45 +89,40 @@ fn run_trial(system: System, trial: &Trial, reference: &Reference) -> Result<(Tr
     )
     .ok_or("the run has no body signals")?;
     let fell_at = outcome.fell_at.or(m.fell.then_some(sc.start + m.time_survived));
-    let result = TrialResult {
+    Ok(TrialResult {
         kind: trial.kind.clone(),
         value: trial.value.clone(),
         walked: fell_at.is_none() && outcome.simulated >= outcome.duration - 1e-9,
         fell_at,
         speed: m.mean_forward_speed,
         error: None,
-    };
-    Ok((result, outcome.system))
+    })
 }
 
 /// A nominal run's timing: its right stride (s), its first right heel strike after
 /// [`SETTLED_AT`] (s), and the pelvis position at [`SETTLED_AT`] (m).
 pub type Timing = (f64, f64, f64);
 
-/// The nominal run's [`Timing`] (None when it has no two strides after [`SETTLED_AT`]).
-fn timing(system: System, sc: &Scenario) -> Result<(Option<Timing>, System), String> {
-    let outcome = run_to_fall(system, sc)?;
-    let s = &outcome.signals;
-    let (Some(heel), Some(toe), Some(tx), Some(weight)) = (
-        s.get("body.foot_r.heel.force"),
-        s.get("body.foot_r.toe.force"),
-        s.get("body.pelvis.tx"),
-        s.body_weight,
-    ) else {
-        return Ok((None, outcome.system));
-    };
+/// The nominal run's [`Timing`] from its signals (None when it has no two strides after
+/// [`SETTLED_AT`]).
+fn timing(s: &Signals) -> Option<Timing> {
+    let (heel, toe, tx, weight) = (
+        s.get("body.foot_r.heel.force")?,
+        s.get("body.foot_r.toe.force")?,
+        s.get("body.pelvis.tx")?,
+        s.body_weight?,
+    );
     let strikes: Vec<f64> = crate::events::heel_strikes(&s.time, heel, toe, weight)
         .into_iter()
         .filter(|t| *t >= SETTLED_AT)
         .collect();
-    let found = crate::events::mean_stride(&strikes).map(|stride| {
+    crate::events::mean_stride(&strikes).map(|stride| {
         let at = s.time.partition_point(|t| *t < SETTLED_AT).min(tx.len() - 1);
         (stride, strikes[0], tx[at])
-    });
-    Ok((found, outcome.system))
+    })
 }
 
-/// The trials of a report on scenario `sc` (the nominal first), given the nominal run's timing;
+/// The trials of a report on scenario `sc` besides the nominal run, given its timing;
 /// `real` gives the bounds of each Real parameter of the CPG (flags and integers are not drawn;
 /// a drawn value is clamped into its bounds, which the FMU would refuse to leave).
 pub fn trials(
@@ -136,11 +131,7 @@ pub fn trials(
     timing: Option<Timing>,
     real: &dyn Fn(&str) -> Option<(f64, f64)>,
 ) -> Result<Vec<Trial>, String> {
-    let mut out = vec![Trial {
-        kind: "nominal".into(),
-        value: String::new(),
-        scenario: sc.clone(),
-    }];
+    let mut out = Vec::new();
     let cpg_file = sc
         .parameters
         .get("cpg")
@@ -215,16 +206,24 @@ pub fn trials(
     Ok(out)
 }
 
-/// Run the report on `sc`: the nominal run for the timing, then every trial on `workers`
-/// threads, `progress` told of each result as it comes; the results in trial order.
+/// Run the report on `sc`: the nominal run (a trial, and the timing of the pushes and steps),
+/// then every other trial on `workers` threads, `progress` told of each result as it comes; the
+/// results in trial order, the nominal first.
 pub fn report(
     sc: &Scenario,
     opts: &RobustnessOptions,
     progress: impl Fn(usize, usize, &TrialResult) + Sync,
 ) -> Result<Vec<TrialResult>, String> {
-    let reference = Reference::read(&opts.reference)?;
-    let load = || System::load(&SystemStructure::read(&opts.system)?, &opts.fmu_dir);
-    let (timing, system) = timing(load()?, sc)?;
+    let reference = Reference::read(&opts.setup.reference)?;
+    let load = || System::load(&SystemStructure::read(&opts.setup.system)?, &opts.setup.fmu_dir);
+    let nominal = Trial {
+        kind: "nominal".into(),
+        value: String::new(),
+        scenario: sc.clone(),
+    };
+    let outcome = run_to_fall(load()?, sc)?;
+    let first = judge(&nominal, &outcome, &reference)?;
+    let system = outcome.system;
     let cpg = system.component("cpg").ok_or("the system has no component \"cpg\"")?;
     let real: std::collections::BTreeMap<String, (f64, f64)> = system.components[cpg]
         .fmu
@@ -237,61 +236,48 @@ pub fn report(
             (v.name.clone(), bounds)
         })
         .collect();
-    let trials = trials(sc, opts, timing, &|name| real.get(name).copied())?;
-    let workers = opts.workers.max(1).min(trials.len());
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let mut results: Vec<Option<Result<TrialResult, String>>> = vec![None; trials.len()];
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|w| {
-                let (trials, reference, done, progress) = (&trials, &reference, &done, &progress);
-                scope.spawn(move || {
-                    let mut mine = Vec::new();
-                    let mut system = match load() {
-                        Ok(s) => Some(s),
-                        Err(e) => return vec![(w, Err(e))],
-                    };
-                    for k in (w..trials.len()).step_by(workers) {
-                        let Some(sys) = system.take() else { break };
-                        match run_trial(sys, &trials[k], reference) {
-                            Ok((r, sys)) => {
-                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                                progress(n, trials.len(), &r);
-                                mine.push((k, Ok(r)));
-                                system = Some(sys);
-                            }
-                            Err(e) => {
-                                // the report goes on: the trial counts as not walked, with its reason
-                                let r = TrialResult {
-                                    kind: trials[k].kind.clone(),
-                                    value: trials[k].value.clone(),
-                                    walked: false,
-                                    fell_at: None,
-                                    speed: 0.0,
-                                    error: Some(e),
-                                };
-                                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                                progress(n, trials.len(), &r);
-                                mine.push((k, Ok(r)));
-                                system = load().ok();
-                            }
-                        }
-                    }
-                    mine
-                })
-            })
-            .collect();
-        for h in handles {
-            for (k, r) in h.join().unwrap_or_default() {
-                results[k] = Some(r);
+    let trials = trials(sc, opts, timing(&outcome.signals), &|name| real.get(name).copied())?;
+    let total = trials.len() + 1;
+    progress(1, total, &first);
+    // the nominal run's system serves the first worker
+    let mut systems = vec![system];
+    for _ in 1..opts.workers.max(1).min(trials.len().max(1)) {
+        systems.push(load()?);
+    }
+    let done = std::sync::atomic::AtomicUsize::new(1);
+    let tell = |r: &TrialResult| progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total, r);
+    let runs = on_workers(&mut systems, &trials, &load, &|system, trial: &Trial| {
+        let judged = run_to_fall(system, &trial.scenario)
+            .and_then(|outcome| judge(trial, &outcome, &reference).map(|r| (r, outcome.system)));
+        match judged {
+            Ok((r, system)) => {
+                tell(&r);
+                Ok((r, system))
+            }
+            Err(e) => {
+                // the report goes on: the trial counts as not walked, with its reason
+                tell(&failed(trial, &e));
+                Err(e)
             }
         }
     });
-    results
-        .into_iter()
-        .enumerate()
-        .map(|(k, r)| r.unwrap_or_else(|| Err(format!("trial {k} did not run"))))
-        .collect()
+    let mut results = vec![first];
+    for (trial, run) in trials.iter().zip(runs) {
+        results.push(run.unwrap_or_else(|e| failed(trial, &e)));
+    }
+    Ok(results)
+}
+
+/// A trial that could not run: not walked, with the reason.
+fn failed(trial: &Trial, error: &str) -> TrialResult {
+    TrialResult {
+        kind: trial.kind.clone(),
+        value: trial.value.clone(),
+        walked: false,
+        fell_at: None,
+        speed: 0.0,
+        error: Some(error.to_string()),
+    }
 }
 
 /// The results as CSV (one row per trial).
@@ -351,19 +337,26 @@ pub fn to_markdown(name: &str, results: &[TrialResult]) -> String {
     s
 }
 
-/// Write `robustness.csv` and `robustness.md` into `dir` (created; refused if it holds them
-/// already, unless `force`).
+/// The files a report writes into its folder.
+pub const FILES: [&str; 2] = ["robustness.csv", "robustness.md"];
+
+/// Refuse a folder that holds a report already, unless `force` (checked before the trials run,
+/// and again when they are written).
+pub fn refuse_existing(dir: &Path, force: bool) -> Result<(), String> {
+    match FILES.iter().map(|f| dir.join(f)).find(|p| p.exists()) {
+        Some(path) if !force => Err(format!("{} exists: give --force to replace it", path.display())),
+        _ => Ok(()),
+    }
+}
+
+/// Write [`FILES`] into `dir` (created; refused if it holds them already, unless `force`).
 pub fn write(dir: &Path, name: &str, results: &[TrialResult], force: bool) -> Result<Vec<PathBuf>, String> {
+    refuse_existing(dir, force)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("creating {}: {e}", dir.display()))?;
     let files = [
-        (dir.join("robustness.csv"), to_csv(results)),
-        (dir.join("robustness.md"), to_markdown(name, results)),
+        (dir.join(FILES[0]), to_csv(results)),
+        (dir.join(FILES[1]), to_markdown(name, results)),
     ];
-    for (path, _) in &files {
-        if path.exists() && !force {
-            return Err(format!("{} exists: give --force to replace it", path.display()));
-        }
-    }
     for (path, text) in &files {
         crate::files::write_atomically(path, text.as_bytes())
             .map_err(|e| format!("writing {}: {e}", path.display()))?;
@@ -380,9 +373,11 @@ mod tests {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/normal.toml");
         let sc = Scenario::read(Path::new(dir)).unwrap();
         let opts = RobustnessOptions {
-            system: PathBuf::new(),
-            fmu_dir: PathBuf::new(),
-            reference: PathBuf::new(),
+            setup: Setup {
+                system: PathBuf::new(),
+                fmu_dir: PathBuf::new(),
+                reference: PathBuf::new(),
+            },
             draws: 3,
             sizes: vec![0.05],
             push: 60.0,
@@ -396,26 +391,26 @@ mod tests {
         };
         let t = trials(&sc, &opts, Some((1.1, 4.2, 3.0)), &bounds).unwrap();
         assert_eq!(
-            t[1].scenario.set.get("cpg.reflex.ta_offset"),
+            t[0].scenario.set.get("cpg.reflex.ta_offset"),
             Some(&Written::Number(0.3))
         );
         assert!(
-            !t[1].scenario.set.contains_key("cpg.reflex.enabled"),
+            !t[0].scenario.set.contains_key("cpg.reflex.enabled"),
             "a flag was drawn"
         );
-        // nominal, 3 draws, 16 pushes, 2 steps, 4 body scales
-        assert_eq!(t.len(), 1 + 3 + 16 + 2 + 4);
-        let draw = |k: usize| t[1 + k].scenario.set.get("cpg.reflex.sol_force").cloned();
+        // 3 draws, 16 pushes, 2 steps, 4 body scales (the nominal run is the report's own)
+        assert_eq!(t.len(), 3 + 16 + 2 + 4);
+        let draw = |k: usize| t[k].scenario.set.get("cpg.reflex.sol_force").cloned();
         assert!(draw(0).is_some() && draw(0) != draw(1), "{:?} {:?}", draw(0), draw(1));
         // each moved by at most 5 %, and not all by the same share
         let base = ParameterSet::read(&sc.parameters["cpg"]).unwrap();
         for (name, v) in base.values.iter().filter(|(_, v)| *v != 0.0) {
-            if let Some(Written::Number(x)) = t[1].scenario.set.get(&format!("cpg.{name}")) {
+            if let Some(Written::Number(x)) = t[0].scenario.set.get(&format!("cpg.{name}")) {
                 assert!((x / v - 1.0).abs() <= 0.05 + 1e-12, "{name}: {v} → {x}");
             }
         }
         // the pushes start at 8 phases of the stride from the first strike
-        let starts: Vec<f64> = t[4..12]
+        let starts: Vec<f64> = t[3..11]
             .iter()
             .map(|x| x.scenario.schedules.last().unwrap().points[1].0)
             .collect();
@@ -423,10 +418,10 @@ mod tests {
             (starts[0] - 4.2).abs() < 1e-12 && (starts[4] - (4.2 + 0.55)).abs() < 1e-12,
             "{starts:?}"
         );
-        assert_eq!(t[12].scenario.schedules.last().unwrap().points[1].1, -60.0);
+        assert_eq!(t[11].scenario.schedules.last().unwrap().points[1].1, -60.0);
         // the step 0.5 m ahead of the pelvis at 4 s
         assert_eq!(
-            t[20].scenario.set.get("body.ground.step_x"),
+            t[19].scenario.set.get("body.ground.step_x"),
             Some(&Written::Number(3.5))
         );
         let bad = RobustnessOptions {

@@ -85,12 +85,8 @@ struct RobustnessArgs {
     /// parallel workers (default: the cores; the results do not depend on it)
     #[arg(long)]
     workers: Option<usize>,
-    #[arg(long, default_value = "system/SystemStructure.ssd")]
-    system: PathBuf,
-    #[arg(long, default_value = "target/fmu")]
-    fmu_dir: PathBuf,
-    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-    reference: PathBuf,
+    #[command(flatten)]
+    setup: Setup,
     /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
     #[arg(long = "params", value_name = "PARAMETER_SETS")]
     parameter_sets: Vec<String>,
@@ -110,15 +106,9 @@ fn robustness_command(args: RobustnessArgs) -> Result<(), String> {
         sc.duration = (seconds / sc.step).round() * sc.step;
     }
     let out = args.out.unwrap_or_else(|| Path::new("out/robustness").join(&sc.name));
-    for f in ["robustness.csv", "robustness.md"] {
-        if out.join(f).exists() && !args.force {
-            return Err(format!("{} exists: give --force to replace it", out.join(f).display()));
-        }
-    }
+    orchestrator::robustness::refuse_existing(&out, args.force)?;
     let opts = RobustnessOptions {
-        system: args.system,
-        fmu_dir: args.fmu_dir,
-        reference: args.reference,
+        setup: args.setup,
         draws: args.draws,
         sizes: args.sizes,
         push: args.push,
@@ -245,12 +235,8 @@ struct OptimizeArgs {
     /// continue the search saved in OUT/checkpoint.json
     #[arg(long)]
     resume: bool,
-    #[arg(long, default_value = "system/SystemStructure.ssd")]
-    system: PathBuf,
-    #[arg(long, default_value = "target/fmu")]
-    fmu_dir: PathBuf,
-    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-    reference: PathBuf,
+    #[command(flatten)]
+    setup: Setup,
 }
 
 fn scenario_path(s: &str) -> PathBuf {
@@ -627,9 +613,7 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
         workers,
         out,
         resume,
-        system,
-        fmu_dir,
-        reference,
+        setup,
     } = args;
     let path = optimize_target(&target);
     let (mut recipe, name) = if is_recipe(&path) {
@@ -688,11 +672,6 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
         out,
         resume,
         recipe: Some(recipe.to_portable_toml()?),
-    };
-    let setup = Setup {
-        system,
-        fmu_dir,
-        reference,
     };
     optimize(&recipe, &setup, opts)
 }

@@ -111,12 +111,18 @@ pub fn dimensions(
     Ok(out)
 }
 
-/// Where a search finds its system, FMUs and human reference (the machine's side of a search).
-#[derive(Debug, Clone)]
+/// Where a search (or a robustness report) finds its system, FMUs and human reference (the
+/// machine's side of it); the command-line flags of both.
+#[derive(Debug, Clone, clap::Args)]
 pub struct Setup {
+    /// the system structure
+    #[arg(long, default_value = "system/SystemStructure.ssd")]
     pub system: PathBuf,
+    /// where the FMUs are
+    #[arg(long, default_value = "target/fmu")]
     pub fmu_dir: PathBuf,
-    /// the human reference kinematics for S_kin
+    /// the human reference kinematics for S_kin (its ground forces and EMG timing beside it)
+    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
     pub reference: PathBuf,
 }
 
@@ -329,7 +335,12 @@ impl Problem {
         let mut gm: GaitMetrics = metrics(
             &outcome.signals,
             &self.reference,
-            &self.emg_norms,
+            // the muscle timing is judged by the physiological objective alone
+            if self.objective == Objective::Physiological {
+                &self.emg_norms
+            } else {
+                &[]
+            },
             sc.scoring_window_start(),
             &sc.freeze_windows(),
         )

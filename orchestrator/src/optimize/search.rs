@@ -13,55 +13,9 @@ use std::path::{Path, PathBuf};
 /// Evaluate a generation on `workers` threads, each with its own system (FMU instances); the
 /// results come back in the candidates' order, so the search does not depend on timing.
 pub fn evaluate_all(problem: &Problem, systems: &mut Vec<System>, xs: &[Vec<f64>]) -> Vec<Result<Evaluation, String>> {
-    let workers = systems.len().max(1);
-    let mut results: Vec<Option<Result<Evaluation, String>>> = (0..xs.len()).map(|_| None).collect();
-    let mut pool: Vec<Option<System>> = systems.drain(..).map(Some).collect();
-    std::thread::scope(|scope| {
-        let chunks: Vec<Vec<usize>> = (0..workers).map(|w| (w..xs.len()).step_by(workers).collect()).collect();
-        let handles: Vec<_> = chunks
-            .into_iter()
-            .zip(pool.iter_mut())
-            .map(|(idx, slot)| {
-                let mut system = slot.take().expect("one system per worker");
-                scope.spawn(move || {
-                    let mut out = Vec::new();
-                    for i in idx {
-                        match problem.evaluate(system, &xs[i]) {
-                            Ok((ev, back)) => {
-                                system = back;
-                                out.push((i, Ok(ev)));
-                            }
-                            Err(e) => {
-                                out.push((i, Err(e)));
-                                // the system was consumed by the failure: load a fresh one
-                                match load_system(problem) {
-                                    Ok(s) => system = s,
-                                    Err(e) => return (out, Err(e)),
-                                }
-                            }
-                        }
-                    }
-                    (out, Ok(system))
-                })
-            })
-            .collect();
-        for (h, slot) in handles.into_iter().zip(pool.iter_mut()) {
-            let (out, system) = h
-                .join()
-                .unwrap_or_else(|_| (Vec::new(), Err("a worker panicked".into())));
-            for (i, r) in out {
-                results[i] = Some(r);
-            }
-            if let Ok(s) = system {
-                *slot = Some(s);
-            }
-        }
-    });
-    systems.extend(pool.into_iter().flatten());
-    results
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err("not evaluated (a worker failed)".into())))
-        .collect()
+    crate::workers::on_workers(systems, xs, &|| load_system(problem), &|system, x| {
+        problem.evaluate(system, x)
+    })
 }
 
 pub fn load_system(problem: &Problem) -> Result<System, String> {
