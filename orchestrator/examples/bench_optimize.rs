@@ -12,11 +12,11 @@ use std::time::Instant;
 fn main() -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let sc = Scenario::read(&root.join("scenarios/normal.toml"))?;
-    let setup = Setup {
-        system: root.join("system/SystemStructure.ssd"),
-        fmu_dir: root.join("target/fmu"),
-        reference: root.join("data/gait/kinematics_winter_normal_cadence.csv"),
-    };
+    let setup = Setup::given(
+        &root.join("system/SystemStructure.ssd"),
+        &root.join("target/fmu"),
+        &root.join("data/gait/kinematics_winter_normal_cadence.csv"),
+    );
     let mut p = problem(ProblemSpec::of(sc), &setup)?;
     p.early_stop = false;
     let workers = std::thread::available_parallelism().map_or(1, |n| n.get());

@@ -111,14 +111,13 @@ pub fn settings(system: &System, scenario: &Scenario) -> Result<Vec<Setting>, St
         }
     }
     for (path, written) in &scenario.set {
-        let (c, vr) = system.resolve(path)?;
-        let v = system.components[c].fmu.description().variables()[vr as usize].clone();
+        let (c, v) = system.resolve(path)?;
         let what = format!("set {path}");
-        settable(&what, &v)?;
+        settable(&what, v)?;
         out.push((
             c,
             v.name.clone(),
-            crate::values::for_variable(&what, *written, None, &v)?,
+            crate::values::for_variable(&what, *written, None, v)?,
         ));
     }
     Ok(out)

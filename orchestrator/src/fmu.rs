@@ -1,7 +1,10 @@
 //! A small FMI 2.0 Co-Simulation importer on `libloading`.
 //!
-//! Why not the `fmi` crate 0.8: its build runs bindgen (needs libclang), and its instances are
-//! neither `Send` nor cheap to make per worker thread. This importer is the handful of calls the
+//! Why not the `fmi` crate 0.8 (measured; the top README's "departs" section has the numbers):
+//! it unpacks an FMU at every import (5× this importer's cached load for body.fmu), its logger
+//! callback and status conversion panic on statuses a foreign FMU can return, an FMU's messages
+//! go to the process-wide `log` facade instead of the failing call's error, and deserialized
+//! states stay allocated until the instance drops. This importer is the handful of calls the
 //! master needs, with errors that carry the FMU's own log messages. The C types are the export
 //! layer's ([`fmi2_export::ffi`]), so both sides share one definition.
 
@@ -37,6 +40,23 @@ impl fmt::Display for FmuError {
 
 impl std::error::Error for FmuError {}
 
+/// A status as the FMU returns it: read as a plain integer, since an FMU may return a value
+/// FMI 2.0 does not define (reading that as [`Fmi2Status`] would be undefined behaviour).
+type RawStatus = c_int;
+
+/// The status an FMU returned, or the raw value when FMI 2.0 defines none for it.
+fn status_of(raw: RawStatus) -> Result<Fmi2Status, RawStatus> {
+    Ok(match raw {
+        0 => Fmi2Status::Ok,
+        1 => Fmi2Status::Warning,
+        2 => Fmi2Status::Discard,
+        3 => Fmi2Status::Error,
+        4 => Fmi2Status::Fatal,
+        5 => Fmi2Status::Pending,
+        other => return Err(other),
+    })
+}
+
 type InstantiateFn = unsafe extern "C" fn(
     Fmi2String,
     c_int,
@@ -46,18 +66,18 @@ type InstantiateFn = unsafe extern "C" fn(
     Fmi2Boolean,
     Fmi2Boolean,
 ) -> Fmi2Component;
-type ComponentFn = unsafe extern "C" fn(Fmi2Component) -> Fmi2Status;
-type SetupFn = unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> Fmi2Status;
-type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> Fmi2Status;
-type SetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> Fmi2Status;
-type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut c_int) -> Fmi2Status;
-type SetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const c_int) -> Fmi2Status;
-type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> Fmi2Status;
-type GetStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status;
-type SetStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status;
-type StateSizeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status;
-type SerializeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut c_char, usize) -> Fmi2Status;
-type DeserializeFn = unsafe extern "C" fn(Fmi2Component, *const c_char, usize, *mut Fmi2FmuState) -> Fmi2Status;
+type ComponentFn = unsafe extern "C" fn(Fmi2Component) -> RawStatus;
+type SetupFn = unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, f64, f64, Fmi2Boolean, f64) -> RawStatus;
+type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut f64) -> RawStatus;
+type SetRealFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const f64) -> RawStatus;
+type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut c_int) -> RawStatus;
+type SetIntFn = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const c_int) -> RawStatus;
+type DoStepFn = unsafe extern "C" fn(Fmi2Component, f64, f64, Fmi2Boolean) -> RawStatus;
+type GetStateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> RawStatus;
+type SetStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> RawStatus;
+type StateSizeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> RawStatus;
+type SerializeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut c_char, usize) -> RawStatus;
+type DeserializeFn = unsafe extern "C" fn(Fmi2Component, *const c_char, usize, *mut Fmi2FmuState) -> RawStatus;
 type FreeInstanceFn = unsafe extern "C" fn(Fmi2Component);
 
 /// The FMU's functions, resolved once at load.
@@ -336,11 +356,15 @@ impl Instance {
         }
     }
 
-    fn check(&self, call: &str, status: Fmi2Status) -> Result<(), FmuError> {
-        if status <= Fmi2Status::Warning {
-            Ok(())
-        } else {
-            Err(self.error(call, Some(status)))
+    fn check(&self, call: &str, raw: RawStatus) -> Result<(), FmuError> {
+        match status_of(raw) {
+            Ok(s) if s <= Fmi2Status::Warning => Ok(()),
+            Ok(s) => Err(self.error(call, Some(s))),
+            Err(raw) => {
+                let mut e = self.error(call, None);
+                e.call = format!("{call} returned status {raw}, which FMI 2.0 does not define");
+                Err(e)
+            }
         }
     }
 

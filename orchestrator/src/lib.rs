@@ -9,6 +9,7 @@ pub mod events;
 pub mod files;
 pub mod fmu;
 pub mod fmu_cache;
+pub mod install;
 pub mod json_float;
 pub mod master;
 pub mod metrics;

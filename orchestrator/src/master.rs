@@ -3,10 +3,14 @@
 //!
 //! FMI 2.0 allows no iteration at one time point (no Get after Set without a DoStep), and our
 //! FMUs have no direct feedthrough, so each step is: set inputs → DoStep → read outputs.
+//!
+//! Every Real, Integer, Boolean and Enumeration output is recorded and can be connected
+//! ([`Port`]); values travel as f64 (exact for 32-bit integers). Variables are addressed by value
+//! reference, never by position.
 
 use crate::fmu::{FmuError, Instance, SavedState};
 use crate::scenario::{Schedule, Scheme};
-use crate::system::System;
+use crate::system::{Port, System};
 use fmi2_model_description::{BaseType, Causality};
 
 /// A failure during a run: when, and the FMU's own words.
@@ -53,24 +57,116 @@ pub struct MasterState {
     components: Vec<SavedState>,
 }
 
+/// The value references of one type's variables, and where each value goes (or comes from) in
+/// a component's list of values.
+#[derive(Debug, Clone, Default)]
+struct Typed {
+    vrs: Vec<u32>,
+    positions: Vec<usize>,
+}
+
+impl Typed {
+    fn push(&mut self, vr: u32, position: usize) {
+        self.vrs.push(vr);
+        self.positions.push(position);
+    }
+
+    fn clear(&mut self) {
+        self.vrs.clear();
+        self.positions.clear();
+    }
+}
+
+/// Variables of one component grouped by how FMI 2.0 reads and writes them.
+#[derive(Debug, Clone, Default)]
+struct ByType {
+    real: Typed,
+    integer: Typed,
+    boolean: Typed,
+}
+
+impl ByType {
+    fn typed(&mut self, port: Port) -> &mut Typed {
+        match port {
+            Port::Real => &mut self.real,
+            Port::Integer => &mut self.integer,
+            Port::Boolean => &mut self.boolean,
+        }
+    }
+
+    /// Only Reals, in the order of the values: one `fmi2GetReal` straight into them.
+    fn reals_in_order(&self) -> bool {
+        self.integer.vrs.is_empty()
+            && self.boolean.vrs.is_empty()
+            && self.real.positions.iter().enumerate().all(|(i, &p)| i == p)
+    }
+
+    fn clear(&mut self) {
+        self.real.clear();
+        self.integer.clear();
+        self.boolean.clear();
+    }
+}
+
+/// One component's recorded outputs: every output a [`Port`] can carry, in the order of its
+/// model description.
+#[derive(Debug, Clone)]
+struct Outputs {
+    names: Vec<String>,
+    vrs: Vec<u32>,
+    reads: ByType,
+    direct: bool,
+}
+
+impl Outputs {
+    fn of(component: &crate::system::LoadedComponent) -> Outputs {
+        let mut names = Vec::new();
+        let mut vrs = Vec::new();
+        let mut reads = ByType::default();
+        for v in component.fmu.description().variables() {
+            let Some(port) = Port::of(v).filter(|_| v.causality == Causality::Output) else {
+                continue;
+            };
+            reads.typed(port).push(v.value_reference, names.len());
+            names.push(format!("{}.{}", component.name, v.name));
+            vrs.push(v.value_reference);
+        }
+        let direct = reads.reals_in_order();
+        Outputs {
+            names,
+            vrs,
+            reads,
+            direct,
+        }
+    }
+}
+
+/// Buffers for one call per type, reused every step.
+#[derive(Debug, Default)]
+struct Scratch {
+    writes: ByType,
+    real: Vec<f64>,
+    integer: Vec<i32>,
+    boolean: Vec<bool>,
+}
+
 pub struct Master {
     pub system: System,
     instances: Vec<Instance>,
     config: MasterConfig,
     /// steps taken: the time is config.start + n·step
     n: u64,
-    /// per component: value references of its Real outputs, and their latest values
-    output_vrs: Vec<Vec<u32>>,
+    /// per component: its recorded outputs, and their latest values
+    output_table: Vec<Outputs>,
     outputs: Vec<Vec<f64>>,
     /// per link: index of its source in `outputs[from]`
     link_source: Vec<usize>,
     /// latest value carried by each link
     links: Vec<f64>,
-    /// per component: (link, input vr)
-    inputs: Vec<Vec<(usize, u32)>>,
-    schedules: Vec<(usize, u32, Schedule)>,
-    scratch_vrs: Vec<u32>,
-    scratch_values: Vec<f64>,
+    /// per component: (link, input vr, type)
+    inputs: Vec<Vec<(usize, u32, Port)>>,
+    schedules: Vec<(usize, u32, Port, Schedule)>,
+    scratch: Scratch,
     /// wall time inside each component's FMI calls (set, step, get), for the benchmark
     fmu_seconds: Vec<f64>,
 }
@@ -93,8 +189,14 @@ impl Master {
         let err = |m: String| RunError { time: t0, message: m };
         let mut resolved = Vec::new();
         for s in schedules {
-            let (c, vr) = system.resolve(&s.variable).map_err(err)?;
-            let v = &system.components[c].fmu.description().variables()[vr as usize];
+            let (c, v) = system.resolve(&s.variable).map_err(err)?;
+            let vr = v.value_reference;
+            let Some(port) = Port::of(v) else {
+                return Err(err(format!(
+                    "schedule of {}: a String input cannot follow a schedule",
+                    s.variable
+                )));
+            };
             if v.causality != Causality::Input {
                 return Err(err(format!(
                     "schedule of {}: not an input (causality {:?})",
@@ -107,7 +209,7 @@ impl Master {
                     s.variable
                 )));
             }
-            resolved.push((c, vr, s.clone()));
+            resolved.push((c, vr, port, s.clone()));
         }
         let mut instances = Vec::new();
         for (ci, comp) in system.components.iter().enumerate() {
@@ -134,48 +236,36 @@ impl Master {
             inst.exit_initialization_mode().map_err(|e| fmu_error(t0, e))?;
             instances.push(inst);
         }
-        let output_vrs: Vec<Vec<u32>> = system
-            .components
-            .iter()
-            .map(|c| {
-                c.fmu
-                    .description()
-                    .variables()
-                    .iter()
-                    .filter(|v| v.causality == Causality::Output && v.base_type() == Some(BaseType::Real))
-                    .map(|v| v.value_reference)
-                    .collect()
-            })
-            .collect();
+        let output_table: Vec<Outputs> = system.components.iter().map(Outputs::of).collect();
         let link_source = system
             .links
             .iter()
             .map(|l| {
-                output_vrs[l.from]
+                output_table[l.from]
+                    .vrs
                     .iter()
                     .position(|&v| v == l.from_vr)
-                    .expect("a link starts at a Real output")
+                    .expect("a link starts at a recorded output")
             })
             .collect();
         let mut inputs = vec![Vec::new(); system.components.len()];
         for (i, l) in system.links.iter().enumerate() {
-            inputs[l.to].push((i, l.to_vr));
+            inputs[l.to].push((i, l.to_vr, l.ty));
         }
-        let outputs = output_vrs.iter().map(|v| vec![0.0; v.len()]).collect();
+        let outputs = output_table.iter().map(|o| vec![0.0; o.vrs.len()]).collect();
         let n_links = system.links.len();
         let mut m = Master {
             system,
             instances,
             config,
             n: 0,
-            output_vrs,
+            output_table,
             outputs,
             link_source,
             links: vec![0.0; n_links],
             inputs,
             schedules: resolved,
-            scratch_vrs: Vec::new(),
-            scratch_values: Vec::new(),
+            scratch: Scratch::default(),
             fmu_seconds: Vec::new(),
         };
         m.fmu_seconds = vec![0.0; m.instances.len()];
@@ -199,18 +289,16 @@ impl Master {
         self.n
     }
 
-    /// Latest Real outputs of a component (order of [`Master::output_names`]).
+    /// Latest recorded outputs of a component (order of [`Master::output_names`]; Integers as
+    /// exact values, Booleans as 0 or 1).
     pub fn outputs(&self, c: usize) -> &[f64] {
         &self.outputs[c]
     }
 
-    /// `component.variable` names of every component's Real outputs.
+    /// `component.variable` names of a component's recorded outputs: every Real, Integer,
+    /// Boolean and Enumeration output, in the order of its model description.
     pub fn output_names(&self, c: usize) -> Vec<String> {
-        let comp = &self.system.components[c];
-        self.output_vrs[c]
-            .iter()
-            .map(|&vr| format!("{}.{}", comp.name, comp.fmu.description().variables()[vr as usize].name))
-            .collect()
+        self.output_table[c].names.clone()
     }
 
     /// The body's weight: its FMU's `body.mass` × standard gravity, when the system has a
@@ -234,8 +322,36 @@ impl Master {
 
     fn read_outputs(&mut self, c: usize) -> Result<(), RunError> {
         let t = self.time();
-        let (vrs, out) = (&self.output_vrs[c], &mut self.outputs[c]);
-        self.instances[c].get_real(vrs, out).map_err(|e| fmu_error(t, e))
+        let (table, out) = (&self.output_table[c], &mut self.outputs[c]);
+        let inst = &mut self.instances[c];
+        let reads = &table.reads;
+        if table.direct {
+            return inst.get_real(&reads.real.vrs, out).map_err(|e| fmu_error(t, e));
+        }
+        let s = &mut self.scratch;
+        let fail = |e| fmu_error(t, e);
+        if !reads.real.vrs.is_empty() {
+            s.real.resize(reads.real.vrs.len(), 0.0);
+            inst.get_real(&reads.real.vrs, &mut s.real).map_err(fail)?;
+            for (&p, &x) in reads.real.positions.iter().zip(&s.real) {
+                out[p] = x;
+            }
+        }
+        if !reads.integer.vrs.is_empty() {
+            s.integer.resize(reads.integer.vrs.len(), 0);
+            inst.get_integer(&reads.integer.vrs, &mut s.integer).map_err(fail)?;
+            for (&p, &x) in reads.integer.positions.iter().zip(&s.integer) {
+                out[p] = x as f64;
+            }
+        }
+        if !reads.boolean.vrs.is_empty() {
+            s.boolean.resize(reads.boolean.vrs.len(), false);
+            inst.get_boolean(&reads.boolean.vrs, &mut s.boolean).map_err(fail)?;
+            for (&p, &x) in reads.boolean.positions.iter().zip(&s.boolean) {
+                out[p] = x as u8 as f64;
+            }
+        }
+        Ok(())
     }
 
     fn refresh_links_from(&mut self, c: usize) {
@@ -247,24 +363,42 @@ impl Master {
     }
 
     fn set_inputs(&mut self, c: usize, t: f64) -> Result<(), RunError> {
-        self.scratch_vrs.clear();
-        self.scratch_values.clear();
-        for &(link, vr) in &self.inputs[c] {
-            self.scratch_vrs.push(vr);
-            self.scratch_values.push(self.links[link]);
+        let s = &mut self.scratch;
+        s.writes.clear();
+        s.real.clear();
+        s.integer.clear();
+        s.boolean.clear();
+        // a value per input, in the order of its type's list (Integers and Booleans travel as
+        // exact f64; a schedule's value is rounded for an Integer input)
+        let mut put = |port: Port, vr: u32, x: f64| {
+            let typed = s.writes.typed(port);
+            typed.vrs.push(vr);
+            match port {
+                Port::Real => s.real.push(x),
+                Port::Integer => s.integer.push(x.round() as i32),
+                Port::Boolean => s.boolean.push(x != 0.0),
+            }
+        };
+        for &(link, vr, port) in &self.inputs[c] {
+            put(port, vr, self.links[link]);
         }
-        for (sc, vr, s) in &self.schedules {
+        for (sc, vr, port, schedule) in &self.schedules {
             if *sc == c {
-                self.scratch_vrs.push(*vr);
-                self.scratch_values.push(s.value(t));
+                put(*port, *vr, schedule.value(t));
             }
         }
-        if self.scratch_vrs.is_empty() {
-            return Ok(());
+        let inst = &mut self.instances[c];
+        let fail = |e| fmu_error(t, e);
+        if !s.real.is_empty() {
+            inst.set_real(&s.writes.real.vrs, &s.real).map_err(fail)?;
         }
-        self.instances[c]
-            .set_real(&self.scratch_vrs, &self.scratch_values)
-            .map_err(|e| fmu_error(t, e))
+        if !s.integer.is_empty() {
+            inst.set_integer(&s.writes.integer.vrs, &s.integer).map_err(fail)?;
+        }
+        if !s.boolean.is_empty() {
+            inst.set_boolean(&s.writes.boolean.vrs, &s.boolean).map_err(fail)?;
+        }
+        Ok(())
     }
 
     /// One communication step from t_n to t_{n+1}.

@@ -292,10 +292,9 @@ fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, Stri
 /// One row of the human reference: % of the cycle, mean and SD (degrees) of hip, knee, ankle.
 type ReferenceRow = (f64, [f64; 3], [f64; 3]);
 
-/// The human reference (Winter) on 0..100 % of the cycle.
-fn reference(root: &Path) -> Result<Vec<ReferenceRow>, String> {
-    let path = root.join("data/gait/kinematics_winter_normal_cadence.csv");
-    let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+/// The human reference (Winter) on 0..100 % of the cycle, from its kinematics table.
+fn reference_rows(path: &Path) -> Result<Vec<ReferenceRow>, String> {
+    let mut r = csv::Reader::from_path(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut out = Vec::new();
     for rec in r.records() {
         let rec = rec.map_err(|e| e.to_string())?;
@@ -376,7 +375,7 @@ fn cycle_panel(
     Ok(())
 }
 
-fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)], from: f64) -> Result<PathBuf, String> {
+fn joint_angles(s: &Signals, dir: &Path, reference: &Path, shade: &[(f64, f64)], from: f64) -> Result<PathBuf, String> {
     let deg = 180.0 / std::f64::consts::PI;
     let joints = ["hip", "knee", "ankle"];
     let angle = |j: &str, side: &str| -> Result<Vec<f64>, String> {
@@ -385,7 +384,7 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)], from
             .map(|x| x * deg)
             .collect())
     };
-    let refs = reference(repo)?;
+    let refs = reference_rows(reference)?;
     let strikes = right_strikes(s, from)?;
     save(&dir.join("joint_angles.png"), 1500, 800, |root| {
         let cells = root.split_evenly((2, 3));
@@ -415,8 +414,8 @@ fn joint_angles(s: &Signals, dir: &Path, repo: &Path, shade: &[(f64, f64)], from
 
 /// The right foot's ground force over its cycles (vertical and fore-aft, in body weights)
 /// against Winter's mean ± SD (`data/gait/grf_winter_normal_cadence.csv`).
-fn ground_forces(s: &Signals, dir: &Path, repo: &Path, from: f64) -> Result<PathBuf, String> {
-    let path = repo.join("data/gait").join(crate::metrics::GRF_FILE);
+fn ground_forces(s: &Signals, dir: &Path, reference: &Path, from: f64) -> Result<PathBuf, String> {
+    let path = reference.with_file_name(crate::metrics::GRF_FILE);
     let mut r = csv::Reader::from_path(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let mut human: Vec<[f64; 5]> = Vec::new();
     for rec in r.records() {
@@ -663,9 +662,10 @@ pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<P
     })
 }
 
-/// Draw every plot of a run folder; `shade` marks windows (e.g. θMLR = 5). `repo` is where
-/// `data/gait/` is.
-pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
+/// Draw every plot of a run folder; `shade` marks windows (e.g. θMLR = 5). `reference` is the
+/// human kinematics table (Winter's ground forces beside it), needed only for a run with the
+/// body's signals.
+pub fn plot_run(dir: &Path, reference: Option<&Path>, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
     register_font()?;
     let s = Signals::read_run(dir)?;
     // the cycles from the run's scoring window on
@@ -683,10 +683,12 @@ pub fn plot_run(dir: &Path, repo: &Path, shade: &[(f64, f64)]) -> Result<Vec<Pat
         out.push(sensors(&s, dir, shade)?);
     }
     if s.get("body.pelvis.ty").is_some() {
+        let reference =
+            reference.ok_or("the joint-angle and ground-force plots need the human reference: give --reference")?;
         out.push(activations(&s, dir, shade)?);
         out.push(pelvis(&s, dir, shade)?);
-        out.push(joint_angles(&s, dir, repo, shade, from)?);
-        out.push(ground_forces(&s, dir, repo, from)?);
+        out.push(joint_angles(&s, dir, reference, shade, from)?);
+        out.push(ground_forces(&s, dir, reference, from)?);
         if s.get("body.joint.hip_r.moment").is_some() {
             out.push(joint_mechanics(&s, dir, from)?);
         }

@@ -11,9 +11,9 @@
 //! A trial walked when it did not fall within the scenario's duration.
 
 use crate::episode::{settings, Episode, EpisodeOptions, NoSink, Outcome};
+use crate::install::Setup;
 use crate::master::InitialInputs;
 use crate::metrics::{metrics, Reference};
-use crate::optimize::problem::Setup;
 use crate::scenario::{Scenario, Schedule, ScheduleKind};
 use crate::signals::Signals;
 use crate::ssd::SystemStructure;
@@ -214,8 +214,9 @@ pub fn report(
     opts: &RobustnessOptions,
     progress: impl Fn(usize, usize, &TrialResult) + Sync,
 ) -> Result<Vec<TrialResult>, String> {
-    let reference = Reference::read(&opts.setup.reference)?;
-    let load = || System::load(&SystemStructure::read(&opts.setup.system)?, &opts.setup.fmu_dir);
+    let reference = Reference::read(&opts.setup.reference_file()?)?;
+    let (system_file, fmu_dir) = (opts.setup.system_file()?, opts.setup.fmus()?);
+    let load = || System::load(&SystemStructure::read(&system_file)?, &fmu_dir);
     let nominal = Trial {
         kind: "nominal".into(),
         value: String::new(),
@@ -373,11 +374,7 @@ mod tests {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/normal.toml");
         let sc = Scenario::read(Path::new(dir)).unwrap();
         let opts = RobustnessOptions {
-            setup: Setup {
-                system: PathBuf::new(),
-                fmu_dir: PathBuf::new(),
-                reference: PathBuf::new(),
-            },
+            setup: Setup::default(),
             draws: 3,
             sizes: vec![0.05],
             push: 60.0,

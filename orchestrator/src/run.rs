@@ -3,6 +3,7 @@
 
 use crate::csv_writer::CsvWriter;
 use crate::episode::{settings, End, Episode, EpisodeOptions, Sink};
+use crate::install::Setup;
 use crate::master::{InitialInputs, Master};
 use crate::metrics::{GaitMetrics, Reference};
 use crate::scenario::{Scenario, Scheme};
@@ -14,16 +15,15 @@ use std::time::Instant;
 
 #[derive(Debug, Clone)]
 pub struct RunOptions {
-    pub system: PathBuf,
-    pub fmu_dir: PathBuf,
+    /// the system, its FMUs and the human reference kinematics for the similarity score (the
+    /// EMG timing norms and ground forces are read from the same folder; only for a system with
+    /// a `body`)
+    pub setup: Setup,
     pub out: PathBuf,
     /// replace an existing output folder
     pub force: bool,
     pub scheme: Option<Scheme>,
     pub initial_inputs: InitialInputs,
-    /// the human reference kinematics for the similarity score; the EMG timing norms
-    /// (`emg_onoff_timing_normative.csv`) are read from the same folder
-    pub reference: PathBuf,
     /// when set (by a signal handler), the run stops at the next step and says so
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
 }
@@ -194,12 +194,21 @@ impl<P: FnMut(u64, u64)> Sink for CsvSink<'_, P> {
 /// fails or is interrupted (with `completed: false` and why); while it runs, `summary.json` says
 /// how far it got, so even a killed run leaves a readable folder.
 pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64)) -> Result<Summary, String> {
-    let ssd = SystemStructure::read(&opts.system)?;
-    let system = System::load(&ssd, &opts.fmu_dir)?;
+    let system_file = opts.setup.system_file()?;
+    let ssd = SystemStructure::read(&system_file)?;
+    let system = System::load(&ssd, &opts.setup.fmus()?)?;
     let settings = settings(&system, scenario)?;
     let scheme = opts.scheme.unwrap_or(scenario.scheme);
-    let reference = Reference::read(&opts.reference)?;
-    let emg_norms = crate::metrics::read_emg_norms(&opts.reference.with_file_name(crate::metrics::EMG_FILE))?;
+    // the gait's measures need the human reference; any other system runs without it
+    let (reference, emg_norms) = match system.component("body") {
+        Some(_) => {
+            let file = opts.setup.reference_file()?;
+            let reference = Reference::read(&file)?;
+            let norms = crate::metrics::read_emg_norms(&file.with_file_name(crate::metrics::EMG_FILE))?;
+            (Some(reference), norms)
+        }
+        None => (None, Vec::new()),
+    };
     let wall = Instant::now();
     let options = EpisodeOptions {
         scheme: Some(scheme),
@@ -212,7 +221,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
     let windows = scenario.freeze_windows();
     let mut summary = Summary {
         scenario: scenario.name.clone(),
-        system: opts.system.display().to_string(),
+        system: system_file.display().to_string(),
         scheme: format!("{scheme:?}"),
         start: scenario.start,
         duration: scenario.duration,
@@ -244,7 +253,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
         }
     };
     let window = scenario.scoring_window_start();
-    let metrics = crate::metrics::metrics(recorded, &reference, &emg_norms, window, &windows);
+    let metrics = reference
+        .as_ref()
+        .and_then(|r| crate::metrics::metrics(recorded, r, &emg_norms, window, &windows));
     // the gait metrics hold them already; a run without the body's signals has none of those
     let freezing = match &metrics {
         Some(m) => m.freezes.clone(),

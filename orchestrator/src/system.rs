@@ -1,18 +1,42 @@
 //! A system ready to run: the SSD's components loaded as FMUs and its connections resolved to
 //! value references, every endpoint checked (exists, causality, type) with an error that names it.
+//! Variables are found by name and then addressed by their value reference, never by their
+//! position in the model description (FMI 2.0 does not tie the two).
 
 use crate::fmu::Fmu;
 use crate::ssd::{Kind, SystemStructure};
-use fmi2_model_description::{BaseType, Causality};
+use fmi2_model_description::{BaseType, Causality, ScalarVariable};
 use std::path::{Path, PathBuf};
 
-/// One connection, resolved: output of `from` → input of `to`.
+/// One connection, resolved: output of `from` → input of `to`, both of type `ty`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Link {
     pub from: usize,
     pub from_vr: u32,
     pub to: usize,
     pub to_vr: u32,
+    pub ty: Port,
+}
+
+/// How the master moves a value: every Real, Integer, Boolean and Enumeration variable can be
+/// recorded and connected (as an f64: exact for 32-bit integers); Strings cannot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Port {
+    Real,
+    /// Integer and Enumeration (an enumeration is an Integer to the FMI 2.0 API)
+    Integer,
+    Boolean,
+}
+
+impl Port {
+    pub fn of(v: &ScalarVariable) -> Option<Port> {
+        match v.base_type()? {
+            BaseType::Real => Some(Port::Real),
+            BaseType::Integer => Some(Port::Integer),
+            BaseType::Boolean => Some(Port::Boolean),
+            BaseType::String => None,
+        }
+    }
 }
 
 pub struct LoadedComponent {
@@ -70,7 +94,7 @@ impl System {
                     .find(|(n, _)| n == conn)
                     .map(|(_, k)| k.clone())
             };
-            let check = |comp: usize, conn: &str, want: Causality, kind: Kind| -> Result<u32, String> {
+            let check = |comp: usize, conn: &str, want: Causality, kind: Kind| -> Result<(u32, BaseType), String> {
                 let c = &components[comp];
                 let v = c
                     .fmu
@@ -83,11 +107,19 @@ impl System {
                         c.name, v.causality
                     ));
                 }
-                if v.base_type() != Some(BaseType::Real) {
-                    return Err(format!("{what}: {}.{conn} is not Real", c.name));
-                }
+                let ty = match v.base_type() {
+                    Some(t) if Port::of(v).is_some() => t,
+                    other => {
+                        return Err(format!(
+                            "{what}: {}.{conn} is {}: only Real, Integer, Boolean and Enumeration \
+                             variables can be connected",
+                            c.name,
+                            other.map_or("of no type", |t| t.name())
+                        ))
+                    }
+                };
                 match declared(comp, conn) {
-                    Some(k) if k == kind => Ok(v.value_reference),
+                    Some(k) if k == kind => Ok((v.value_reference, ty)),
                     Some(k) => Err(format!(
                         "{what}: connector {}.{conn} is declared {k:?}, expected {kind:?}",
                         c.name
@@ -95,8 +127,21 @@ impl System {
                     None => Err(format!("{what}: component {:?} declares no connector {conn:?}", c.name)),
                 }
             };
-            let from_vr = check(from, &k.start_connector, Causality::Output, Kind::Output)?;
-            let to_vr = check(to, &k.end_connector, Causality::Input, Kind::Input)?;
+            let (from_vr, from_ty) = check(from, &k.start_connector, Causality::Output, Kind::Output)?;
+            let (to_vr, to_ty) = check(to, &k.end_connector, Causality::Input, Kind::Input)?;
+            if from_ty != to_ty {
+                return Err(format!(
+                    "{what}: types differ: {}.{} is {}, {}.{} is {}",
+                    k.start_element,
+                    k.start_connector,
+                    from_ty.name(),
+                    k.end_element,
+                    k.end_connector,
+                    to_ty.name()
+                ));
+            }
+            let ty =
+                Port::of(components[to].fmu.variable(&k.end_connector).expect("checked above")).expect("checked above");
             if links.iter().any(|l: &Link| l.to == to && l.to_vr == to_vr) {
                 return Err(format!("{what}: the input is already connected"));
             }
@@ -105,6 +150,7 @@ impl System {
                 from_vr,
                 to,
                 to_vr,
+                ty,
             });
         }
         Ok(System {
@@ -118,8 +164,8 @@ impl System {
         self.components.iter().position(|c| c.name == name)
     }
 
-    /// `component.variable` → (component, value reference), or an error naming what is unknown.
-    pub fn resolve(&self, path: &str) -> Result<(usize, u32), String> {
+    /// `component.variable` → (component, its variable), or an error naming what is unknown.
+    pub fn resolve(&self, path: &str) -> Result<(usize, &ScalarVariable), String> {
         let (comp, var) = path
             .split_once('.')
             .ok_or_else(|| format!("{path:?}: expected <component>.<variable>"))?;
@@ -132,6 +178,6 @@ impl System {
             .description()
             .variable(var)
             .ok_or_else(|| format!("{path:?}: component {comp:?} has no variable {var:?}"))?;
-        Ok((c, v.value_reference))
+        Ok((c, v))
     }
 }

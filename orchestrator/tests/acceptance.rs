@@ -2,6 +2,7 @@
 //! (issue 6): `normal` walks, `freezing` stops and restarts. They run the coupled FMUs through
 //! the orchestrator exactly as `gait run` does.
 
+use orchestrator::install::Setup;
 use orchestrator::master::InitialInputs;
 use orchestrator::metrics::{freeze_metrics, metrics, read_emg_norms, Reference};
 use orchestrator::run::{run, RunOptions};
@@ -26,15 +27,17 @@ fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
     }
     let out = std::env::temp_dir().join(format!("gait-acceptance-{name}-{}", std::process::id()));
     let opts = RunOptions {
-        system: root().join("system/SystemStructure.ssd"),
-        fmu_dir: std::env::var_os("GAIT_FMU_DIR")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| root().join("target/fmu")),
+        setup: Setup::given(
+            &root().join("system/SystemStructure.ssd"),
+            &std::env::var_os("GAIT_FMU_DIR")
+                .map(PathBuf::from)
+                .unwrap_or_else(|| root().join("target/fmu")),
+            &root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+        ),
         out: out.clone(),
         force: true,
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
-        reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
         stop: None,
     };
     let summary = run(&sc, &opts, |_, _| ()).unwrap();

@@ -466,3 +466,51 @@ fn a_search_leaves_a_recipe_that_reruns_it_byte_for_byte() {
     );
     assert!(!dir.path().join("no").exists());
 }
+
+#[test]
+fn from_another_folder_the_installation_supplies_the_system_scenarios_and_human_reference() {
+    // no --system, --reference or scenario path: a named scenario and the gait's reference data
+    // come from the installation, not the working directory
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_gait"))
+        .current_dir(dir.path())
+        .args(["run", "normal", "--out", p(&out), "--quiet", "--no-plots"])
+        .arg("--fmu-dir")
+        .arg(fmu_dir())
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(summary["completed"].as_bool().unwrap());
+    assert!(
+        summary["metrics"]["similarity"].as_f64().unwrap() > 0.5,
+        "{}",
+        summary["metrics"]
+    );
+    // a reference given by the user that is not there is refused before anything is made
+    let o = Command::new(env!("CARGO_BIN_EXE_gait"))
+        .current_dir(dir.path())
+        .args([
+            "run",
+            "normal",
+            "--out",
+            "fresh",
+            "--quiet",
+            "--reference",
+            "winter.csv",
+        ])
+        .arg("--fmu-dir")
+        .arg(fmu_dir())
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert!(
+        !o.status.success() && stderr(&o).contains("winter.csv"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("fresh").exists());
+}

@@ -1,5 +1,6 @@
 //! The master algorithm on the project's FMUs (`cargo xtask test` packages them first).
 
+use orchestrator::install::Setup;
 use orchestrator::master::{InitialInputs, Master, MasterConfig};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::{Scenario, Scheme};
@@ -162,13 +163,15 @@ fn bad_systems_are_refused_with_the_culprit_named() {
 
 fn options(out: &Path, system: &Path) -> RunOptions {
     RunOptions {
-        system: system.to_path_buf(),
-        fmu_dir: fmu_dir(),
+        setup: Setup::given(
+            system,
+            &fmu_dir(),
+            &root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+        ),
         out: out.to_path_buf(),
         force: false,
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
-        reference: root().join("data/gait/kinematics_winter_normal_cadence.csv"),
         stop: None,
     }
 }
@@ -263,9 +266,15 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
     let signals = orchestrator::signals::Signals::read_run(&out).unwrap();
     // the summary's metrics come from the values kept in memory: the file must give the same
     let opts = options(&out, &root().join("system/SystemStructure.ssd"));
-    let reference = orchestrator::metrics::Reference::read(&opts.reference).unwrap();
-    let emg = orchestrator::metrics::read_emg_norms(&opts.reference.with_file_name("emg_onoff_timing_normative.csv"))
-        .unwrap();
+    let reference = orchestrator::metrics::Reference::read(&opts.setup.reference_file().unwrap()).unwrap();
+    let emg = orchestrator::metrics::read_emg_norms(
+        &opts
+            .setup
+            .reference_file()
+            .unwrap()
+            .with_file_name("emg_onoff_timing_normative.csv"),
+    )
+    .unwrap();
     let from_file = orchestrator::metrics::metrics(&signals, &reference, &emg, 0.05 / 3.0, &[]);
     assert_eq!(
         serde_json::to_string(&from_file).unwrap(),
@@ -327,7 +336,10 @@ fn a_type_mismatch_is_named() {
         <ssd:Connection startElement="body" startConnector="integrator.steps" endElement="x" endConnector="u"/>
         </ssd:Connections></ssd:System></ssd:SystemStructureDescription>"#;
     let e = load_err(ssd);
-    assert!(e.contains("body.integrator.steps is not Real"), "{e}");
+    assert!(
+        e.contains("types differ: body.integrator.steps is Integer, x.u is Real"),
+        "{e}"
+    );
 }
 
 /// The first step of the split oscillator from x = v = 1, exactly: (x₁, v₁).

@@ -63,11 +63,7 @@ fn problem_from(
 
 /// The committed system and FMUs with this human reference.
 fn setup(reference: &Path) -> Setup {
-    Setup {
-        system: root().join("system/SystemStructure.ssd"),
-        fmu_dir: fmu_dir(),
-        reference: reference.to_path_buf(),
-    }
+    Setup::given(&root().join("system/SystemStructure.ssd"), &fmu_dir(), reference)
 }
 
 fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
@@ -85,13 +81,11 @@ fn opts(out: &Path, generations: u64, resume: bool) -> SearchOptions {
 
 fn run_options(out: &Path) -> RunOptions {
     RunOptions {
-        system: root().join("system/SystemStructure.ssd"),
-        fmu_dir: fmu_dir(),
+        setup: setup(&reference()),
         out: out.to_path_buf(),
         force: false,
         scheme: None,
         initial_inputs: Default::default(),
-        reference: reference(),
         stop: None,
     }
 }

@@ -39,6 +39,13 @@ pub const FMUS: &[FmuCrate] = &[
         lib: "integrator",
         bundle: &[],
     },
+    // a test FMU with Integer and Boolean ports (tests/fmus/counter)
+    FmuCrate {
+        name: "counter",
+        package: "counter-fmu",
+        lib: "counter",
+        bundle: &[],
+    },
 ];
 
 pub fn root() -> PathBuf {

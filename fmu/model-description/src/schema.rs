@@ -279,7 +279,28 @@ impl std::fmt::Display for DescriptionError {
 impl std::error::Error for DescriptionError {}
 
 /// Parse a model description from XML text.
+/// Only the root's `fmiVersion`: read first, so that another version of the standard is named as
+/// such instead of failing on the first attribute FMI 2.0 requires and it lacks.
+#[derive(Deserialize)]
+struct VersionOnly {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: String,
+}
+
 pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
+    if let Ok(VersionOnly { fmi_version }) = quick_xml::de::from_str::<VersionOnly>(xml) {
+        if fmi_version != "2.0" {
+            let standard = match fmi_version.split('.').next() {
+                Some(major) if major.chars().all(|c| c.is_ascii_digit()) && !major.is_empty() => {
+                    format!("an FMI {major} model description")
+                }
+                _ => "not an FMI 2.0 model description".to_string(),
+            };
+            return Err(DescriptionError(format!(
+                "fmiVersion is {fmi_version:?}: {standard}; only FMI 2.0 is read here"
+            )));
+        }
+    }
     let mut md: ModelDescription =
         quick_xml::de::from_str(xml).map_err(|e| DescriptionError(format!("invalid modelDescription: {e}")))?;
     // each enumeration variable carries its declared type's items, so a value can be checked
@@ -376,6 +397,13 @@ impl ModelDescription {
                 if let Some(s) = v.start().filter(|s| v.item(*s).is_none()) {
                     return err(format!("{}: start {s} is not a value of {}", at(), e.declared_type));
                 }
+            }
+            if ty != BaseType::Real && v.variability == Variability::Continuous {
+                return err(format!(
+                    "{}: a {} variable cannot be continuous (FMI 2.0: only a Real can): make it discrete",
+                    at(),
+                    ty.name()
+                ));
             }
             let needs_start = matches!(v.causality, Causality::Input | Causality::Parameter);
             if needs_start && v.start().is_none() && ty != BaseType::String {

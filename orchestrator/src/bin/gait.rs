@@ -2,9 +2,9 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
+use orchestrator::install::Setup;
 use orchestrator::master::InitialInputs;
 use orchestrator::optimize::expand_parameter_files;
-use orchestrator::optimize::problem::Setup;
 use orchestrator::optimize::recipe::{is_recipe, OtherStart, Recipe};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::{Scenario, Scheme};
@@ -45,15 +45,22 @@ enum Command {
         out: PathBuf,
     },
     /// Redraw the plots of a run folder
-    Plot { folder: PathBuf },
+    Plot {
+        folder: PathBuf,
+        /// the human reference kinematics (default: the installation's)
+        #[arg(long)]
+        reference: Option<PathBuf>,
+    },
     /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp runs
     Pack {
         #[arg(long, default_value = "target/gait.ssp")]
         out: PathBuf,
-        #[arg(long, default_value = "system/SystemStructure.ssd")]
-        system: PathBuf,
-        #[arg(long, default_value = "target/fmu")]
-        fmu_dir: PathBuf,
+        /// the system structure (default: the installation's)
+        #[arg(long)]
+        system: Option<PathBuf>,
+        /// where the FMUs are (default: the installation's)
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
     },
 }
 
@@ -146,12 +153,8 @@ struct RunArgs {
     /// replace an existing output folder
     #[arg(long)]
     force: bool,
-    /// the system structure
-    #[arg(long, default_value = "system/SystemStructure.ssd")]
-    system: PathBuf,
-    /// where the FMUs are
-    #[arg(long, default_value = "target/fmu")]
-    fmu_dir: PathBuf,
+    #[command(flatten)]
+    setup: Setup,
     /// override the scenario's coupling scheme
     #[arg(long, value_enum)]
     scheme: Option<SchemeArg>,
@@ -164,9 +167,6 @@ struct RunArgs {
     /// no plots
     #[arg(long)]
     no_plots: bool,
-    /// human reference kinematics for the similarity score
-    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-    reference: PathBuf,
     /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
     #[arg(long = "params")]
     parameter_sets: Vec<String>,
@@ -243,14 +243,10 @@ fn scenario_path(s: &str) -> PathBuf {
     named_file(s, "scenarios")
 }
 
-/// A file given by path, or by a bare name in `folder` (`NAME.toml`).
+/// A file given by path, or by a bare name in `folder` (`NAME.toml`: the working directory's,
+/// else the installation's).
 fn named_file(s: &str, folder: &str) -> PathBuf {
-    let p = Path::new(s);
-    if p.extension().is_some() || p.components().count() > 1 {
-        p.to_path_buf()
-    } else {
-        Path::new(folder).join(format!("{s}.toml"))
-    }
+    orchestrator::install::named(s, folder)
 }
 
 /// What `gait optimize TARGET` names: a recipe file, or a scenario (a bare name is looked up in
@@ -453,13 +449,11 @@ fn run_command(args: RunArgs) -> Result<(), String> {
         scenario,
         out,
         force,
-        system,
-        fmu_dir,
+        setup,
         scheme,
         zero_initial_inputs,
         quiet,
         no_plots,
-        reference,
         parameter_sets,
         values,
     } = args;
@@ -467,8 +461,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
     sc.override_with(&parameter_sets, &values)?;
     let out = out.unwrap_or_else(|| Path::new("out").join(&sc.name));
     let opts = RunOptions {
-        system,
-        fmu_dir,
+        setup: setup.clone(),
         out: out.clone(),
         force,
         scheme: scheme.map(|s| match s {
@@ -480,7 +473,6 @@ fn run_command(args: RunArgs) -> Result<(), String> {
         } else {
             InitialInputs::FromOutputs
         },
-        reference,
         stop: Some(stop_on_signal()?),
     };
     let bar = if quiet {
@@ -572,7 +564,8 @@ fn run_command(args: RunArgs) -> Result<(), String> {
     }
     if !no_plots {
         // a failed or interrupted run is plotted up to where it got
-        match orchestrator::plots::plot_run(&out, Path::new("."), &summary.freeze_windows) {
+        let reference = setup.reference_file().ok();
+        match orchestrator::plots::plot_run(&out, reference.as_deref(), &summary.freeze_windows) {
             Ok(plots) => {
                 orchestrator::run::note_written(&out, &plots)?;
                 for p in plots {
@@ -696,9 +689,15 @@ fn real_main() -> Result<(), String> {
             println!("{}", orchestrator::plots::compare(&a, &b, &out, &windows)?.display());
             Ok(())
         }
-        Command::Plot { folder } => {
+        Command::Plot { folder, reference } => {
             let windows = read_windows(&folder)?;
-            let plots = orchestrator::plots::plot_run(&folder, Path::new("."), &windows)?;
+            let reference = Setup {
+                reference,
+                ..Setup::default()
+            }
+            .reference_file()
+            .ok();
+            let plots = orchestrator::plots::plot_run(&folder, reference.as_deref(), &windows)?;
             if folder.join(orchestrator::run::RUN_MARKER).exists() {
                 orchestrator::run::note_written(&folder, &plots)?;
             }
@@ -708,7 +707,12 @@ fn real_main() -> Result<(), String> {
             Ok(())
         }
         Command::Pack { out, system, fmu_dir } => {
-            orchestrator::ssp::pack(&system, &fmu_dir, &out)?;
+            let setup = Setup {
+                system,
+                fmu_dir,
+                reference: None,
+            };
+            orchestrator::ssp::pack(&setup.system_file()?, &setup.fmus()?, &out)?;
             println!("{}", out.display());
             Ok(())
         }

@@ -71,8 +71,7 @@ pub fn dimensions(
 ) -> Result<Vec<Dimension>, String> {
     let mut out = Vec::new();
     for name in names {
-        let (c, vr) = system.resolve(name)?;
-        let v = &system.components[c].fmu.description().variables()[vr as usize];
+        let (c, v) = system.resolve(name)?;
         if v.causality != fmi2_model_description::Causality::Parameter {
             return Err(format!("{name}: not a parameter (causality {:?})", v.causality));
         }
@@ -111,20 +110,7 @@ pub fn dimensions(
     Ok(out)
 }
 
-/// Where a search (or a robustness report) finds its system, FMUs and human reference (the
-/// machine's side of it); the command-line flags of both.
-#[derive(Debug, Clone, clap::Args)]
-pub struct Setup {
-    /// the system structure
-    #[arg(long, default_value = "system/SystemStructure.ssd")]
-    pub system: PathBuf,
-    /// where the FMUs are
-    #[arg(long, default_value = "target/fmu")]
-    pub fmu_dir: PathBuf,
-    /// the human reference kinematics for S_kin (its ground forces and EMG timing beside it)
-    #[arg(long, default_value = "data/gait/kinematics_winter_normal_cadence.csv")]
-    pub reference: PathBuf,
-}
+pub use crate::install::Setup;
 
 /// What a search varies and how it scores a candidate (a recipe's problem, its files read).
 #[derive(Debug, Clone)]
@@ -387,7 +373,7 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
         objective,
         combine,
     } = spec;
-    let (system_file, fmu_dir, reference) = (&setup.system, &setup.fmu_dir, &setup.reference);
+    let (system_file, fmu_dir, reference) = (&setup.system_file()?, &setup.fmus()?, &setup.reference_file()?);
     let system = System::load(&SystemStructure::read(system_file)?, fmu_dir)?;
     let replace = |sc: &mut Scenario| -> Result<(), String> {
         for (component, file) in &start_sets {
@@ -450,13 +436,8 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
     let targets = dims
         .iter()
         .map(|d| {
-            let (c, vr) = system.resolve(&d.name)?;
-            Ok((
-                c,
-                system.components[c].fmu.description().variables()[vr as usize]
-                    .name
-                    .clone(),
-            ))
+            let (c, v) = system.resolve(&d.name)?;
+            Ok((c, v.name.clone()))
         })
         .collect::<Result<Vec<_>, String>>()?;
     Ok(Problem {
