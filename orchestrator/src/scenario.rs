@@ -50,32 +50,17 @@ pub struct Schedule {
 }
 
 impl Schedule {
-    /// Value at `t`: constant before the first and after the last point.
+    /// Value at `t`: constant before the first and after the last point ([`schedule_table`],
+    /// the evaluation `schedule.fmu` shares).
     pub fn value(&self, t: f64) -> f64 {
-        let p = &self.points;
-        let i = p.partition_point(|(ti, _)| *ti <= t);
-        if i == 0 {
-            return p[0].1;
-        }
-        if i == p.len() || self.kind == ScheduleKind::PiecewiseConstant {
-            return p[i - 1].1;
-        }
-        let ((t0, v0), (t1, v1)) = (p[i - 1], p[i]);
-        v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+        schedule_table::value(&self.points, self.kind == ScheduleKind::PiecewiseLinear, t)
     }
 
     fn check(&self) -> Result<(), String> {
-        let name = &self.variable;
-        if self.points.is_empty() {
-            return Err(format!("schedule of {name}: no points"));
+        match schedule_table::problem(&self.points) {
+            Some(why) => Err(format!("schedule of {}: {why}", self.variable)),
+            None => Ok(()),
         }
-        if let Some((t, v)) = self.points.iter().find(|(t, v)| !t.is_finite() || !v.is_finite()) {
-            return Err(format!("schedule of {name}: point ({t}, {v}) is not finite"));
-        }
-        if self.points.windows(2).any(|w| w[1].0 <= w[0].0) {
-            return Err(format!("schedule of {name}: times must increase"));
-        }
-        Ok(())
     }
 }
 

@@ -82,6 +82,11 @@ impl Signals {
         self.columns.get(name).map(|v| v.as_slice())
     }
 
+    /// Every signal by name, in no particular order.
+    pub fn columns(&self) -> impl Iterator<Item = (&str, &[f64])> {
+        self.columns.iter().map(|(n, v)| (n.as_str(), v.as_slice()))
+    }
+
     /// The samples at times ≤ `end`.
     pub fn until(&self, end: f64) -> Signals {
         let n = self.time.iter().take_while(|t| **t <= end + 1e-9).count();

@@ -130,7 +130,27 @@ impl ParameterSet {
         Self::parse(&xml).map_err(|e| format!("{}: {e}", path.display()))
     }
 
-    /// The file's text; every value is written as a Real with Rust's shortest exact form.
+    /// Values written with their SSV types (an Integer or Boolean as itself).
+    pub fn typed(name: &str, values: Vec<(String, Written)>) -> ParameterSet {
+        let (values, written) = values
+            .into_iter()
+            .map(|(n, w)| {
+                let x = match w {
+                    Written::Number(x) | Written::Integer(x) => x,
+                    Written::Flag(b) => b as u8 as f64,
+                };
+                ((n, x), (w, None))
+            })
+            .unzip();
+        ParameterSet {
+            name: name.into(),
+            values,
+            written,
+        }
+    }
+
+    /// The file's text: each value as it was written (`ssv:Integer`, `ssv:Boolean`, else
+    /// `ssv:Real` with Rust's shortest exact form and its unit).
     pub fn to_xml(&self) -> String {
         let set = XmlSet {
             xmlns: NS_SSV.into(),
@@ -140,11 +160,25 @@ impl ParameterSet {
                 parameter: self
                     .values
                     .iter()
-                    .map(|(n, v)| XmlParameter {
-                        name: n.clone(),
-                        real: Some(XmlValue { value: *v, unit: None }),
-                        integer: None,
-                        boolean: None,
+                    .zip(&self.written)
+                    .map(|((n, v), (written, unit))| {
+                        let (mut real, mut integer, mut boolean) = (None, None, None);
+                        match written {
+                            Written::Integer(_) => integer = Some(XmlValue { value: *v, unit: None }),
+                            Written::Flag(b) => boolean = Some(XmlBool { value: *b }),
+                            Written::Number(_) => {
+                                real = Some(XmlValue {
+                                    value: *v,
+                                    unit: unit.clone(),
+                                })
+                            }
+                        }
+                        XmlParameter {
+                            name: n.clone(),
+                            real,
+                            integer,
+                            boolean,
+                        }
                     })
                     .collect(),
             },
@@ -184,6 +218,27 @@ mod tests {
         );
         let xml = set.to_xml();
         assert!(xml.contains("<ssv:Parameter name=\"a.b\">"), "{xml}");
+        assert_eq!(ParameterSet::parse(&xml).unwrap(), set);
+    }
+
+    #[test]
+    fn typed_values_are_written_as_their_types_and_read_back() {
+        let set = ParameterSet::typed(
+            "t",
+            vec![
+                ("n".into(), Written::Integer(3.0)),
+                ("on".into(), Written::Flag(true)),
+                ("x".into(), Written::Number(0.1)),
+            ],
+        );
+        let xml = set.to_xml();
+        for part in [
+            r#"<ssv:Integer value="3"/>"#,
+            r#"<ssv:Boolean value="true"/>"#,
+            r#"<ssv:Real value="0.1"/>"#,
+        ] {
+            assert!(xml.contains(part), "{xml}");
+        }
         assert_eq!(ParameterSet::parse(&xml).unwrap(), set);
     }
 

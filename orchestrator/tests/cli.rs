@@ -514,3 +514,24 @@ fn from_another_folder_the_installation_supplies_the_system_scenarios_and_human_
     );
     assert!(!dir.path().join("fresh").exists());
 }
+
+#[test]
+fn pack_replaces_an_existing_archive_only_when_told() {
+    let dir = tempfile::tempdir().unwrap();
+    let ssp = dir.path().join("mine.ssp");
+    std::fs::write(&ssp, "a file of the user's").unwrap();
+    let pack = |force: bool| {
+        let mut c = gait(&["pack", "normal", "--out", p(&ssp), "--fmu-dir", p(&fmu_dir())]);
+        if force {
+            c.arg("--force");
+        }
+        output(c)
+    };
+    let o = pack(false);
+    assert!(!o.status.success() && stderr(&o).contains("--force"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&ssp).unwrap(), "a file of the user's");
+    let o = pack(true);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let archive = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
+    assert!(archive.file_names().any(|n| n == "resources/cpg.ssv"));
+}

@@ -32,6 +32,13 @@ pub const FMUS: &[FmuCrate] = &[
             "/usr/lib/x86_64-linux-gnu/libSimTKcommon.so.3.7",
         ],
     },
+    // a signal source for a packed scenario's schedules (fmu/schedule)
+    FmuCrate {
+        name: "schedule",
+        package: "schedule-fmu",
+        lib: "schedule",
+        bundle: &[],
+    },
     // a test FMU for the master algorithms (tests/fmus/integrator)
     FmuCrate {
         name: "integrator",

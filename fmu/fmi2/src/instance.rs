@@ -75,6 +75,8 @@ pub struct Instance<M: Model> {
     start_time: f64,
     stop_time: Option<f64>,
     values: Values,
+    /// The start values (the archive's, [`crate::start_values`]), for fmi2Reset.
+    start: Values,
     /// Parameters or inputs changed in initialization mode since the model last initialized.
     init_dirty: bool,
     model: M,
@@ -82,6 +84,7 @@ pub struct Instance<M: Model> {
 
 impl<M: Model> Instance<M> {
     pub fn new(context: Context, logger: Logger) -> Result<Self, String> {
+        let start = crate::start_values::start_values(M::info(), context.resources.as_deref())?;
         let model = M::new(&context)?;
         Ok(Instance {
             logger,
@@ -90,7 +93,8 @@ impl<M: Model> Instance<M> {
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
-            values: Values::from_start(M::info()),
+            values: start.clone(),
+            start,
             init_dirty: true,
             model,
         })
@@ -182,7 +186,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> CallResult {
         let model = M::new(&self.context).or_else(|e| error(format!("fmi2Reset: {e}")))?;
         self.model = model;
-        self.values = Values::from_start(M::info());
+        self.values = self.start.clone();
         self.mode = Mode::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;

@@ -23,6 +23,7 @@ pub mod forge;
 mod instance;
 pub mod logger;
 mod model;
+mod start_values;
 pub mod state;
 mod variables;
 

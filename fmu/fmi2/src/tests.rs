@@ -17,6 +17,7 @@ static INFO: ModelInfo = ModelInfo {
     model_identifier: "integrator",
     guid: "{test-guid}",
     log_categories: &crate::logger::CATEGORIES,
+    model_description: "",
     variables: &[
         Variable {
             name: "u",
@@ -573,4 +574,53 @@ mod fuzz {
             }
         }
     }
+}
+
+/// The test model's description, its start values written as given.
+fn description(guid: &str, k: &str, g: &str, flag: &str) -> String {
+    format!(
+        r#"<?xml version="1.0"?>
+<fmiModelDescription fmiVersion="2.0" modelName="integrator" guid="{guid}">
+  <CoSimulation modelIdentifier="integrator"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real start="0" min="-10" max="10"/></ScalarVariable>
+    <ScalarVariable name="k" valueReference="1" causality="parameter" variability="fixed"><Real start="{k}"/></ScalarVariable>
+    <ScalarVariable name="g" valueReference="2" causality="parameter" variability="tunable"><Real start="{g}" min="0" max="5"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="3" causality="output" initial="calculated"><Real/></ScalarVariable>
+    <ScalarVariable name="flag" valueReference="4" causality="parameter" variability="tunable"><Boolean start="{flag}"/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure><Outputs><Unknown index="4" dependencies=""/></Outputs></ModelStructure>
+</fmiModelDescription>"#
+    )
+}
+
+#[test]
+fn an_archive_whose_description_was_edited_starts_from_its_start_values() {
+    let dir = std::env::temp_dir().join(format!("fmi2-start-values-{}", std::process::id()));
+    let resources = dir.join("resources");
+    std::fs::create_dir_all(&resources).unwrap();
+    let with = |xml: String| {
+        std::fs::write(dir.join("modelDescription.xml"), xml).unwrap();
+        crate::start_values::start_values(&INFO, Some(&resources))
+    };
+    let v = with(description("{test-guid}", "2.5", "4", "true")).unwrap();
+    assert_eq!((v.get(vr::K), v.get(vr::G), v.get(vr::FLAG)), (2.5, 4.0, 1.0));
+    // no archive description (an importer without a resource location): the built values
+    let built = crate::start_values::start_values(&INFO, None).unwrap();
+    assert_eq!((built.get(vr::K), built.get(vr::G)), (1.0, 1.0));
+    for (xml, named) in [
+        (description("{other}", "1", "1", "false"), "GUID \"{other}\""),
+        (
+            description("{test-guid}", "1", "7", "false"),
+            "start value of \"g\": 7 is outside its range [0, 5]",
+        ),
+        (
+            description("{test-guid}", "1", "1", "false").replace("name=\"flag\"", "name=\"flags\""),
+            "no variable \"flag\"",
+        ),
+    ] {
+        let e = with(xml).unwrap_err();
+        assert!(e.contains(named), "{e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

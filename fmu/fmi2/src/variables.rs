@@ -25,6 +25,9 @@ pub struct ModelInfo {
     pub guid: &'static str,
     pub log_categories: &'static [&'static str],
     pub variables: &'static [Variable],
+    /// The modelDescription.xml the FMU was built with: an archive holding another one (start
+    /// values edited, as `gait pack` does for a scenario) has its start values read from it.
+    pub model_description: &'static str,
 }
 
 impl ModelInfo {

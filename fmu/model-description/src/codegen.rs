@@ -61,6 +61,11 @@ pub fn generate(md: &ModelDescription) -> Result<String, DescriptionError> {
     writeln!(w, "    model_identifier: {:?},", cs.model_identifier).unwrap();
     writeln!(w, "    guid: {:?},", md.guid).unwrap();
     writeln!(w, "    log_categories: &{:?},", md.log_category_names()).unwrap();
+    writeln!(
+        w,
+        "    model_description: include_str!(concat!(env!(\"OUT_DIR\"), \"/modelDescription.xml\")),"
+    )
+    .unwrap();
     writeln!(w, "    variables: &[").unwrap();
     for v in md.variables() {
         let ty = v.base_type().expect("validated");

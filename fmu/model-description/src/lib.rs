@@ -4,21 +4,21 @@
 //! variable names, value references, defaults, ranges and units. This crate
 //! - defines the enums every part of the project shares ([`Causality`], [`Variability`],
 //!   [`Initial`], [`BaseType`]), always available, without XML dependencies;
-//! - with the `xml` feature (default): expands a source into its `modelDescription.xml`
-//!   ([`source::xml`]), parses a model description with serde ([`parse`]),
-//!   checks the project's rules ([`ModelDescription::validate`]) and generates the Rust constants
-//!   an FMU crate compiles against ([`codegen::generate`]), so names and references are never
-//!   retyped by hand.
+//! - with the `schema` feature: parses a model description with serde ([`parse`]) and checks
+//!   the project's rules ([`ModelDescription::validate`]);
+//! - with the `xml` feature (default, and `schema`): expands a source into its
+//!   `modelDescription.xml` ([`source::xml`]) and generates the Rust constants an FMU crate
+//!   compiles against ([`codegen::generate`]), so names and references are never retyped by hand.
 
 use serde::{Deserialize, Serialize};
 
 #[cfg(feature = "xml")]
 pub mod codegen;
-#[cfg(feature = "xml")]
+#[cfg(feature = "schema")]
 mod schema;
 #[cfg(feature = "xml")]
 pub mod source;
-#[cfg(feature = "xml")]
+#[cfg(feature = "schema")]
 pub use schema::*;
 
 /// FMI 2.0 causality of a variable.

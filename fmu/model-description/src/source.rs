@@ -51,6 +51,13 @@ pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     ("logAll", "everything"),
 ];
 
+/// The FMI 3.0 co-simulation capabilities of the same layer (no event mode, no intermediate
+/// updates, no early return).
+const CO_SIMULATION_3: &str = "canHandleVariableCommunicationStepSize=\"true\" \
+    canBeInstantiatedOnlyOncePerProcess=\"false\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" \
+    providesDirectionalDerivatives=\"false\" providesAdjointDerivatives=\"false\" hasEventMode=\"false\" \
+    providesIntermediateUpdate=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\"";
+
 /// The co-simulation capabilities the shared FMI layer gives every FMU.
 const CO_SIMULATION: &str = "canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" \
     canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" \
@@ -287,7 +294,14 @@ impl Source {
     }
 
     /// The type element of one variable (`<Real start=… />`).
+    /// A variable's type element (FMI 2.0: `<Real start=…/>` inside its ScalarVariable) or, for
+    /// FMI 3.0, its element's name and the attributes it adds (`Float64`, ` start=…`).
     fn type_element(&self, v: &Variable) -> Result<String, DescriptionError> {
+        let (ty, attrs) = self.type_attributes(v)?;
+        Ok(format!("<{ty:?}{attrs}/>"))
+    }
+
+    fn type_attributes(&self, v: &Variable) -> Result<(TypeName, String), DescriptionError> {
         let e = v.entry;
         let at = |m: &str| DescriptionError(format!("{}: {m}", v.name));
         let ty = e
@@ -341,28 +355,33 @@ impl Source {
         if let Some(u) = &e.unit {
             write!(attrs, " unit=\"{}\"", escape(u)).unwrap();
         }
-        Ok(format!("<{ty:?}{attrs}/>"))
+        Ok((ty, attrs))
     }
 
-    fn to_xml(&self, source_name: &str) -> Result<String, DescriptionError> {
+    fn to_xml(&self, source_name: &str, version: Version) -> Result<String, DescriptionError> {
+        let v3 = version == Version::Fmi3;
         let mut x = String::new();
         let w = &mut x;
         writeln!(w, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>").unwrap();
         writeln!(
             w,
-            "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{}\" guid=\"{}\"\n  description=\"{}\"\n  \
+            "<fmiModelDescription fmiVersion=\"{}\" modelName=\"{}\" {}=\"{}\"\n  description=\"{}\"\n  \
              generationTool=\"fmi2-model-description, from {}: edit that file, not this one\"\n  \
-             variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+             variableNamingConvention=\"structured\"{}>",
+            if v3 { "3.0" } else { "2.0" },
             escape(&self.model_name),
+            if v3 { "instantiationToken" } else { "guid" },
             escape(&self.guid),
             escape(&self.description),
-            escape(source_name)
+            escape(source_name),
+            if v3 { "" } else { " numberOfEventIndicators=\"0\"" }
         )
         .unwrap();
         writeln!(
             w,
-            "  <CoSimulation modelIdentifier=\"{}\" {CO_SIMULATION}/>",
-            escape(&self.model_name)
+            "  <CoSimulation modelIdentifier=\"{}\" {}/>",
+            escape(&self.model_name),
+            if v3 { CO_SIMULATION_3 } else { CO_SIMULATION }
         )
         .unwrap();
         if !self.units.is_empty() {
@@ -387,8 +406,12 @@ impl Source {
             writeln!(w, "  <TypeDefinitions>").unwrap();
             for t in &self.types {
                 let description = description_attribute(t.description.as_deref());
-                writeln!(w, "    <SimpleType name=\"{}\"{description}>", escape(&t.name)).unwrap();
-                writeln!(w, "      <Enumeration>").unwrap();
+                if v3 {
+                    writeln!(w, "    <EnumerationType name=\"{}\"{description}>", escape(&t.name)).unwrap();
+                } else {
+                    writeln!(w, "    <SimpleType name=\"{}\"{description}>", escape(&t.name)).unwrap();
+                    writeln!(w, "      <Enumeration>").unwrap();
+                }
                 for i in &t.items {
                     let description = description_attribute(i.description.as_deref());
                     writeln!(
@@ -399,8 +422,12 @@ impl Source {
                     )
                     .unwrap();
                 }
-                writeln!(w, "      </Enumeration>").unwrap();
-                writeln!(w, "    </SimpleType>").unwrap();
+                if v3 {
+                    writeln!(w, "    </EnumerationType>").unwrap();
+                } else {
+                    writeln!(w, "      </Enumeration>").unwrap();
+                    writeln!(w, "    </SimpleType>").unwrap();
+                }
             }
             writeln!(w, "  </TypeDefinitions>").unwrap();
         }
@@ -440,13 +467,26 @@ impl Source {
             if let Some(init) = e.initial {
                 write!(attrs, " initial=\"{}\"", initial_name(init)).unwrap();
             }
-            writeln!(
-                w,
-                "    <!-- {} --><ScalarVariable {attrs}>{}</ScalarVariable>",
-                i + 1,
-                self.type_element(v)?
-            )
-            .unwrap();
+            if v3 {
+                // FMI 3.0: one element per variable, named by its type
+                let (ty, typed) = self.type_attributes(v)?;
+                let element = match ty {
+                    TypeName::Real => "Float64",
+                    TypeName::Integer => "Int32",
+                    TypeName::Boolean => "Boolean",
+                    TypeName::String => "String",
+                    TypeName::Enumeration => "Enumeration",
+                };
+                writeln!(w, "    <{element} {attrs}{typed}/>").unwrap();
+            } else {
+                writeln!(
+                    w,
+                    "    <!-- {} --><ScalarVariable {attrs}>{}</ScalarVariable>",
+                    i + 1,
+                    self.type_element(v)?
+                )
+                .unwrap();
+            }
             match causality {
                 Causality::Output => {
                     outputs.push(i + 1);
@@ -460,6 +500,18 @@ impl Source {
         writeln!(w, "  <ModelStructure>").unwrap();
         // outputs are computed at the end of a step from the inputs held over it: no direct
         // feedthrough, so no dependencies
+        if v3 {
+            // FMI 3.0 names them by value reference (here: position − 1)
+            for i in &outputs {
+                writeln!(w, "    <Output valueReference=\"{}\" dependencies=\"\"/>", i - 1).unwrap();
+            }
+            for i in &initial_unknowns {
+                writeln!(w, "    <InitialUnknown valueReference=\"{}\"/>", i - 1).unwrap();
+            }
+            writeln!(w, "  </ModelStructure>").unwrap();
+            writeln!(w, "</fmiModelDescription>").unwrap();
+            return Ok(x);
+        }
         writeln!(w, "    <Outputs>").unwrap();
         for i in &outputs {
             writeln!(w, "      <Unknown index=\"{i}\" dependencies=\"\"/>").unwrap();
@@ -511,12 +563,33 @@ pub fn xml(path: &Path) -> Result<String, DescriptionError> {
         .file_name()
         .map_or("the source".into(), |n| n.to_string_lossy().into_owned());
     let xml = source
-        .to_xml(&format!("modelDescription/{name}"))
+        .to_xml(&format!("modelDescription/{name}"), Version::Fmi2)
         .map_err(|e| DescriptionError(format!("{}: {e}", path.display())))?;
     let md = crate::parse(&xml).map_err(|e| DescriptionError(format!("{}: {e}", path.display())))?;
     md.validate()
         .map_err(|e| DescriptionError(format!("{}: {e}", path.display())))?;
     Ok(xml)
+}
+
+/// The FMI 3.0 `modelDescription.xml` of a source file (the same variables, value references,
+/// types, units and defaults as [`xml`]'s FMI 2.0 one, which is checked first): for the FMI 3.0
+/// archive of the same binary (`fmi2-export` exports both APIs).
+pub fn xml3(path: &Path) -> Result<String, DescriptionError> {
+    xml(path)?;
+    let source = read_source(path)?;
+    let name = path
+        .file_name()
+        .map_or("the source".into(), |n| n.to_string_lossy().into_owned());
+    source
+        .to_xml(&format!("modelDescription/{name}"), Version::Fmi3)
+        .map_err(|e| DescriptionError(format!("{}: {e}", path.display())))
+}
+
+/// Which FMI standard a description is written for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Version {
+    Fmi2,
+    Fmi3,
 }
 
 /// The parsed description of a source file.

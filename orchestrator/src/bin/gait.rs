@@ -51,10 +51,21 @@ enum Command {
         #[arg(long)]
         reference: Option<PathBuf>,
     },
-    /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp runs
+    /// Pack the system and its FMUs into an .ssp that fmpy.ssp.simulate_ssp and other SSP
+    /// tools run; with a scenario, its parameter sets, values and schedules too
     Pack {
-        #[arg(long, default_value = "target/gait.ssp")]
-        out: PathBuf,
+        /// a scenario (a name from scenarios/ or a .toml file) to pack with the system
+        scenario: Option<String>,
+        /// the archive (default target/gait.ssp, or out/SCENARIO.ssp for a scenario)
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// replace an existing archive
+        #[arg(long)]
+        force: bool,
+        /// also list this output as a connector, so that tools recording connectors record it
+        /// (`component.variable`, repeatable; with a scenario)
+        #[arg(long)]
+        record: Vec<String>,
         /// the system structure (default: the installation's)
         #[arg(long)]
         system: Option<PathBuf>,
@@ -706,13 +717,38 @@ fn real_main() -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Pack { out, system, fmu_dir } => {
+        Command::Pack {
+            scenario,
+            out,
+            force,
+            record,
+            system,
+            fmu_dir,
+        } => {
             let setup = Setup {
                 system,
                 fmu_dir,
                 reference: None,
             };
-            orchestrator::ssp::pack(&setup.system_file()?, &setup.fmus()?, &out)?;
+            let out = match (&out, &scenario) {
+                (Some(o), _) => o.clone(),
+                (None, Some(s)) => Path::new("out").join(format!("{}.ssp", Scenario::read(&scenario_path(s))?.name)),
+                (None, None) => PathBuf::from("target/gait.ssp"),
+            };
+            if out.exists() && !force {
+                return Err(format!(
+                    "{} exists: choose another --out or replace it (--force)",
+                    out.display()
+                ));
+            }
+            match scenario {
+                Some(s) => {
+                    let sc = Scenario::read(&scenario_path(&s))?;
+                    orchestrator::ssp::pack_scenario(&sc, &setup, &record, &out)?
+                }
+                None if !record.is_empty() => return Err("--record needs a scenario to pack".into()),
+                None => orchestrator::ssp::pack(&setup.system_file()?, &setup.fmus()?, &out)?,
+            }
             println!("{}", out.display());
             Ok(())
         }

@@ -1,0 +1,70 @@
+"""A scenario packed by `gait pack SCENARIO` runs unchanged in fmpy.ssp.simulate_ssp: the same
+gait as the orchestrator's run of the scenario under fmpy's scheme (Jacobi, connected inputs
+starting at 0), and the experiment's outcome (normal walks; freezing stops and walks again)."""
+
+import os
+import subprocess
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.validation import validate_fmu
+
+from conftest import FMU_DIR, ROOT
+
+GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
+RECORD = ["--record", "body.pelvis.tx", "--record", "body.pelvis.ty"]
+
+
+def pack(scenario, tmp_path):
+    ssp = tmp_path / f"{scenario}.ssp"
+    subprocess.run([GAIT, "pack", scenario, "--out", str(ssp), "--fmu-dir", str(FMU_DIR), *RECORD],
+                   check=True, cwd=ROOT)
+    return ssp
+
+
+def ours(scenario, tmp_path):
+    out = tmp_path / f"{scenario}-run"
+    subprocess.run([GAIT, "run", scenario, "--out", str(out), "--fmu-dir", str(FMU_DIR), "--quiet", "--no-plots",
+                    "--scheme", "jacobi", "--zero-initial-inputs"], check=True, cwd=ROOT)
+    return np.genfromtxt(out / "signals.csv", delimiter=",", names=True, deletechars="")
+
+
+def compare(theirs, mine, steps):
+    """fmpy labels a row with the time its step started: its row k is our row k + 1."""
+    checked = 0
+    for name in theirs.dtype.names[1:]:
+        if name not in mine.dtype.names:
+            continue  # fmpy also records the input connectors
+        a, b = mine[name][1:steps + 1], theirs[name][:steps]
+        assert np.max(np.abs(a - b)) <= 1e-9, name
+        checked += 1
+    return checked
+
+
+def speed(result, t0, t1):
+    t, x = result["time"], result["body.pelvis.tx"]
+    window = (t >= t0) & (t < t1)
+    return (x[window][-1] - x[window][0]) / (t[window][-1] - t[window][0])
+
+
+@pytest.mark.parametrize("scenario, stop", [("normal", 6.0), ("freezing", 12.0)])
+def test_a_packed_scenario_runs_unchanged_in_fmpy(scenario, stop, tmp_path):
+    ssp = pack(scenario, tmp_path)
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(tmp_path / "unpacked")
+    for fmu in (tmp_path / "unpacked" / "resources").glob("*.fmu"):
+        assert validate_fmu(str(fmu)) == [], fmu.name
+    theirs = simulate_ssp(str(ssp), stop_time=stop, step_size=0.001)
+    steps = int(round(stop / 0.001))
+    # every connected output and the two recorded pelvis coordinates equal the orchestrator's
+    # (which applies the schedules itself: it has no schedule.y1)
+    assert compare(theirs, ours(scenario, tmp_path), steps) == 16 + 2 + 16 + 4 + 1 + 26 + 3 + 2
+    assert theirs["body.pelvis.ty"].min() > 0.75, "fell"
+    if scenario == "normal":
+        assert 0.8 <= speed(theirs, 2.0, 6.0) <= 1.4
+    else:
+        assert theirs["cpg.mlr.theta"][(theirs["time"] > 3.01) & (theirs["time"] < 6.99)].min() == 5.0
+        assert abs(speed(theirs, 5.0, 7.0)) < 0.1
+        assert speed(theirs, 9.0, 12.0) >= 0.7
