@@ -1,4 +1,6 @@
-//! A small FMI 2.0 Co-Simulation importer on `libloading`.
+//! A small FMI 2.0 and FMI 3.0 Co-Simulation importer on `libloading` (FMI 3.0: its scalar
+//! Float64, Int32 and Boolean variables, seen as FMI 2.0's Real, Integer and Boolean through
+//! [`fmi2_model_description::fmi3`]).
 //!
 //! Why not the `fmi` crate 0.8 (measured; the top README's "departs" section has the numbers):
 //! it unpacks an FMU at every import (5× this importer's cached load for body.fmu), its logger
@@ -80,8 +82,57 @@ type SerializeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut c_char
 type DeserializeFn = unsafe extern "C" fn(Fmi2Component, *const c_char, usize, *mut Fmi2FmuState) -> RawStatus;
 type FreeInstanceFn = unsafe extern "C" fn(Fmi2Component);
 
-/// The FMU's functions, resolved once at load.
-struct Api {
+// FMI 3.0 (co-simulation): the functions the master calls, with `fmi3Boolean` as a byte.
+type Instantiate3Fn = unsafe extern "C" fn(
+    *const c_char,
+    *const c_char,
+    *const c_char,
+    u8,
+    u8,
+    u8,
+    u8,
+    *const u32,
+    usize,
+    *mut c_void,
+    Option<unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char)>,
+    *mut c_void,
+) -> Fmi2Component;
+type EnterInit3Fn = unsafe extern "C" fn(Fmi2Component, u8, f64, f64, u8, f64) -> RawStatus;
+type Get3Fn<T> = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *mut T, usize) -> RawStatus;
+type Set3Fn<T> = unsafe extern "C" fn(Fmi2Component, *const u32, usize, *const T, usize) -> RawStatus;
+type DoStep3Fn = unsafe extern "C" fn(Fmi2Component, f64, f64, u8, *mut u8, *mut u8, *mut u8, *mut f64) -> RawStatus;
+
+/// An FMI 3.0 FMU's functions, resolved once at load.
+struct Api3 {
+    instantiate: Instantiate3Fn,
+    free_instance: FreeInstanceFn,
+    enter_initialization_mode: EnterInit3Fn,
+    exit_initialization_mode: ComponentFn,
+    terminate: ComponentFn,
+    get_float64: Get3Fn<f64>,
+    set_float64: Set3Fn<f64>,
+    get_int32: Get3Fn<i32>,
+    set_int32: Set3Fn<i32>,
+    get_boolean: Get3Fn<u8>,
+    set_boolean: Set3Fn<u8>,
+    do_step: DoStep3Fn,
+    get_fmu_state: GetStateFn,
+    set_fmu_state: SetStateFn,
+    free_fmu_state: GetStateFn,
+    serialized_fmu_state_size: StateSizeFn,
+    serialize_fmu_state: SerializeFn,
+    deserialize_fmu_state: DeserializeFn,
+    _library: libloading::Library,
+}
+
+/// The FMU's functions, resolved once at load: FMI 2.0's or FMI 3.0's.
+enum Api {
+    Fmi2(Api2),
+    Fmi3(Api3),
+}
+
+/// An FMI 2.0 FMU's functions.
+struct Api2 {
     instantiate: InstantiateFn,
     free_instance: FreeInstanceFn,
     setup_experiment: SetupFn,
@@ -105,7 +156,7 @@ struct Api {
     _library: libloading::Library,
 }
 
-/// An FMU archive, extracted and loaded.
+/// An FMU archive (FMI 2.0 or 3.0 Co-Simulation), extracted and loaded.
 pub struct Fmu {
     name: String,
     api: Arc<Api>,
@@ -159,24 +210,75 @@ impl Fmu {
             })
         })
         .map_err(|e| load_error(&shown, e))?;
-        let description = fmi2_model_description::read(&dir.join("modelDescription.xml"))
-            .map_err(|e| load_error(&shown, e.to_string()))?;
+        let md_file = dir.join("modelDescription.xml");
+        let xml = std::fs::read_to_string(&md_file)
+            .map_err(|e| load_error(&shown, format!("cannot read {}: {e}", md_file.display())))?;
+        let version = fmi2_model_description::fmi_version(&xml);
+        if let Some(v) = version
+            .as_deref()
+            .filter(|v| !(v.starts_with("2.") || v.starts_with("3.")))
+        {
+            return Err(load_error(
+                &shown,
+                format!("fmiVersion {v:?}: this master imports FMI 2.0 and FMI 3.0 co-simulation FMUs"),
+            ));
+        }
+        let fmi3 = version.is_some_and(|v| v.starts_with("3."));
+        let description = if fmi3 {
+            fmi2_model_description::fmi3::parse(&xml)
+        } else {
+            fmi2_model_description::parse(&xml)
+        }
+        .map_err(|e| load_error(&shown, format!("{}: {e}", md_file.display())))?;
         let cs = description
             .co_simulation
             .as_ref()
             .ok_or_else(|| load_error(&shown, "not a co-simulation FMU (no <CoSimulation>)"))?;
-        let so = dir.join("binaries/linux64").join(format!("{}.so", cs.model_identifier));
+        let platform = if fmi3 { "x86_64-linux" } else { "linux64" };
+        let so = dir
+            .join("binaries")
+            .join(platform)
+            .join(format!("{}.so", cs.model_identifier));
         // SAFETY: loading an FMU runs its initializers; that is what importing an FMU means.
         let library = unsafe { libloading::Library::new(&so) }
             .map_err(|e| load_error(&shown, format!("cannot load {}: {e}", so.display())))?;
         macro_rules! sym {
             ($name:literal) => {
-                // SAFETY: the FMI 2.0 standard fixes each function's signature.
+                // SAFETY: the FMI 2.0 and 3.0 standards fix each function's signature.
                 *unsafe { library.get(concat!($name, "\0").as_bytes()) }
                     .map_err(|e| load_error(&shown, format!("missing function {}: {e}", $name)))?
             };
         }
-        let api = Api {
+        if fmi3 {
+            let api = Api3 {
+                instantiate: sym!("fmi3InstantiateCoSimulation"),
+                free_instance: sym!("fmi3FreeInstance"),
+                enter_initialization_mode: sym!("fmi3EnterInitializationMode"),
+                exit_initialization_mode: sym!("fmi3ExitInitializationMode"),
+                terminate: sym!("fmi3Terminate"),
+                get_float64: sym!("fmi3GetFloat64"),
+                set_float64: sym!("fmi3SetFloat64"),
+                get_int32: sym!("fmi3GetInt32"),
+                set_int32: sym!("fmi3SetInt32"),
+                get_boolean: sym!("fmi3GetBoolean"),
+                set_boolean: sym!("fmi3SetBoolean"),
+                do_step: sym!("fmi3DoStep"),
+                get_fmu_state: sym!("fmi3GetFMUState"),
+                set_fmu_state: sym!("fmi3SetFMUState"),
+                free_fmu_state: sym!("fmi3FreeFMUState"),
+                serialized_fmu_state_size: sym!("fmi3SerializedFMUStateSize"),
+                serialize_fmu_state: sym!("fmi3SerializeFMUState"),
+                deserialize_fmu_state: sym!("fmi3DeserializeFMUState"),
+                _library: library,
+            };
+            return Ok(Fmu {
+                name,
+                api: Arc::new(Api::Fmi3(api)),
+                description,
+                dir,
+            });
+        }
+        let api = Api2 {
             instantiate: sym!("fmi2Instantiate"),
             free_instance: sym!("fmi2FreeInstance"),
             setup_experiment: sym!("fmi2SetupExperiment"),
@@ -200,7 +302,7 @@ impl Fmu {
         };
         Ok(Fmu {
             name,
-            api: Arc::new(api),
+            api: Arc::new(Api::Fmi2(api)),
             description,
             dir,
         })
@@ -235,18 +337,45 @@ impl Fmu {
         });
         let cname = CString::new(instance_name).map_err(|_| load_error(&self.name, "instance name contains NUL"))?;
         let guid = CString::new(self.description.guid.as_str()).expect("XML strings have no NUL");
-        let resources = CString::new(file_uri(&self.dir.join("resources"))).expect("no NUL");
-        // SAFETY: arguments as the standard prescribes; `callbacks` and `sink` outlive the instance.
-        let comp = unsafe {
-            (self.api.instantiate)(
-                cname.as_ptr(),
-                Fmi2Type::CoSimulation as c_int,
-                guid.as_ptr(),
-                resources.as_ptr(),
-                &*callbacks,
-                0,
-                0,
-            )
+        let comp = match &*self.api {
+            Api::Fmi2(api) => {
+                let resources = CString::new(file_uri(&self.dir.join("resources"))).expect("no NUL");
+                // SAFETY: arguments as the standard prescribes; `callbacks` and `sink` outlive
+                // the instance.
+                unsafe {
+                    (api.instantiate)(
+                        cname.as_ptr(),
+                        Fmi2Type::CoSimulation as c_int,
+                        guid.as_ptr(),
+                        resources.as_ptr(),
+                        &*callbacks,
+                        0,
+                        0,
+                    )
+                }
+            }
+            Api::Fmi3(api) => {
+                // FMI 3.0: the resource folder as a path with a trailing separator
+                let resources = format!("{}/", self.dir.join("resources").display());
+                let resources = CString::new(resources).map_err(|_| load_error(&self.name, "path contains NUL"))?;
+                // SAFETY: as above; no event mode, no intermediate variables
+                unsafe {
+                    (api.instantiate)(
+                        cname.as_ptr(),
+                        guid.as_ptr(),
+                        resources.as_ptr(),
+                        0,
+                        0,
+                        0,
+                        0,
+                        std::ptr::null(),
+                        0,
+                        &*sink as *const LogSink as *mut c_void,
+                        Some(gait_fmi3_log_message),
+                        std::ptr::null_mut(),
+                    )
+                }
+            }
         };
         let inst = Instance {
             api: self.api.clone(),
@@ -254,9 +383,14 @@ impl Fmu {
             fmu: format!("{instance_name} ({}.fmu)", self.name),
             sink,
             _callbacks: callbacks,
+            experiment: (0.0, None),
         };
         if comp.is_null() {
-            return Err(inst.error("fmi2Instantiate", None));
+            let call = match &*self.api {
+                Api::Fmi2(_) => "fmi2Instantiate",
+                Api::Fmi3(_) => "fmi3InstantiateCoSimulation",
+            };
+            return Err(inst.error(call, None));
         }
         inst.sink.take();
         Ok(inst)
@@ -308,6 +442,16 @@ unsafe extern "C" fn gait_fmi2_log_message(
     m.push(line);
 }
 
+/// FMI 3.0's logger: the message comes formatted.
+unsafe extern "C" fn gait_fmi3_log_message(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    gait_fmi2_log_message(env, std::ptr::null(), status, category, message)
+}
+
 extern "C" {
     fn gait_fmi2_logger(
         env: *mut c_void,
@@ -340,6 +484,8 @@ pub struct Instance {
     fmu: String,
     sink: Box<LogSink>,
     _callbacks: Box<Fmi2CallbackFunctions>,
+    /// FMI 3.0 sets the experiment up on entering initialization: (start, stop) until then
+    experiment: (f64, Option<f64>),
 }
 
 // SAFETY: an instance is used from one thread at a time (&mut self); the project's FMUs keep no
@@ -362,7 +508,7 @@ impl Instance {
             Ok(s) => Err(self.error(call, Some(s))),
             Err(raw) => {
                 let mut e = self.error(call, None);
-                e.call = format!("{call} returned status {raw}, which FMI 2.0 does not define");
+                e.call = format!("{call} returned status {raw}, which FMI does not define");
                 Err(e)
             }
         }
@@ -374,56 +520,135 @@ impl Instance {
     }
 
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
-        // SAFETY: valid instance, plain values
-        let s = unsafe {
-            (self.api.setup_experiment)(self.comp, 0, 0.0, start, stop.is_some() as c_int, stop.unwrap_or(0.0))
-        };
-        self.check("fmi2SetupExperiment", s)
+        match &*self.api {
+            Api::Fmi2(api) => {
+                // SAFETY: valid instance, plain values
+                let s = unsafe {
+                    (api.setup_experiment)(self.comp, 0, 0.0, start, stop.is_some() as c_int, stop.unwrap_or(0.0))
+                };
+                self.check("fmi2SetupExperiment", s)
+            }
+            Api::Fmi3(_) => {
+                self.experiment = (start, stop);
+                Ok(())
+            }
+        }
     }
 
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
-        let s = unsafe { (self.api.enter_initialization_mode)(self.comp) };
-        self.check("fmi2EnterInitializationMode", s)
+        let (start, stop) = self.experiment;
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.enter_initialization_mode)(self.comp) };
+                self.check("fmi2EnterInitializationMode", s)
+            }
+            Api::Fmi3(api) => {
+                let s = unsafe {
+                    (api.enter_initialization_mode)(self.comp, 0, 0.0, start, stop.is_some() as u8, stop.unwrap_or(0.0))
+                };
+                self.check("fmi3EnterInitializationMode", s)
+            }
+        }
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
-        let s = unsafe { (self.api.exit_initialization_mode)(self.comp) };
-        self.check("fmi2ExitInitializationMode", s)
+        let (f, call) = match &*self.api {
+            Api::Fmi2(api) => (api.exit_initialization_mode, "fmi2ExitInitializationMode"),
+            Api::Fmi3(api) => (api.exit_initialization_mode, "fmi3ExitInitializationMode"),
+        };
+        let s = unsafe { f(self.comp) };
+        self.check(call, s)
     }
 
     pub fn terminate(&mut self) -> Result<(), FmuError> {
-        let s = unsafe { (self.api.terminate)(self.comp) };
-        self.check("fmi2Terminate", s)
+        let (f, call) = match &*self.api {
+            Api::Fmi2(api) => (api.terminate, "fmi2Terminate"),
+            Api::Fmi3(api) => (api.terminate, "fmi3Terminate"),
+        };
+        let s = unsafe { f(self.comp) };
+        self.check(call, s)
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
-        let s = unsafe { (self.api.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetReal", s)
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.get_real)(self.comp, p, n, out.as_mut_ptr()) };
+                self.check("fmi2GetReal", s)
+            }
+            Api::Fmi3(api) => {
+                let s = unsafe { (api.get_float64)(self.comp, p, n, out.as_mut_ptr(), n) };
+                self.check("fmi3GetFloat64", s)
+            }
+        }
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
-        let s = unsafe { (self.api.set_real)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
-        self.check("fmi2SetReal", s)
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.set_real)(self.comp, p, n, values.as_ptr()) };
+                self.check("fmi2SetReal", s)
+            }
+            Api::Fmi3(api) => {
+                let s = unsafe { (api.set_float64)(self.comp, p, n, values.as_ptr(), n) };
+                self.check("fmi3SetFloat64", s)
+            }
+        }
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), out.len());
-        let s = unsafe { (self.api.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check("fmi2GetInteger", s)
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.get_integer)(self.comp, p, n, out.as_mut_ptr()) };
+                self.check("fmi2GetInteger", s)
+            }
+            Api::Fmi3(api) => {
+                let s = unsafe { (api.get_int32)(self.comp, p, n, out.as_mut_ptr(), n) };
+                self.check("fmi3GetInt32", s)
+            }
+        }
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
         assert_eq!(vrs.len(), values.len());
-        let s = unsafe { (self.api.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
-        self.check("fmi2SetInteger", s)
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.set_integer)(self.comp, p, n, values.as_ptr()) };
+                self.check("fmi2SetInteger", s)
+            }
+            Api::Fmi3(api) => {
+                let s = unsafe { (api.set_int32)(self.comp, p, n, values.as_ptr(), n) };
+                self.check("fmi3SetInt32", s)
+            }
+        }
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Result<(), FmuError> {
-        let mut raw = vec![0; vrs.len()];
-        let s = unsafe { (self.api.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr()) };
-        self.check("fmi2GetBoolean", s)?;
+        assert_eq!(vrs.len(), out.len());
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        // FMI 2.0's Boolean is an int, FMI 3.0's a C bool: read either as integers
+        let raw: Vec<c_int> = match &*self.api {
+            Api::Fmi2(api) => {
+                let mut raw = vec![0; n];
+                self.check("fmi2GetBoolean", unsafe {
+                    (api.get_boolean)(self.comp, p, n, raw.as_mut_ptr())
+                })?;
+                raw
+            }
+            Api::Fmi3(api) => {
+                let mut raw = vec![0u8; n];
+                self.check("fmi3GetBoolean", unsafe {
+                    (api.get_boolean)(self.comp, p, n, raw.as_mut_ptr(), n)
+                })?;
+                raw.into_iter().map(c_int::from).collect()
+            }
+        };
         for (o, r) in out.iter_mut().zip(raw) {
             *o = r != 0;
         }
@@ -431,53 +656,113 @@ impl Instance {
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), FmuError> {
-        let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
-        let s = unsafe { (self.api.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), raw.as_ptr()) };
-        self.check("fmi2SetBoolean", s)
+        assert_eq!(vrs.len(), values.len());
+        let (p, n) = (vrs.as_ptr(), vrs.len());
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let raw: Vec<c_int> = values.iter().map(|&b| b as c_int).collect();
+                self.check("fmi2SetBoolean", unsafe {
+                    (api.set_boolean)(self.comp, p, n, raw.as_ptr())
+                })
+            }
+            Api::Fmi3(api) => {
+                let raw: Vec<u8> = values.iter().map(|&b| b as u8).collect();
+                self.check("fmi3SetBoolean", unsafe {
+                    (api.set_boolean)(self.comp, p, n, raw.as_ptr(), n)
+                })
+            }
+        }
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
-        let s = unsafe { (self.api.do_step)(self.comp, t, h, FMI2_TRUE) };
-        self.check("fmi2DoStep", s)
+        match &*self.api {
+            Api::Fmi2(api) => {
+                let s = unsafe { (api.do_step)(self.comp, t, h, FMI2_TRUE) };
+                self.check("fmi2DoStep", s)
+            }
+            Api::Fmi3(api) => {
+                let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+                let s = unsafe { (api.do_step)(self.comp, t, h, 1, &mut event, &mut terminate, &mut early, &mut last) };
+                self.check("fmi3DoStep", s)?;
+                if terminate != 0 {
+                    let mut e = self.error("fmi3DoStep", None);
+                    e.call = format!("fmi3DoStep asked to terminate the simulation at t = {last}");
+                    return Err(e);
+                }
+                Ok(())
+            }
+        }
     }
 
-    /// fmi2GetFMUstate + serialization, freeing the FMU-side state.
+    /// The state functions, which FMI 2.0 and 3.0 shape alike: (get, set, free, size,
+    /// serialize, deserialize) and the prefix of their names.
+    fn state_api(
+        &self,
+    ) -> (
+        GetStateFn,
+        SetStateFn,
+        GetStateFn,
+        StateSizeFn,
+        SerializeFn,
+        DeserializeFn,
+        &'static str,
+    ) {
+        match &*self.api {
+            Api::Fmi2(a) => (
+                a.get_fmu_state,
+                a.set_fmu_state,
+                a.free_fmu_state,
+                a.serialized_fmu_state_size,
+                a.serialize_fmu_state,
+                a.deserialize_fmu_state,
+                "fmi2",
+            ),
+            Api::Fmi3(a) => (
+                a.get_fmu_state,
+                a.set_fmu_state,
+                a.free_fmu_state,
+                a.serialized_fmu_state_size,
+                a.serialize_fmu_state,
+                a.deserialize_fmu_state,
+                "fmi3",
+            ),
+        }
+    }
+
+    /// Get the FMU's state and serialize it, freeing the FMU-side state.
     pub fn save_state(&mut self) -> Result<SavedState, FmuError> {
+        let (get, _, free, size_of, serialize, _, v) = self.state_api();
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         unsafe {
-            self.check("fmi2GetFMUstate", (self.api.get_fmu_state)(self.comp, &mut state))?;
+            self.check(&format!("{v}GetFMUstate"), get(self.comp, &mut state))?;
             let mut size = 0usize;
             let r = self.check(
-                "fmi2SerializedFMUstateSize",
-                (self.api.serialized_fmu_state_size)(self.comp, state, &mut size),
+                &format!("{v}SerializedFMUstateSize"),
+                size_of(self.comp, state, &mut size),
             );
             let mut bytes = vec![0u8; size];
             let r = r.and_then(|_| {
                 self.check(
-                    "fmi2SerializeFMUstate",
-                    (self.api.serialize_fmu_state)(self.comp, state, bytes.as_mut_ptr() as *mut c_char, size),
+                    &format!("{v}SerializeFMUstate"),
+                    serialize(self.comp, state, bytes.as_mut_ptr() as *mut c_char, size),
                 )
             });
-            (self.api.free_fmu_state)(self.comp, &mut state);
+            free(self.comp, &mut state);
             r.map(|_| SavedState(bytes))
         }
     }
 
-    /// Deserialize and apply a saved state (fmi2DeSerializeFMUstate + fmi2SetFMUstate).
+    /// Deserialize and apply a saved state.
     pub fn restore_state(&mut self, saved: &SavedState) -> Result<(), FmuError> {
+        let (_, set, free, _, _, deserialize, v) = self.state_api();
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         unsafe {
             self.check(
-                "fmi2DeSerializeFMUstate",
-                (self.api.deserialize_fmu_state)(
-                    self.comp,
-                    saved.0.as_ptr() as *const c_char,
-                    saved.0.len(),
-                    &mut state,
-                ),
+                &format!("{v}DeSerializeFMUstate"),
+                deserialize(self.comp, saved.0.as_ptr() as *const c_char, saved.0.len(), &mut state),
             )?;
-            let r = self.check("fmi2SetFMUstate", (self.api.set_fmu_state)(self.comp, state));
-            (self.api.free_fmu_state)(self.comp, &mut state);
+            let r = self.check(&format!("{v}SetFMUstate"), set(self.comp, state));
+            free(self.comp, &mut state);
             r
         }
     }
@@ -486,8 +771,12 @@ impl Instance {
 impl Drop for Instance {
     fn drop(&mut self) {
         if !self.comp.is_null() {
-            // SAFETY: created by this FMU's fmi2Instantiate, freed once
-            unsafe { (self.api.free_instance)(self.comp) };
+            let free = match &*self.api {
+                Api::Fmi2(api) => api.free_instance,
+                Api::Fmi3(api) => api.free_instance,
+            };
+            // SAFETY: created by this FMU's instantiate function, freed once
+            unsafe { free(self.comp) };
         }
     }
 }

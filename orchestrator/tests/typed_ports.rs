@@ -264,19 +264,60 @@ fn a_connection_between_types_is_refused_with_both_ends_named() {
 }
 
 #[test]
-fn an_fmi3_fmu_is_named_as_such() {
+fn an_fmu_of_an_unknown_fmi_version_is_named_as_such() {
     let dir = counter_dir(false);
-    let fmu = dir.path().join("counter3.fmu");
+    let fmu = dir.path().join("counter4.fmu");
     rewrite_fmu(&dir.path().join("counter.fmu"), &fmu, |xml| {
-        xml.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"")
-            .replace(" guid=", " instantiationToken=")
+        xml.replace("fmiVersion=\"2.0\"", "fmiVersion=\"4.0\"")
     });
     let e = orchestrator::fmu::Fmu::load(&fmu)
         .err()
-        .expect("an FMI 3.0 FMU is refused")
+        .expect("an FMI 4.0 FMU is refused")
         .to_string();
     assert!(
-        e.contains("counter3.fmu") && e.contains("FMI 3") && e.contains("only FMI 2.0"),
+        e.contains("counter4.fmu") && e.contains("fmiVersion \"4.0\"") && e.contains("FMI 2.0 and FMI 3.0"),
         "{e}"
     );
+}
+
+/// The coupled system with the controller as FMI 3.0 (`cpg3.fmu`) runs exactly as with
+/// `cpg.fmu`: the same library behind the other standard's calls.
+#[test]
+fn the_fmi3_controller_in_the_master_equals_the_fmi2_one() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let ssd2 = std::fs::read_to_string(root.join("system/SystemStructure.ssd")).unwrap();
+    let ssd3 = ssd2.replace("source=\"resources/cpg.fmu\"", "source=\"resources/cpg3.fmu\"");
+    assert_ne!(ssd2, ssd3);
+    let run = |ssd: &str| {
+        let system = System::load(&SystemStructure::parse(ssd).unwrap(), &fmu_dir()).unwrap();
+        let config = MasterConfig {
+            start: 0.0,
+            step: 1e-3,
+            stop: None,
+            scheme: Scheme::GaussSeidel,
+            initial_inputs: InitialInputs::FromOutputs,
+        };
+        let mut m = Master::new(system, &[], &[], config).unwrap();
+        let mut rows = Vec::new();
+        for k in 0..1000 {
+            m.step().unwrap();
+            if k == 500 {
+                // a rollback through the FMI 3.0 state functions lands on the same trajectory
+                let saved = m.save().unwrap();
+                m.step().unwrap();
+                m.restore(&saved).unwrap();
+            }
+            rows.push((0..2).flat_map(|c| m.outputs(c).to_vec()).collect::<Vec<f64>>());
+        }
+        ((0..2).flat_map(|c| m.output_names(c)).collect::<Vec<_>>(), rows)
+    };
+    let (names2, rows2) = run(&ssd2);
+    let (names3, rows3) = run(&ssd3);
+    assert_eq!(names2, names3);
+    let worst = rows2
+        .iter()
+        .zip(&rows3)
+        .flat_map(|(a, b)| a.iter().zip(b).map(|(x, y)| (x - y).abs()))
+        .fold(0.0f64, f64::max);
+    assert!(worst <= 1e-12, "{worst}");
 }

@@ -1,6 +1,7 @@
-"""A scenario packed by `gait pack SCENARIO` runs unchanged in fmpy.ssp.simulate_ssp: the same
-gait as the orchestrator's run of the scenario under fmpy's scheme (Jacobi, connected inputs
-starting at 0), and the experiment's outcome (normal walks; freezing stops and walks again)."""
+"""A scenario packed by `gait pack SCENARIO` runs unchanged in fmpy.ssp.simulate_ssp (the same
+gait as the orchestrator's run of the scenario under fmpy's scheme: Jacobi, connected inputs
+starting at 0) and in libcosim (libcosimpy, its own fixed-step master): the experiment's outcome
+in both (normal walks; freezing stops and walks again)."""
 
 import os
 import subprocess
@@ -68,3 +69,33 @@ def test_a_packed_scenario_runs_unchanged_in_fmpy(scenario, stop, tmp_path):
         assert theirs["cpg.mlr.theta"][(theirs["time"] > 3.01) & (theirs["time"] < 6.99)].min() == 5.0
         assert abs(speed(theirs, 5.0, 7.0)) < 0.1
         assert speed(theirs, 9.0, 12.0) >= 0.7
+
+
+def libcosim_pelvis(ssp, times):
+    """Pelvis x and height at `times` (s), run by libcosim from the archive alone."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=1_000_000)  # 1 ms in ns
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    body = execution.slave_index_from_instance_name("body")
+    refs = {v.name.decode(): v.reference for v in execution.slave_variables(body)}
+    out = []
+    for t in times:
+        execution.simulate_until(target_time=int(round(t * 1e9)))
+        out.append(observer.last_real_values(slave_index=body, variable_references=[refs["pelvis.tx"], refs["pelvis.ty"]]))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("scenario", ["normal", "freezing"])
+def test_a_packed_scenario_runs_unchanged_in_libcosim(scenario, tmp_path):
+    ssp = pack(scenario, tmp_path)
+    if scenario == "normal":
+        x = libcosim_pelvis(ssp, [2.0, 6.0])
+        assert x[:, 1].min() > 0.75, "fell"
+        assert 0.8 <= (x[1, 0] - x[0, 0]) / 4.0 <= 1.4
+    else:
+        x = libcosim_pelvis(ssp, [3.0, 5.0, 7.0, 9.0, 12.0])
+        assert x[:, 1].min() > 0.75, "fell"
+        assert abs(x[2, 0] - x[1, 0]) / 2.0 < 0.1  # stopped over 5–7 s
+        assert (x[4, 0] - x[3, 0]) / 3.0 >= 0.7  # walks again over 9–12 s

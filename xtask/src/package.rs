@@ -55,6 +55,10 @@ pub const FMUS: &[FmuCrate] = &[
     },
 ];
 
+/// FMUs also packaged as FMI 3.0 archives (`<name>3.fmu`): the same library, which exports both
+/// APIs (`fmi2-export`'s `api3`), beside the FMI 3.0 description of the same source.
+pub const FMI3: &[&str] = &["cpg"];
+
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
@@ -109,17 +113,34 @@ pub fn package(names: &[String]) -> Result<Vec<PathBuf>> {
         build.args(["-p", f.package]);
     }
     run(&mut build)?;
-    chosen.iter().map(|f| zip_fmu(f)).collect()
+    let mut out = Vec::new();
+    for f in chosen {
+        out.push(zip_fmu(f, false)?);
+        if FMI3.contains(&f.name) {
+            out.push(zip_fmu(f, true)?);
+        }
+    }
+    Ok(out)
 }
 
-fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
+/// Zip an FMU: FMI 2.0 (`<name>.fmu`, `binaries/linux64`) or FMI 3.0 (`<name>3.fmu`,
+/// `binaries/x86_64-linux`).
+fn zip_fmu(f: &FmuCrate, fmi3: bool) -> Result<PathBuf> {
     let source = root().join("modelDescription").join(format!("{}.toml", f.name));
-    let xml = fmi2_model_description::source::xml(&source)?;
-    let md = fmi2_model_description::parse(&xml)?;
+    let xml2 = fmi2_model_description::source::xml(&source)?;
+    let md = fmi2_model_description::parse(&xml2)?;
     md.validate()?;
     let identifier = &md.co_simulation.as_ref().expect("validated").model_identifier;
+    let (xml, platform, out) = if fmi3 {
+        (
+            fmi2_model_description::source::xml3(&source)?,
+            "x86_64-linux",
+            fmu_path(&format!("{}3", f.name)),
+        )
+    } else {
+        (xml2, "linux64", fmu_path(f.name))
+    };
     let so = target_dir().join("release").join(format!("lib{}.so", f.lib));
-    let out = fmu_path(f.name);
     std::fs::create_dir_all(out.parent().unwrap())?;
     // write to a temporary file first: a failed packaging never leaves a broken .fmu behind
     let tmp = out.with_extension("fmu.partial");
@@ -132,16 +153,16 @@ fn zip_fmu(f: &FmuCrate) -> Result<PathBuf> {
     zip.start_file("modelDescription.xml", opts)?;
     zip.write_all(xml.as_bytes())?;
     zip.add_directory("binaries/", opts)?;
-    zip.add_directory("binaries/linux64/", opts)?;
+    zip.add_directory(format!("binaries/{platform}/"), opts)?;
     zip.start_file(
-        format!("binaries/linux64/{identifier}.so"),
+        format!("binaries/{platform}/{identifier}.so"),
         opts.unix_permissions(0o755),
     )?;
     zip.write_all(&std::fs::read(&so).with_context(|| format!("cannot read {}", so.display()))?)?;
     for lib in f.bundle {
         let path = Path::new(lib);
         let name = path.file_name().expect("a file").to_string_lossy();
-        zip.start_file(format!("binaries/linux64/{name}"), opts.unix_permissions(0o644))?;
+        zip.start_file(format!("binaries/{platform}/{name}"), opts.unix_permissions(0o644))?;
         zip.write_all(
             &std::fs::read(path).with_context(|| format!("cannot read {lib} (is libsimbody-dev installed?)"))?,
         )?;

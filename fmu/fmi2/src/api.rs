@@ -10,19 +10,19 @@ use std::os::raw::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
-const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
+pub(crate) const INSTANCE_MAGIC: u64 = 0x464d_4932_494e_5354; // "FMI2INST"
 const SNAPSHOT_MAGIC: u64 = 0x464d_4932_534e_4150; // "FMI2SNAP"
 
 #[repr(C)]
-struct Handle<M: Model> {
-    magic: u64,
-    instance: Instance<M>,
+pub(crate) struct Handle<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) instance: Instance<M>,
 }
 
 #[repr(C)]
-struct SnapshotHandle {
-    magic: u64,
-    snapshot: Snapshot,
+pub(crate) struct SnapshotHandle {
+    pub(crate) magic: u64,
+    pub(crate) snapshot: Snapshot,
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
@@ -33,14 +33,18 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
-unsafe fn handle<'a, M: Model>(c: Fmi2Component) -> Option<&'a mut Handle<M>> {
+pub(crate) unsafe fn handle<'a, M: Model>(c: Fmi2Component) -> Option<&'a mut Handle<M>> {
     let h = (c as *mut Handle<M>).as_mut()?;
     (h.magic == INSTANCE_MAGIC).then_some(h)
 }
 
 /// Run `f` on the instance behind `c`: refuse a null or foreign pointer, log a refused call,
 /// and turn a panic into fmi2Error with the instance marked as broken.
-unsafe fn with<M: Model>(c: Fmi2Component, call: &str, f: impl FnOnce(&mut Instance<M>) -> CallResult) -> Fmi2Status {
+pub(crate) unsafe fn with<M: Model>(
+    c: Fmi2Component,
+    call: &str,
+    f: impl FnOnce(&mut Instance<M>) -> CallResult,
+) -> Fmi2Status {
     let Some(h) = handle::<M>(c) else {
         return Fmi2Status::Error;
     };
@@ -60,7 +64,7 @@ unsafe fn with<M: Model>(c: Fmi2Component, call: &str, f: impl FnOnce(&mut Insta
     }
 }
 
-unsafe fn c_str<'a>(s: Fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(s: Fmi2String) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {
@@ -68,7 +72,7 @@ unsafe fn c_str<'a>(s: Fmi2String) -> Option<&'a str> {
     }
 }
 
-unsafe fn slice<'a, T>(call: &str, what: &str, p: *const T, n: usize) -> CallResult<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(call: &str, what: &str, p: *const T, n: usize) -> CallResult<&'a [T]> {
     if n == 0 {
         Ok(&[])
     } else if p.is_null() {
@@ -78,7 +82,7 @@ unsafe fn slice<'a, T>(call: &str, what: &str, p: *const T, n: usize) -> CallRes
     }
 }
 
-unsafe fn slice_mut<'a, T>(call: &str, what: &str, p: *mut T, n: usize) -> CallResult<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(call: &str, what: &str, p: *mut T, n: usize) -> CallResult<&'a mut [T]> {
     if n == 0 {
         Ok(&mut [])
     } else if p.is_null() {
@@ -249,7 +253,7 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
 }
 
 /// Get values of one base type; `convert` turns the stored f64 into the C type.
-unsafe fn get_typed<M: Model, T>(
+pub(crate) unsafe fn get_typed<M: Model, T>(
     c: Fmi2Component,
     call: &str,
     ty: BaseType,
@@ -270,7 +274,7 @@ unsafe fn get_typed<M: Model, T>(
     })
 }
 
-unsafe fn set_typed<M: Model, T: Copy>(
+pub(crate) unsafe fn set_typed<M: Model, T: Copy>(
     c: Fmi2Component,
     call: &str,
     ty: BaseType,
@@ -417,7 +421,7 @@ pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
     })
 }
 
-unsafe fn snapshot<'a>(call: &str, s: Fmi2FmuState) -> CallResult<&'a mut SnapshotHandle> {
+pub(crate) unsafe fn snapshot<'a>(call: &str, s: Fmi2FmuState) -> CallResult<&'a mut SnapshotHandle> {
     match (s as *mut SnapshotHandle).as_mut() {
         Some(h) if h.magic == SNAPSHOT_MAGIC => Ok(h),
         Some(_) => error(format!("{call}: the FMUstate pointer is not a state of this FMU")),
@@ -425,7 +429,7 @@ unsafe fn snapshot<'a>(call: &str, s: Fmi2FmuState) -> CallResult<&'a mut Snapsh
     }
 }
 
-fn new_snapshot(s: Snapshot) -> Fmi2FmuState {
+pub(crate) fn new_snapshot(s: Snapshot) -> Fmi2FmuState {
     Box::into_raw(Box::new(SnapshotHandle {
         magic: SNAPSHOT_MAGIC,
         snapshot: s,

@@ -57,6 +57,10 @@ pub type Fmi2CallbackLogger = Option<
         ...
     ),
 >;
+/// FMI 3.0's `fmi3LogMessageCallback` (not variadic: the message comes formatted).
+pub type Fmi3LogMessageCallback = Option<
+    unsafe extern "C" fn(environment: *mut c_void, status: Fmi2Status, category: *const c_char, message: *const c_char),
+>;
 pub type Fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 pub type Fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(*mut c_void)>;
 pub type Fmi2StepFinished = Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status)>;

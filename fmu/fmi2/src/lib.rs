@@ -17,6 +17,7 @@
 //! Written by hand: no crate exports FMI 2.0 CS with state serialization (see the design notes).
 
 pub mod api;
+pub mod api3;
 mod export;
 pub mod ffi;
 pub mod forge;

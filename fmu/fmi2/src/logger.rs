@@ -1,6 +1,8 @@
 //! Messages to the importer's logger callback, filtered by the FMI log categories.
 
-use crate::ffi::{Fmi2CallbackFunctions, Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status};
+use crate::ffi::{
+    Fmi2CallbackFunctions, Fmi2CallbackLogger, Fmi2ComponentEnvironment, Fmi2Status, Fmi3LogMessageCallback,
+};
 use std::ffi::CString;
 
 /// The log categories the layer writes to. Every model description must declare them (its
@@ -17,6 +19,8 @@ pub const CATEGORIES: [&str; 5] = [
 /// categories debug logging switched on.
 pub struct Logger {
     callback: Fmi2CallbackLogger,
+    /// an FMI 3.0 importer's callback (then `callback` is none)
+    callback3: Fmi3LogMessageCallback,
     environment: Fmi2ComponentEnvironment,
     instance_name: CString,
     logging_on: bool,
@@ -33,10 +37,25 @@ impl Logger {
     pub(crate) fn new(functions: Option<&Fmi2CallbackFunctions>, instance_name: &str, logging_on: bool) -> Self {
         Logger {
             callback: functions.and_then(|f| f.logger),
+            callback3: None,
             environment: functions.map_or(std::ptr::null_mut(), |f| f.component_environment),
             instance_name: c_string(instance_name),
             logging_on,
             enabled: Vec::new(),
+        }
+    }
+
+    /// The logger of an FMI 3.0 instance: its `logMessage` callback and environment.
+    pub(crate) fn new3(
+        callback: Fmi3LogMessageCallback,
+        environment: Fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback3: callback,
+            environment,
+            ..Self::new(None, instance_name, logging_on)
         }
     }
 
@@ -67,9 +86,14 @@ impl Logger {
         if !(always || self.category_enabled(category)) {
             return;
         }
-        let Some(callback) = self.callback else { return };
         let category = c_string(category);
         let message = c_string(message);
+        if let Some(callback) = self.callback3 {
+            // SAFETY: the importer gave us this callback for this environment
+            unsafe { callback(self.environment, status, category.as_ptr(), message.as_ptr()) };
+            return;
+        }
+        let Some(callback) = self.callback else { return };
         // SAFETY: the importer gave us this callback for this environment; the format "%s"
         // consumes exactly one C string argument.
         unsafe {

@@ -21,7 +21,7 @@ pub fn start_values(info: &ModelInfo, resources: Option<&Path>) -> Result<Values
     let Ok(text) = std::fs::read_to_string(&file) else {
         return Ok(values);
     };
-    if text == info.model_description {
+    if text == info.model_description || text == info.model_description3 {
         return Ok(values);
     }
     let what = file.display();

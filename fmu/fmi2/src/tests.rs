@@ -18,6 +18,7 @@ static INFO: ModelInfo = ModelInfo {
     guid: "{test-guid}",
     log_categories: &crate::logger::CATEGORIES,
     model_description: "",
+    model_description3: "",
     variables: &[
         Variable {
             name: "u",

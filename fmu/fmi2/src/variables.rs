@@ -28,6 +28,8 @@ pub struct ModelInfo {
     /// The modelDescription.xml the FMU was built with: an archive holding another one (start
     /// values edited, as `gait pack` does for a scenario) has its start values read from it.
     pub model_description: &'static str,
+    /// The FMI 3.0 description of the same variables (the FMU's FMI 3.0 archive holds it).
+    pub model_description3: &'static str,
 }
 
 impl ModelInfo {

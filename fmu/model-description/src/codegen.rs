@@ -66,6 +66,11 @@ pub fn generate(md: &ModelDescription) -> Result<String, DescriptionError> {
         "    model_description: include_str!(concat!(env!(\"OUT_DIR\"), \"/modelDescription.xml\")),"
     )
     .unwrap();
+    writeln!(
+        w,
+        "    model_description3: include_str!(concat!(env!(\"OUT_DIR\"), \"/modelDescription3.xml\")),"
+    )
+    .unwrap();
     writeln!(w, "    variables: &[").unwrap();
     for v in md.variables() {
         let ty = v.base_type().expect("validated");
@@ -157,6 +162,8 @@ pub fn build_script(source: &Path, out_name: &str) -> ModelDescription {
     let out_dir = std::env::var("OUT_DIR").expect("OUT_DIR is set by cargo");
     std::fs::write(Path::new(&out_dir).join(out_name), code).expect("write generated code");
     std::fs::write(Path::new(&out_dir).join("modelDescription.xml"), xml).expect("write the XML");
+    let xml3 = crate::source::xml3(source).unwrap_or_else(|e| panic!("{e}"));
+    std::fs::write(Path::new(&out_dir).join("modelDescription3.xml"), xml3).expect("write the FMI 3.0 XML");
     md
 }
 

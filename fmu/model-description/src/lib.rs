@@ -15,6 +15,8 @@ use serde::{Deserialize, Serialize};
 #[cfg(feature = "xml")]
 pub mod codegen;
 #[cfg(feature = "schema")]
+pub mod fmi3;
+#[cfg(feature = "schema")]
 mod schema;
 #[cfg(feature = "xml")]
 pub mod source;

@@ -287,6 +287,11 @@ struct VersionOnly {
     fmi_version: String,
 }
 
+/// The version a model description declares (`fmiVersion`), when it has one.
+pub fn fmi_version(xml: &str) -> Option<String> {
+    quick_xml::de::from_str::<VersionOnly>(xml).ok().map(|v| v.fmi_version)
+}
+
 pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
     if let Ok(VersionOnly { fmi_version }) = quick_xml::de::from_str::<VersionOnly>(xml) {
         if fmi_version != "2.0" {
@@ -301,6 +306,10 @@ pub fn parse(xml: &str) -> Result<ModelDescription, DescriptionError> {
             )));
         }
     }
+    parse_fmi2(xml)
+}
+
+pub(crate) fn parse_fmi2(xml: &str) -> Result<ModelDescription, DescriptionError> {
     let mut md: ModelDescription =
         quick_xml::de::from_str(xml).map_err(|e| DescriptionError(format!("invalid modelDescription: {e}")))?;
     // each enumeration variable carries its declared type's items, so a value can be checked

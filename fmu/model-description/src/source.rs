@@ -496,6 +496,17 @@ impl Source {
                 _ => {}
             }
         }
+        if v3 {
+            // FMI 3.0 requires one independent variable: the time, on the reference after the
+            // model's (the layer answers no call on it)
+            writeln!(
+                w,
+                "    <Float64 name=\"time\" valueReference=\"{}\" description=\"the simulation time\" \
+                 causality=\"independent\" variability=\"continuous\"/>",
+                variables.len()
+            )
+            .unwrap();
+        }
         writeln!(w, "  </ModelVariables>").unwrap();
         writeln!(w, "  <ModelStructure>").unwrap();
         // outputs are computed at the end of a step from the inputs held over it: no direct
@@ -657,6 +668,51 @@ mod tests {
             .map(|u| u.index)
             .collect();
         assert_eq!(outputs, [3, 5, 7, 9]);
+    }
+
+    #[test]
+    fn the_fmi3_description_read_back_is_the_fmi2_one() {
+        let dir = std::env::temp_dir().join(format!("md-fmi3-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("m.toml");
+        std::fs::write(
+            &file,
+            format!(
+                "{HEAD}[[variable]]\nname = 'gain'\ncausality = 'parameter'\nvariability = 'tunable'\ntype = 'Real'\nstart = 1.5\nmin = 0\nmax = 9\nunit = 'N'\n\
+                 [[variable]]\nname = 'n'\ncausality = 'input'\nvariability = 'discrete'\ntype = 'Integer'\nstart = 3\n\
+                 [[variable]]\nname = 'on'\ncausality = 'parameter'\nvariability = 'fixed'\ntype = 'Boolean'\nstart = true\n\
+                 [[variable]]\nfor = ['side']\nname = '{{side}}.y'\ncausality = 'output'\ninitial = 'calculated'\ntype = 'Real'\n"
+            ),
+        )
+        .unwrap();
+        let two = read(&file).unwrap();
+        let xml3 = xml3(&file).unwrap();
+        std::fs::remove_dir_all(&dir).ok();
+        assert!(
+            xml3.contains("fmiVersion=\"3.0\"") && xml3.contains("<Int32 name=\"n\""),
+            "{xml3}"
+        );
+        assert!(xml3.contains("causality=\"independent\""), "{xml3}");
+        let three = crate::fmi3::parse(&xml3).unwrap();
+        assert_eq!(three.guid, two.guid);
+        let key = |md: &crate::ModelDescription| {
+            md.variables()
+                .iter()
+                .map(|v| {
+                    (
+                        v.name.clone(),
+                        v.value_reference,
+                        v.base_type(),
+                        v.causality,
+                        v.variability,
+                        v.start(),
+                        v.min(),
+                        v.max(),
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(key(&three), key(&two));
     }
 
     #[test]
