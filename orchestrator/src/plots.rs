@@ -181,6 +181,55 @@ fn save(path: &Path, w: u32, h: u32, draw: impl FnOnce(&Area) -> Result<(), Stri
     Ok(path.to_path_buf())
 }
 
+/// Horizontal bars of fractions (0–1), one per (label, fraction, note), top to bottom: the
+/// robustness report's share of trials that walked, per kind.
+pub fn fraction_bars(path: &Path, title: &str, bars: &[(String, f64, String)]) -> Result<PathBuf, String> {
+    register_font()?;
+    let n = bars.len().max(1);
+    save(path, 760, 60 + 34 * n as u32, |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(24)
+            .build_cartesian_2d(0.0..1.0, 0.0..n as f64)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .disable_y_mesh()
+            .disable_y_axis()
+            .x_labels(6)
+            .x_label_formatter(&|x| format!("{:.0} %", 100.0 * x))
+            .label_style(("sans-serif", 11))
+            .draw()
+            .map_err(err)?;
+        for (i, (label, fraction, note)) in bars.iter().enumerate() {
+            // the first bar on top
+            let y = (n - 1 - i) as f64;
+            let colour = if *fraction >= 0.999 {
+                RGBColor(120, 190, 120)
+            } else if *fraction > 0.0 {
+                RGBColor(240, 190, 100)
+            } else {
+                RGBColor(230, 120, 110)
+            };
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(0.0, y + 0.15), (fraction.clamp(0.0, 1.0).max(0.004), y + 0.85)],
+                    colour.filled(),
+                )))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!("{label}: {note}"),
+                    (0.01, y + 0.68),
+                    ("sans-serif", 13).into_font().color(&BLACK),
+                )))
+                .map_err(err)?;
+        }
+        Ok(())
+    })
+}
+
 fn need<'a>(s: &'a Signals, name: &str) -> Result<&'a [f64], String> {
     s.get(name).ok_or_else(|| format!("signals.csv has no column {name}"))
 }

@@ -300,16 +300,9 @@ pub fn to_csv(results: &[TrialResult]) -> String {
 
 /// The results summarized per kind as a Markdown table: how many walked, and the earliest fall.
 pub fn to_markdown(name: &str, results: &[TrialResult]) -> String {
-    let mut kinds: Vec<&str> = Vec::new();
-    for r in results {
-        if !kinds.contains(&r.kind.as_str()) {
-            kinds.push(&r.kind);
-        }
-    }
     let mut s = format!("# Robustness of `{name}`\n\n| trials | walked | earliest fall | falls |\n|---|---|---|---|\n");
-    for kind in kinds {
+    for (kind, walked, _) in per_kind(results) {
         let of: Vec<&TrialResult> = results.iter().filter(|r| r.kind == kind).collect();
-        let walked = of.iter().filter(|r| r.walked).count();
         let earliest = of.iter().filter_map(|r| r.fell_at).fold(f64::INFINITY, f64::min);
         let falls: Vec<String> = of
             .iter()
@@ -339,7 +332,31 @@ pub fn to_markdown(name: &str, results: &[TrialResult]) -> String {
 }
 
 /// The files a report writes into its folder.
-pub const FILES: [&str; 2] = ["robustness.csv", "robustness.md"];
+pub const FILES: [&str; 3] = ["robustness.csv", "robustness.md", "robustness.png"];
+
+/// Per kind, in the trials' order: (kind, walked, trials).
+fn per_kind(results: &[TrialResult]) -> Vec<(String, usize, usize)> {
+    let mut out: Vec<(String, usize, usize)> = Vec::new();
+    for r in results {
+        match out.iter_mut().find(|k| k.0 == r.kind) {
+            Some(k) => {
+                k.1 += r.walked as usize;
+                k.2 += 1;
+            }
+            None => out.push((r.kind.clone(), r.walked as usize, 1)),
+        }
+    }
+    out
+}
+
+/// The share of each kind's trials that walked, as bars.
+fn plot(path: &Path, name: &str, results: &[TrialResult]) -> Result<PathBuf, String> {
+    let bars: Vec<(String, f64, String)> = per_kind(results)
+        .into_iter()
+        .map(|(kind, walked, n)| (kind, walked as f64 / n as f64, format!("{walked} of {n} walked")))
+        .collect();
+    crate::plots::fraction_bars(path, &format!("robustness of {name}: trials that walked"), &bars)
+}
 
 /// Refuse a folder that holds a report already, unless `force` (checked before the trials run,
 /// and again when they are written).
@@ -362,12 +379,48 @@ pub fn write(dir: &Path, name: &str, results: &[TrialResult], force: bool) -> Re
         crate::files::write_atomically(path, text.as_bytes())
             .map_err(|e| format!("writing {}: {e}", path.display()))?;
     }
-    Ok(files.into_iter().map(|(p, _)| p).collect())
+    let mut written: Vec<PathBuf> = files.into_iter().map(|(p, _)| p).collect();
+    written.push(plot(&dir.join(FILES[2]), name, results)?);
+    Ok(written)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_report_counts_per_kind_and_draws_them_and_keeps_an_existing_one() {
+        let result = |kind: &str, value: &str, fell: Option<f64>| TrialResult {
+            kind: kind.into(),
+            value: value.into(),
+            walked: fell.is_none(),
+            fell_at: fell,
+            speed: 1.0,
+            error: None,
+        };
+        let results = vec![
+            result("nominal", "", None),
+            result("draw ±1 %", "seed 1", None),
+            result("draw ±1 %", "seed 2", Some(3.5)),
+            result("push", "forward at 10 %", Some(4.25)),
+        ];
+        assert_eq!(
+            per_kind(&results),
+            vec![
+                ("nominal".into(), 1, 1),
+                ("draw ±1 %".into(), 1, 2),
+                ("push".into(), 0, 1)
+            ]
+        );
+        let md = to_markdown("normal", &results);
+        assert!(md.contains("| draw ±1 % | 1 of 2 | 3.50 s | seed 2 (3.50 s) |"), "{md}");
+        let dir = tempfile::tempdir().unwrap();
+        let files = write(dir.path(), "normal", &results, false).unwrap();
+        assert_eq!(files.len(), FILES.len());
+        assert!(std::fs::metadata(dir.path().join("robustness.png")).unwrap().len() > 5_000);
+        let e = write(dir.path(), "normal", &results, false).unwrap_err();
+        assert!(e.contains("--force"), "{e}");
+    }
 
     #[test]
     fn the_trials_cover_every_kind_and_the_draws_differ() {

@@ -99,3 +99,22 @@ def test_a_packed_scenario_runs_unchanged_in_libcosim(scenario, tmp_path):
         assert x[:, 1].min() > 0.75, "fell"
         assert abs(x[2, 0] - x[1, 0]) / 2.0 < 0.1  # stopped over 5–7 s
         assert (x[4, 0] - x[3, 0]) / 3.0 >= 0.7  # walks again over 9–12 s
+
+
+def test_fmutool_finds_every_fmu_and_every_packed_copy_compliant(tmp_path):
+    """fmutool (FMU Manipulation Toolbox 2.0) checks conformity and semantics of the FMI 2.0 and
+    3.0 FMUs and of the copies a packed scenario carries (their edited start values)."""
+    import sys
+    import pathlib
+    fmutool = pathlib.Path(sys.executable).with_name("fmutool")
+    ssp = pack("freezing", tmp_path)
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(tmp_path / "unpacked")
+    fmus = sorted(FMU_DIR.glob("*.fmu")) + sorted((tmp_path / "unpacked" / "resources").glob("*.fmu"))
+    assert {"cpg.fmu", "cpg3.fmu", "body.fmu", "schedule.fmu"} <= {f.name for f in fmus}
+    for fmu in fmus:
+        out = subprocess.run([str(fmutool), "-input", str(fmu), "-check"], capture_output=True, text=True)
+        text = out.stdout + out.stderr
+        version = "3.0" if fmu.name.endswith("3.fmu") else "2.0"
+        assert f"seems to be compliant with FMI-{version}" in text, (fmu, text)
+        assert "No semantic error" in text, (fmu, text)
