@@ -6,6 +6,7 @@ import pathlib
 import shutil
 from ctypes import byref
 
+import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
@@ -24,6 +25,20 @@ FMU_DIR = pathlib.Path(os.environ.get("GAIT_FMU_DIR", ROOT / "target" / "fmu"))
 _libc = cdll.LoadLibrary("libc.so.6")
 _libc.calloc.restype = c_void_p
 _libc.free.argtypes = [c_void_p]
+
+
+def compare_with_fmpy(theirs, ours, steps, tolerance=1e-9):
+    """How many of fmpy's recorded connectors equal our signals of the same name (each checked
+    to `tolerance`): fmpy labels a row with the time its step started, so its row k is our row
+    k + 1; it also records input connectors, which we do not."""
+    checked = 0
+    for name in theirs.dtype.names[1:]:
+        if name not in ours.dtype.names:
+            continue
+        a, b = ours[name][1:steps + 1], theirs[name][:steps]
+        assert np.max(np.abs(a - b)) <= tolerance, name
+        checked += 1
+    return checked
 
 
 def fmu_path(name):

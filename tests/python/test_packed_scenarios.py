@@ -12,7 +12,7 @@ import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, compare_with_fmpy
 
 GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
 RECORD = ["--record", "body.pelvis.tx", "--record", "body.pelvis.ty"]
@@ -32,18 +32,6 @@ def ours(scenario, tmp_path):
     return np.genfromtxt(out / "signals.csv", delimiter=",", names=True, deletechars="")
 
 
-def compare(theirs, mine, steps):
-    """fmpy labels a row with the time its step started: its row k is our row k + 1."""
-    checked = 0
-    for name in theirs.dtype.names[1:]:
-        if name not in mine.dtype.names:
-            continue  # fmpy also records the input connectors
-        a, b = mine[name][1:steps + 1], theirs[name][:steps]
-        assert np.max(np.abs(a - b)) <= 1e-9, name
-        checked += 1
-    return checked
-
-
 def speed(result, t0, t1):
     t, x = result["time"], result["body.pelvis.tx"]
     window = (t >= t0) & (t < t1)
@@ -61,7 +49,7 @@ def test_a_packed_scenario_runs_unchanged_in_fmpy(scenario, stop, tmp_path):
     steps = int(round(stop / 0.001))
     # every connected output and the two recorded pelvis coordinates equal the orchestrator's
     # (which applies the schedules itself: it has no schedule.y1)
-    assert compare(theirs, ours(scenario, tmp_path), steps) == 16 + 2 + 16 + 4 + 1 + 26 + 3 + 2
+    assert compare_with_fmpy(theirs, ours(scenario, tmp_path), steps) == 16 + 2 + 16 + 4 + 1 + 26 + 3 + 2
     assert theirs["body.pelvis.ty"].min() > 0.75, "fell"
     if scenario == "normal":
         assert 0.8 <= speed(theirs, 2.0, 6.0) <= 1.4

@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, compare_with_fmpy
 
 GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
 
@@ -23,15 +23,8 @@ def test_orchestrator_jacobi_equals_fmpy_simulate_ssp(tmp_path):
                     "--system", str(ROOT / "system/SystemStructure.ssd"), "--zero-initial-inputs"], check=True)
     ours = np.genfromtxt(out / "signals.csv", delimiter=",", names=True, deletechars="")
     theirs = simulate_ssp(str(ssp), stop_time=2.0, step_size=0.001)
-    # fmpy labels a row with the time the step started: its row k is our row k + 1
     n = 2000
-    checked = 0
-    for name in theirs.dtype.names[1:]:
-        if name not in ours.dtype.names:
-            continue  # fmpy also records the input connectors
-        a, b = ours[name][1:n + 1], theirs[name][:n]
-        assert np.max(np.abs(a - b)) <= 1e-9, name
-        checked += 1
+    checked = compare_with_fmpy(theirs, ours, n)
     # every output with a connection: 16 group excitations and 2 of BFSH; 16 fiber velocities, 4 foot
     # forces, tilt, and the reflex sensors (10 forces, 6 fiber lengths, 4 knee and 4 hip signals,
     # tilt rate, speed; centre of mass and 2 ankles)

@@ -116,6 +116,31 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
     path.starts_with('/').then(|| PathBuf::from(path))
 }
 
+/// A new instance behind a handle (both standards' instantiate functions), or null with the
+/// reason logged through `loud` (a logger with logging on: the instance's own never came to be).
+pub(crate) fn new_handle<M: Model>(
+    instance_name: String,
+    resources: Option<PathBuf>,
+    logger: Logger,
+    call: &str,
+    loud: impl FnOnce() -> Logger,
+) -> Fmi2Component {
+    let context = Context {
+        instance_name,
+        resources,
+    };
+    match Instance::<M>::new(context, logger) {
+        Ok(instance) => Box::into_raw(Box::new(Handle {
+            magic: INSTANCE_MAGIC,
+            instance,
+        })) as Fmi2Component,
+        Err(e) => {
+            loud().error(&format!("{call}: {e}"));
+            std::ptr::null_mut()
+        }
+    }
+}
+
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
 }
@@ -159,21 +184,9 @@ pub unsafe fn instantiate<M: Model>(
             }
         }
         let resources = c_str(resource_location).and_then(resource_path);
-        let context = Context {
-            instance_name: name,
-            resources,
-        };
-        match Instance::<M>::new(context, logger) {
-            Ok(instance) => Box::into_raw(Box::new(Handle {
-                magic: INSTANCE_MAGIC,
-                instance,
-            })) as Fmi2Component,
-            Err(e) => {
-                Logger::new(functions.as_ref(), c_str(instance_name).unwrap_or(""), true)
-                    .error(&format!("fmi2Instantiate: {e}"));
-                std::ptr::null_mut()
-            }
-        }
+        new_handle::<M>(name, resources, logger, "fmi2Instantiate", || {
+            Logger::new(functions.as_ref(), c_str(instance_name).unwrap_or(""), true)
+        })
     }));
     result.unwrap_or(std::ptr::null_mut())
 }

@@ -8,10 +8,10 @@
 //! Instantiation requires `eventModeUsed = false` and no required intermediate variables; the
 //! instance then runs in step mode after initialization, as FMI 2.0's does.
 
-use crate::api::{c_str, get_typed, resource_path, set_typed, slice, with, Handle, INSTANCE_MAGIC};
+use crate::api::{c_str, get_typed, new_handle, resource_path, set_typed, slice, with};
 use crate::ffi::{Fmi2Status, Fmi3LogMessageCallback};
-use crate::instance::{error, Instance};
-use crate::{BaseType, Context, Logger, Model};
+use crate::instance::error;
+use crate::{BaseType, Logger, Model};
 use std::os::raw::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -72,21 +72,9 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                 None
             }
         });
-        let context = Context {
-            instance_name: name,
-            resources,
-        };
-        match Instance::<M>::new(context, logger) {
-            Ok(instance) => Box::into_raw(Box::new(Handle {
-                magic: INSTANCE_MAGIC,
-                instance,
-            })) as Fmi3Instance,
-            Err(e) => {
-                Logger::new3(log_message, environment, c_str(instance_name).unwrap_or(""), true)
-                    .error(&format!("fmi3InstantiateCoSimulation: {e}"));
-                std::ptr::null_mut()
-            }
-        }
+        new_handle::<M>(name, resources, logger, "fmi3InstantiateCoSimulation", || {
+            Logger::new3(log_message, environment, c_str(instance_name).unwrap_or(""), true)
+        })
     }));
     result.unwrap_or(std::ptr::null_mut())
 }
