@@ -192,6 +192,9 @@ fn schedule_component(scenario: &Scenario, system: &System, fmu_dir: &Path) -> R
                 s.variable
             ));
         }
+        if system.links.iter().any(|l| l.to == c && l.to_vr == v.value_reference) {
+            return Err(format!("schedule of {}: the input is already connected", s.variable));
+        }
         let linear = s.kind == ScheduleKind::PiecewiseLinear;
         values.push((format!("table{channel}.linear"), Written::Flag(linear)));
         values.push((

@@ -98,6 +98,10 @@ fn what_a_packed_scenario_cannot_carry_is_named() {
     sc.schedules[0].points = (0..17).map(|k| (k as f64, 0.0)).collect();
     let e = orchestrator::ssp::pack_scenario(&sc, &setup, &[], &dir.path().join("x.ssp")).unwrap_err();
     assert!(e.contains("cpg.mlr.theta") && e.contains("at most 16"), "{e}");
+    let mut sc = Scenario::read(&root().join("scenarios/freezing.toml")).unwrap();
+    sc.schedules[0].variable = "cpg.r.heel.force".into();
+    let e = orchestrator::ssp::pack_scenario(&sc, &setup, &[], &dir.path().join("z.ssp")).unwrap_err();
+    assert!(e.contains("cpg.r.heel.force") && e.contains("already connected"), "{e}");
     let sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
     let e = orchestrator::ssp::pack_scenario(
         &sc,
