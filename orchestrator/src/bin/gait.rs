@@ -37,6 +37,15 @@ enum Command {
     /// Run a scenario again under value draws, pushes, ground steps and body scales, and
     /// write a table of what walked (robustness.csv, robustness.md)
     Robustness(RobustnessArgs),
+    /// Evaluate search candidates of a recipe, one JSON array of unit-cube values per line on
+    /// standard input, one JSON result per line on standard output (what an executor's tasks
+    /// run, e.g. on Ray)
+    Evaluate {
+        /// the search recipe
+        recipe: PathBuf,
+        #[command(flatten)]
+        setup: Setup,
+    },
     /// Plot two runs against each other (e.g. normal against freezing)
     Compare {
         a: PathBuf,
@@ -246,6 +255,10 @@ struct OptimizeArgs {
     /// continue the search saved in OUT/checkpoint.json
     #[arg(long)]
     resume: bool,
+    /// run each generation's episodes as tasks on this Ray cluster (`auto`: the running one;
+    /// else HOST:PORT); the results are the local run's
+    #[arg(long, value_name = "ADDRESS")]
+    ray: Option<String>,
     #[command(flatten)]
     setup: Setup,
 }
@@ -284,9 +297,21 @@ fn parse_bound(b: &str) -> Result<(String, f64, f64), String> {
     Ok((name.trim().to_string(), lo, hi))
 }
 
-fn optimize(recipe: &Recipe, setup: &Setup, opts: orchestrator::optimize::SearchOptions) -> Result<(), String> {
-    use orchestrator::optimize::{problem, search};
+fn optimize(
+    recipe: &Recipe,
+    setup: &Setup,
+    opts: orchestrator::optimize::SearchOptions,
+    ray: Option<&str>,
+) -> Result<(), String> {
+    use orchestrator::optimize::{problem, search::search_on, Executor};
     let problem = problem(recipe.spec()?, setup)?;
+    let workers = opts.workers;
+    let executor = |p: &orchestrator::optimize::Problem| match ray {
+        Some(address) => Ok(Executor::Ray(orchestrator::optimize::ray::Ray::start(
+            address, recipe, setup,
+        )?)),
+        None => Executor::local(p, workers),
+    };
     let lambda = opts
         .population
         .unwrap_or_else(|| orchestrator::cmaes::default_population(problem.dims.len()));
@@ -300,7 +325,7 @@ fn optimize(recipe: &Recipe, setup: &Setup, opts: orchestrator::optimize::Search
     let log_lines = !std::io::IsTerminal::is_terminal(&std::io::stderr());
     let start = std::time::Instant::now();
     let mut evaluations = 0u64;
-    let ck = search(&problem, &opts, |ck, results| {
+    let ck = search_on(&problem, &opts, executor, |ck, results| {
         if let Some((_, ev)) = &ck.best {
             // the generation's own best and the step size show whether the population is near the
             // best or, as around a fragile gait, falling everywhere while the best stands still
@@ -617,6 +642,7 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
         workers,
         out,
         resume,
+        ray,
         setup,
     } = args;
     let path = optimize_target(&target);
@@ -677,7 +703,40 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
         resume,
         recipe: Some(recipe.to_portable_toml()?),
     };
-    optimize(&recipe, &setup, opts)
+    optimize(&recipe, &setup, opts, ray.as_deref())
+}
+
+/// `gait evaluate`: candidates in, results out, a line each, in order.
+fn evaluate_command(recipe: &Path, setup: &Setup) -> Result<(), String> {
+    use std::io::{BufRead, Write};
+    let recipe = Recipe::read(recipe)?;
+    let problem = orchestrator::optimize::problem(recipe.spec()?, setup)?;
+    let mut systems = vec![orchestrator::optimize::load_system(&problem)?];
+    let stdout = std::io::stdout();
+    for line in std::io::stdin().lock().lines() {
+        let line = line.map_err(|e| format!("reading the candidates: {e}"))?;
+        if line.trim().is_empty() {
+            continue;
+        }
+        let x: Vec<f64> =
+            serde_json::from_str(&line).map_err(|e| format!("a candidate is not a JSON array of numbers: {e}"))?;
+        if x.len() != problem.dims.len() {
+            return Err(format!(
+                "a candidate has {} values, the recipe searches {}",
+                x.len(),
+                problem.dims.len()
+            ));
+        }
+        let result = orchestrator::optimize::evaluate_all(&problem, &mut systems, std::slice::from_ref(&x))
+            .pop()
+            .expect("one result per candidate");
+        let wire = orchestrator::optimize::ray::Wire::of(result);
+        let mut out = stdout.lock();
+        writeln!(out, "{}", serde_json::to_string(&wire).expect("a result serializes"))
+            .and_then(|_| out.flush())
+            .map_err(|e| format!("writing a result: {e}"))?;
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
@@ -695,6 +754,7 @@ fn real_main() -> Result<(), String> {
         Command::Run(args) => run_command(args),
         Command::Robustness(args) => robustness_command(args),
         Command::Optimize(args) => optimize_command(args),
+        Command::Evaluate { recipe, setup } => evaluate_command(&recipe, &setup),
         Command::Compare { a, b, out } => {
             let windows = read_windows(&b)?;
             println!("{}", orchestrator::plots::compare(&a, &b, &out, &windows)?.display());

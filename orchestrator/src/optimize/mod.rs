@@ -20,6 +20,7 @@
 
 pub mod checkpoint;
 pub mod problem;
+pub mod ray;
 pub mod recipe;
 pub mod search;
 
@@ -28,4 +29,4 @@ pub use problem::{
     best_parameter_set, cpg_parameters, dimensions, expand_parameter_files, perturbation_signs, problem,
     searched_components, Also, Combine, Dimension, Evaluation, ExtraStart, Problem,
 };
-pub use search::{best_set_file, evaluate_all, load_system, objective, search, unit_start, SearchOptions};
+pub use search::{best_set_file, evaluate_all, load_system, objective, search, unit_start, Executor, SearchOptions};

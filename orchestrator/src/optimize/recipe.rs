@@ -104,7 +104,7 @@ impl Recipe {
     }
 
     /// The same recipe with every path mapped.
-    fn with_paths(self, f: impl Fn(&Path) -> PathBuf) -> Recipe {
+    pub fn with_paths(self, f: impl Fn(&Path) -> PathBuf) -> Recipe {
         Recipe {
             produces: self.produces.as_deref().map(&f),
             scenario: f(&self.scenario),

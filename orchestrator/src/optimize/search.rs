@@ -18,6 +18,31 @@ pub fn evaluate_all(problem: &Problem, systems: &mut Vec<System>, xs: &[Vec<f64>
     })
 }
 
+/// Where a generation's episodes run: worker threads here, or a Ray cluster ([`super::ray`]).
+/// Either gives the same results, in the candidates' order.
+pub enum Executor {
+    Local(Vec<System>),
+    Ray(super::ray::Ray),
+}
+
+impl Executor {
+    /// `workers` threads, each with its own system.
+    pub fn local(problem: &Problem, workers: usize) -> Result<Executor, String> {
+        Ok(Executor::Local(
+            (0..workers.max(1))
+                .map(|_| load_system(problem))
+                .collect::<Result<Vec<_>, _>>()?,
+        ))
+    }
+
+    fn evaluate(&mut self, problem: &Problem, xs: &[Vec<f64>]) -> Result<Vec<Result<Evaluation, String>>, String> {
+        match self {
+            Executor::Local(systems) => Ok(evaluate_all(problem, systems, xs)),
+            Executor::Ray(ray) => ray.evaluate(xs),
+        }
+    }
+}
+
 pub fn load_system(problem: &Problem) -> Result<System, String> {
     System::load(&SystemStructure::read(&problem.system_file)?, &problem.fmu_dir)
 }
@@ -93,11 +118,21 @@ impl SearchOptions {
     }
 }
 
-/// Run (or resume) a search; `progress` sees the checkpoint after every generation and that
-/// generation's evaluations. Returns the final checkpoint.
+/// Run (or resume) a search on local worker threads; `progress` sees the checkpoint after every
+/// generation and that generation's evaluations. Returns the final checkpoint.
 pub fn search(
     problem: &Problem,
     opts: &SearchOptions,
+    progress: impl FnMut(&Checkpoint, &[Result<Evaluation, String>]),
+) -> Result<Checkpoint, String> {
+    search_on(problem, opts, |p| Executor::local(p, opts.workers), progress)
+}
+
+/// [`search`] on the executor `executor` makes (once the output folder is checked).
+pub fn search_on(
+    problem: &Problem,
+    opts: &SearchOptions,
+    executor: impl FnOnce(&Problem) -> Result<Executor, String>,
     mut progress: impl FnMut(&Checkpoint, &[Result<Evaluation, String>]),
 ) -> Result<Checkpoint, String> {
     opts.check()?;
@@ -161,14 +196,12 @@ pub fn search(
         write_atomically(&opts.out.join("recipe.toml"), recipe.as_bytes())
             .map_err(|e| format!("writing recipe.toml: {e}"))?;
     }
-    let mut systems = (0..opts.workers.max(1))
-        .map(|_| load_system(problem))
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut executor = executor(problem)?;
     if ck.es.generation == 0 && ck.best.is_none() {
         // the start itself competes, so that a search never hands back worse than it was given
         // (it does not enter CMA-ES: the sampled generations are the same with or without it)
         let start = unit_start(&problem.dims);
-        match evaluate_all(problem, &mut systems, std::slice::from_ref(&start)).pop() {
+        match executor.evaluate(problem, std::slice::from_ref(&start))?.pop() {
             Some(Ok(ev)) => {
                 ck.best = Some((start, ev));
                 ck.write(&ckpt_path)?;
@@ -181,7 +214,7 @@ pub fn search(
     }
     while ck.es.generation < opts.generations {
         let xs = ck.es.ask();
-        let results = evaluate_all(problem, &mut systems, &xs);
+        let results = executor.evaluate(problem, &xs)?;
         let fitness: Vec<f64> = xs.iter().zip(&results).map(|(x, r)| objective(x, r)).collect();
         for (x, r) in xs.iter().zip(&results) {
             if let Ok(ev) = r {
