@@ -4,16 +4,15 @@ Prints numbers only. `python tests/python/bench_ray.py` (after `cargo xtask pack
 release build of `gait`)."""
 
 import os
-import re
-import socket
 import subprocess
 import sys
 import tempfile
 import time
 
+from conftest import local_ray_head
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 GAIT = os.environ.get("GAIT_BIN", os.path.join(ROOT, "target", "release", "gait"))
-RAY = os.path.join(os.path.dirname(sys.executable), "ray")
 GENERATIONS, POPULATION = 3, 8
 
 
@@ -29,18 +28,10 @@ def run(out, ray=None):
 
 def main():
     cores = os.cpu_count() or 1
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([RAY, "start", "--head", "--node-ip-address=127.0.0.1", f"--port={port}", f"--num-cpus={cores}",
-                        "--include-dashboard=false", "--disable-usage-stats"], check=True, capture_output=True)
-        try:
-            episodes = GENERATIONS * POPULATION + 1
-            local = run(os.path.join(tmp, "local"))
-            ray = run(os.path.join(tmp, "ray"), f"127.0.0.1:{port}")
-        finally:
-            subprocess.run([RAY, "stop", "--force"], capture_output=True)
+    episodes = GENERATIONS * POPULATION + 1
+    with tempfile.TemporaryDirectory() as tmp, local_ray_head(cores, tmp) as address:
+        local = run(os.path.join(tmp, "local"))
+        ray = run(os.path.join(tmp, "ray"), address)
     print(f"{episodes} seven-second episodes on {cores} cores: local {local:.1f} s ({episodes / local * 3600:.0f} per hour), "
           f"Ray {ray:.1f} s ({episodes / ray * 3600:.0f} per hour), {ray / local:.2f}× the local time, "
           f"{(ray - local) / episodes:.2f} s more per episode (Ray's job start included)")

@@ -1,9 +1,15 @@
 """Shared helpers of the cross-tool tests: the packaged FMUs and fmpy's low-level API with the
 FMU's log messages captured."""
 
+import contextlib
 import os
 import pathlib
 import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
 from ctypes import byref
 
 import numpy as np
@@ -25,6 +31,33 @@ FMU_DIR = pathlib.Path(os.environ.get("GAIT_FMU_DIR", ROOT / "target" / "fmu"))
 _libc = cdll.LoadLibrary("libc.so.6")
 _libc.calloc.restype = c_void_p
 _libc.free.argtypes = [c_void_p]
+
+
+@contextlib.contextmanager
+def local_ray_head(cpus, temp):
+    """A Ray head on 127.0.0.1 with `cpus` worker slots, its address while the block runs. It
+    runs `--block` in its own process group, so that stopping it stops only this cluster,
+    never another Ray on the machine."""
+    ray = os.path.join(os.path.dirname(sys.executable), "ray")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    head = subprocess.Popen([ray, "start", "--head", "--block", "--node-ip-address=127.0.0.1", f"--port={port}",
+                             f"--num-cpus={cpus}", "--include-dashboard=false", "--disable-usage-stats",
+                             f"--temp-dir={temp}"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 60
+        while subprocess.run([ray, "status", f"--address=127.0.0.1:{port}"], capture_output=True).returncode != 0:
+            assert head.poll() is None and time.time() < deadline, "the Ray head did not start"
+            time.sleep(0.5)
+        yield f"127.0.0.1:{port}"
+    finally:
+        os.killpg(head.pid, signal.SIGTERM)
+        try:
+            head.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            os.killpg(head.pid, signal.SIGKILL)
 
 
 def compare_with_fmpy(theirs, ours, steps, tolerance=1e-9):

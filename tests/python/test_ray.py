@@ -4,38 +4,23 @@ is killed during a generation, and a search resumes across executors."""
 
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
 
 import pytest
 
-from conftest import FMU_DIR, ROOT
+from conftest import FMU_DIR, ROOT, local_ray_head
 
 GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
-RAY = os.path.join(os.path.dirname(sys.executable), "ray")
 SEARCH = ["optimize", "normal", "--population", "4", "--params", "cpg.ankle.w_m,cpg.knee.w_m",
           "--fmu-dir", str(FMU_DIR)]
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
-    port = free_port()
-    temp = tmp_path_factory.mktemp("ray")
-    subprocess.run([RAY, "start", "--head", "--node-ip-address=127.0.0.1", f"--port={port}", "--num-cpus=2",
-                    "--include-dashboard=false", "--disable-usage-stats", f"--temp-dir={temp}"],
-                   check=True, capture_output=True)
-    try:
-        yield f"127.0.0.1:{port}"
-    finally:
-        subprocess.run([RAY, "stop", "--force"], capture_output=True)
+    with local_ray_head(2, tmp_path_factory.mktemp("ray")) as address:
+        yield address
 
 
 def search(out, generations, ray=None, resume=False, background=False):
