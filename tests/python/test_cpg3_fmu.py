@@ -97,6 +97,14 @@ def test_cpg3_equals_cpg_step_for_step_and_restores_its_state(tmp_path):
     with pytest.raises(Exception):
         s3.getInt8([outputs[0]])
     assert any("is not a Int8" in m for m in messages), messages
+    # the messages name the FMI 3.0 functions the importer called
+    with pytest.raises(Exception):
+        s3.doStep(at_save[0] + 1.0, H)
+    assert any("fmi3DoStep: step starts at currentCommunicationPoint" in m for m in messages), messages
+    fixed = next(v for v in md3.modelVariables if v.causality == "parameter" and v.variability == "fixed")
+    with pytest.raises(Exception):
+        s3.setFloat64([fixed.valueReference], [1.0])
+    assert any("settable only before fmi3ExitInitializationMode" in m for m in messages), messages
     s3.doStep(at_save[0], H)
     s3.terminate()
     s3.freeInstance()

@@ -130,10 +130,15 @@ pub(crate) fn new_handle<M: Model>(
         resources,
     };
     match Instance::<M>::new(context, logger) {
-        Ok(instance) => Box::into_raw(Box::new(Handle {
-            magic: INSTANCE_MAGIC,
-            instance,
-        })) as Fmi2Component,
+        Ok(mut instance) => {
+            if call.starts_with("fmi3") {
+                instance.speak_fmi3();
+            }
+            Box::into_raw(Box::new(Handle {
+                magic: INSTANCE_MAGIC,
+                instance,
+            })) as Fmi2Component
+        }
         Err(e) => {
             loud().error(&format!("{call}: {e}"));
             std::ptr::null_mut()

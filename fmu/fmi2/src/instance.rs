@@ -79,6 +79,8 @@ pub struct Instance<M: Model> {
     start: Values,
     /// Parameters or inputs changed in initialization mode since the model last initialized.
     init_dirty: bool,
+    /// the importer calls the FMI 3.0 functions: messages name those
+    fmi3: bool,
     model: M,
 }
 
@@ -95,9 +97,27 @@ impl<M: Model> Instance<M> {
             stop_time: None,
             values: start.clone(),
             start,
+            fmi3: false,
             init_dirty: true,
             model,
         })
+    }
+
+    /// Name the FMI 3.0 functions in messages (an instance made by `fmi3InstantiateCoSimulation`).
+    pub(crate) fn speak_fmi3(&mut self) {
+        self.fmi3 = true;
+    }
+
+    /// A function's name in the standard the importer uses: `fmi2DoStep` or `fmi3DoStep` (FMI
+    /// 3.0 sets the experiment up on entering initialization, and spells FMUState).
+    fn n(&self, fmi2: &'static str) -> String {
+        if !self.fmi3 {
+            return fmi2.to_string();
+        }
+        match fmi2 {
+            "fmi2SetupExperiment" => "fmi3EnterInitializationMode".into(),
+            other => other.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState"),
+        }
     }
 
     pub fn mode(&self) -> Mode {
@@ -128,20 +148,21 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
-        self.require("fmi2SetupExperiment", &[Mode::Instantiated])?;
+        let call = self.n("fmi2SetupExperiment");
+        self.require(&call, &[Mode::Instantiated])?;
         if !start.is_finite() {
-            return error(format!("fmi2SetupExperiment: startTime {start} is not finite"));
+            return error(format!("{call}: startTime {start} is not finite"));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return error(format!(
-                    "fmi2SetupExperiment: stopTime {stop} is not a finite time >= startTime {start}"
+                    "{call}: stopTime {stop} is not a finite time >= startTime {start}"
                 ));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return error(format!("fmi2SetupExperiment: tolerance {tol} must be finite and > 0"));
+                return error(format!("{call}: tolerance {tol} must be finite and > 0"));
             }
         }
         self.start_time = start;
@@ -151,7 +172,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> CallResult {
-        self.require("fmi2EnterInitializationMode", &[Mode::Instantiated])?;
+        self.require(&self.n("fmi2EnterInitializationMode"), &[Mode::Instantiated])?;
         self.mode = Mode::InitializationMode;
         self.init_dirty = true;
         self.logger.event("entered initialization mode");
@@ -169,7 +190,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
-        self.require("fmi2ExitInitializationMode", &[Mode::InitializationMode])?;
+        self.require(&self.n("fmi2ExitInitializationMode"), &[Mode::InitializationMode])?;
         self.init_dirty = true;
         self.initialize_model()?;
         self.mode = Mode::StepComplete;
@@ -178,13 +199,14 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> CallResult {
-        self.require("fmi2Terminate", &[Mode::StepComplete, Mode::StepFailed])?;
+        self.require(&self.n("fmi2Terminate"), &[Mode::StepComplete, Mode::StepFailed])?;
         self.mode = Mode::Terminated;
         Ok(())
     }
 
     pub fn reset(&mut self) -> CallResult {
-        let model = M::new(&self.context).or_else(|e| error(format!("fmi2Reset: {e}")))?;
+        let call = self.n("fmi2Reset");
+        let model = M::new(&self.context).or_else(|e| error(format!("{call}: {e}")))?;
         self.model = model;
         self.values = self.start.clone();
         self.mode = Mode::Instantiated;
@@ -253,7 +275,10 @@ impl<M: Model> Instance<M> {
         }
         let why = match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Fixed) => {
-                "it is a fixed parameter: settable only before fmi2ExitInitializationMode".to_string()
+                format!(
+                    "it is a fixed parameter: settable only before {}",
+                    self.n("fmi2ExitInitializationMode")
+                )
             }
             (c, var) => format!("its causality is {c:?} and variability {var:?}"),
         };
@@ -314,29 +339,33 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
+        let call = self.n("fmi2DoStep");
         if self.mode != Mode::StepComplete {
+            let (enter, exit, restore) = (
+                self.n("fmi2EnterInitializationMode"),
+                self.n("fmi2ExitInitializationMode"),
+                self.n("fmi2SetFMUstate"),
+            );
             let hint = match self.mode {
-                Mode::Instantiated | Mode::InitializationMode => {
-                    ": initialize first (fmi2EnterInitializationMode, fmi2ExitInitializationMode)"
-                }
-                Mode::StepFailed => ": the last step was discarded; restore a state (fmi2SetFMUstate) or reset",
-                Mode::Error => ": the instance is in error; restore a state (fmi2SetFMUstate) or reset",
-                _ => "",
+                Mode::Instantiated | Mode::InitializationMode => format!(": initialize first ({enter}, {exit})"),
+                Mode::StepFailed => format!(": the last step was discarded; restore a state ({restore}) or reset"),
+                Mode::Error => format!(": the instance is in error; restore a state ({restore}) or reset"),
+                _ => String::new(),
             };
-            return error(format!("fmi2DoStep is not allowed in mode {:?}{hint}", self.mode));
+            return error(format!("{call} is not allowed in mode {:?}{hint}", self.mode));
         }
         if !(h.is_finite() && h > 0.0) {
-            return error(format!("fmi2DoStep: communicationStepSize {h} must be finite and > 0"));
+            return error(format!("{call}: communicationStepSize {h} must be finite and > 0"));
         }
         if !t.is_finite() || (t - self.time).abs() > TIME_TOLERANCE * self.time.abs().max(1.0) {
             return error(format!(
-                "fmi2DoStep: step starts at currentCommunicationPoint {t}, but the FMU is at time {}",
+                "{call}: step starts at currentCommunicationPoint {t}, but the FMU is at time {}",
                 self.time
             ));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                return error(format!("fmi2DoStep: step to {} goes past stopTime {stop}", t + h));
+                return error(format!("{call}: step to {} goes past stopTime {stop}", t + h));
             }
         }
         match self.model.do_step(t, h, &mut self.values, &self.logger) {
@@ -444,7 +473,8 @@ impl<M: Model> Instance<M> {
         for c in &categories {
             if !M::info().log_categories.contains(&c.as_str()) {
                 return error(format!(
-                    "fmi2SetDebugLogging: unknown log category {c:?} (known: {:?})",
+                    "{}: unknown log category {c:?} (known: {:?})",
+                    self.n("fmi2SetDebugLogging"),
                     M::info().log_categories
                 ));
             }
