@@ -40,6 +40,22 @@ pub struct RobustnessOptions {
 
 /// The time a push lasts (s).
 pub const PUSH_SECONDS: f64 = 0.2;
+/// `sc` with one push at the pelvis: `force` N forward (negative: backward) from `at` s for
+/// [`PUSH_SECONDS`] (replacing any push schedule it had). The robustness report's pushes and the
+/// searches' pushed episodes (`--also-pushed`) are these.
+pub fn pushed(mut sc: Scenario, force: f64, at: f64) -> Scenario {
+    sc.schedules.retain(|s| s.variable != PUSH_INPUT);
+    sc.schedules.push(Schedule {
+        variable: PUSH_INPUT.into(),
+        kind: ScheduleKind::PiecewiseConstant,
+        points: vec![(0.0, 0.0), (at, force), (at + PUSH_SECONDS, 0.0)],
+    });
+    sc
+}
+
+/// The body's input a push drives.
+pub const PUSH_INPUT: &str = "body.pelvis.push.x";
+
 /// Pushes and steps are placed from this time of the nominal run on (s): past the start-up.
 pub const SETTLED_AT: f64 = 4.0;
 
@@ -164,13 +180,7 @@ pub fn trials(
     for sign in [1.0, -1.0] {
         for phase in 0..8 {
             let t = first + stride * phase as f64 / 8.0;
-            let mut trial = sc.clone();
-            trial.schedules.retain(|s| s.variable != "body.pelvis.push.x");
-            trial.schedules.push(Schedule {
-                variable: "body.pelvis.push.x".into(),
-                kind: ScheduleKind::PiecewiseConstant,
-                points: vec![(0.0, 0.0), (t, sign * opts.push), (t + PUSH_SECONDS, 0.0)],
-            });
+            let trial = pushed(sc.clone(), sign * opts.push, t);
             out.push(Trial {
                 kind: format!("push {}", if sign > 0.0 { "forward" } else { "backward" }),
                 value: format!("{}% of the stride", phase * 100 / 8),

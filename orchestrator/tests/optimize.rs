@@ -427,6 +427,40 @@ fn a_perturbed_episode_is_the_scenario_with_every_value_moved_by_its_share() {
     }
 }
 
+#[test]
+fn a_pushed_episode_is_the_scenario_pushed_as_the_robustness_report_pushes() {
+    let mut sc = Scenario::read(&root().join("scenarios/normal.toml")).unwrap();
+    sc.duration = 4.0;
+    let names = Some(vec!["cpg.ankle.w_m".to_string()]);
+    let push = Also::Pushed { force: -300.0, at: 3.0 };
+    let p = problem_for_also(sc.clone(), names.clone(), &[], std::slice::from_ref(&push)).unwrap();
+    assert_eq!(push.to_string(), "pushed:-300@3");
+    let x = orchestrator::optimize::unit_start(&p.dims);
+    let eval = |p: &Problem| {
+        let mut systems = vec![orchestrator::optimize::load_system(p).unwrap()];
+        orchestrator::optimize::evaluate_all(p, &mut systems, std::slice::from_ref(&x))
+            .remove(0)
+            .unwrap()
+    };
+    let both = eval(&p);
+    // the pushed episode scores what the robustness report's pushed scenario scores
+    let pushed = orchestrator::robustness::pushed(sc.clone(), -300.0, 3.0);
+    let alone = |sc: Scenario| eval(&problem_for(sc, names.clone(), &[]).unwrap()).score;
+    assert_eq!(both.start_scores, vec![alone(sc.clone()), alone(pushed)]);
+    // a hard shove backwards costs the gait
+    assert!(both.start_scores[1] < both.start_scores[0], "{:?}", both.start_scores);
+    for bad in [
+        Also::Pushed { force: 60.0, at: 9.0 },
+        Also::Pushed {
+            force: f64::NAN,
+            at: 3.0,
+        },
+    ] {
+        let e = problem_for_also(sc.clone(), names.clone(), &[], &[bad]).err().unwrap();
+        assert!(e.contains("--also-pushed") && e.contains("[0, 4)"), "{e}");
+    }
+}
+
 fn short_problem_also(also: &[Also]) -> Result<Problem, String> {
     problem_for_also(short_scenario(), Some(vec!["cpg.knee.w_m".into()]), &[], also)
 }

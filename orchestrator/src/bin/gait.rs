@@ -222,6 +222,10 @@ struct OptimizeArgs {
     /// (repeatable: the k-th gets the k-th draw)
     #[arg(long = "also-perturbed", value_name = "SIZE")]
     also_perturbed: Vec<f64>,
+    /// also score each candidate in the scenario with a push at the pelvis, FORCE N (negative:
+    /// backward) from TIME s for 0.2 s, `FORCE@TIME` (repeatable; as `gait robustness` pushes)
+    #[arg(long = "also-pushed", value_name = "FORCE@TIME")]
+    also_pushed: Vec<String>,
     /// start from this parameter set instead of the scenarios' own, in every episode (the
     /// scenario's, its --also-scenario ones'), `component=file.ssv` (repeatable)
     #[arg(long = "start")]
@@ -416,10 +420,22 @@ fn recipe_of_flags(
     also_start: &[String],
     also_scenario: &[String],
     perturbed: Vec<f64>,
+    pushed: &[String],
     start: &[String],
     objective: Option<orchestrator::scores::Objective>,
     combine: Option<orchestrator::optimize::Combine>,
 ) -> Result<Recipe, String> {
+    let pushes = pushed
+        .iter()
+        .map(|p| {
+            let bad = || format!("--also-pushed {p:?}: expected FORCE@TIME, e.g. 60@4.5");
+            let (force, at) = p.split_once('@').ok_or_else(bad)?;
+            Ok([
+                force.trim().parse().map_err(|_| bad())?,
+                at.trim().parse().map_err(|_| bad())?,
+            ])
+        })
+        .collect::<Result<Vec<[f64; 2]>, String>>()?;
     let component_file = |option: &str, s: &str| match s.split_once('=') {
         Some((c, f)) if !c.is_empty() && !f.is_empty() => Ok((c.to_string(), PathBuf::from(f))),
         _ => Err(format!("{option} {s:?}: expected component=file.ssv")),
@@ -448,6 +464,7 @@ fn recipe_of_flags(
             .map(|s| component_file("--also-start", s).map(|(component, set)| OtherStart { component, set }))
             .collect::<Result<_, _>>()?,
         perturbed,
+        pushes,
         start: start_sets,
         objective: objective.unwrap_or_default(),
         combine: combine.unwrap_or_default(),
@@ -632,6 +649,7 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
         also_start,
         also_scenario,
         also_perturbed,
+        also_pushed,
         start,
         objective,
         combine,
@@ -654,6 +672,7 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
             ("--also-start", !also_start.is_empty()),
             ("--also-scenario", !also_scenario.is_empty()),
             ("--also-perturbed", !also_perturbed.is_empty()),
+            ("--also-pushed", !also_pushed.is_empty()),
             ("--start", !start.is_empty()),
             ("--objective", objective.is_some()),
             ("--combine", combine.is_some()),
@@ -681,6 +700,7 @@ fn optimize_command(args: OptimizeArgs) -> Result<(), String> {
             &also_start,
             &also_scenario,
             also_perturbed,
+            &also_pushed,
             &start,
             objective,
             combine,

@@ -193,6 +193,9 @@ pub enum Also {
     /// v·(1 ± `size`), the signs the `index`-th fixed draw ([`perturbation_signs`]): a gait that
     /// falls when its values move a little scores little here (a margin nothing else pays for)
     Perturbed { index: u64, size: f64, of: Option<PathBuf> },
+    /// the scenario with a push at the pelvis, `force` N (negative: backward) from `at` s for
+    /// [`crate::robustness::PUSH_SECONDS`]: a gait that falls when pushed scores little here
+    Pushed { force: f64, at: f64 },
 }
 
 /// The signs (±1, one per searched value) of the `index`-th perturbation: a fixed draw, so that
@@ -215,6 +218,7 @@ impl std::fmt::Display for Also {
                 size,
                 of: Some(file),
             } => write!(f, "perturbed:{index}:{size}:{}", file.display()),
+            Also::Pushed { force, at } => write!(f, "pushed:{force}@{at}"),
         }
     }
 }
@@ -410,6 +414,15 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
                 other
             }
             Also::Scenario(file) => read_other(file, "--also-scenario")?,
+            Also::Pushed { force, at } => {
+                let (start, end) = (scenario.start, scenario.start + scenario.duration);
+                if !(force.is_finite() && at.is_finite() && *at >= start && *at < end) {
+                    return Err(format!(
+                        "--also-pushed {force}@{at}: a finite force (N) at a time within the scenario's [{start}, {end}) s"
+                    ));
+                }
+                crate::robustness::pushed(scenario.clone(), *force, *at)
+            }
             Also::Perturbed { size, of, .. } => {
                 if !(size.is_finite() && *size > 0.0 && *size < 1.0) {
                     return Err(format!(

@@ -11,6 +11,7 @@
 //! scenario = "../scenarios/search/walk-10s.toml"
 //! also_scenarios = ["../scenarios/freezing.toml"]
 //! perturbed = [0.003, 0.003]                     # every episode again with values moved ±0.3 %
+//! pushes = [[60.0, 4.5], [-60.0, 5.0]]           # the scenario again, pushed at the pelvis (N, s)
 //! start = { cpg = "../params/cpg/walk-freeze-25.ssv" }
 //! objective = "checks"
 //! combine = "primary"
@@ -60,6 +61,10 @@ pub struct Recipe {
     /// k-th fixed draw of signs (`--also-perturbed`)
     #[serde(default)]
     pub perturbed: Vec<f64>,
+    /// the scenario again with a push at the pelvis, [force N, time s] each, held 0.2 s
+    /// (`--also-pushed FORCE@TIME`)
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pushes: Vec<[f64; 2]>,
     /// parameter sets replacing the scenarios' own in every episode (`--start`)
     #[serde(default)]
     pub start: BTreeMap<String, PathBuf>,
@@ -137,8 +142,8 @@ impl Recipe {
     }
 
     /// The episodes of each candidate besides the scenario's own, in their order: the other
-    /// starts, the other scenarios, then for each perturbation the scenario and each other
-    /// scenario with the values moved.
+    /// starts, the other scenarios, the pushed scenarios, then for each perturbation the
+    /// scenario and each other scenario with the values moved.
     pub fn also(&self) -> Vec<Also> {
         let mut out: Vec<Also> = self
             .also_starts
@@ -149,6 +154,7 @@ impl Recipe {
             })
             .collect();
         out.extend(self.also_scenarios.iter().cloned().map(Also::Scenario));
+        out.extend(self.pushes.iter().map(|&[force, at]| Also::Pushed { force, at }));
         for (index, &size) in (0u64..).zip(&self.perturbed) {
             out.push(Also::Perturbed { index, size, of: None });
             out.extend(self.also_scenarios.iter().map(|file| Also::Perturbed {
@@ -208,6 +214,7 @@ mod tests {
         let r = recipe(
             "scenario = '../scenarios/walk.toml'\nalso_scenarios = ['../scenarios/freeze.toml']\n\
              also_starts = [{ component = 'body', set = '../params/body/fast.ssv' }]\nperturbed = [0.01, 0.02]\n\
+             pushes = [[60.0, 4.5], [-60.0, 5.0]]\n\
              start = { cpg = '../params/cpg/x.ssv' }\nobjective = 'checks'\ncombine = 'primary'\n\
              generations = 3\nsigma = 0.1\nseed = 7\n[bounds]\n'cpg.a' = [0.0, 2.0]",
         )
@@ -220,6 +227,8 @@ mod tests {
             [
                 "body=params/body/fast.ssv",
                 "scenario:scenarios/freeze.toml",
+                "pushed:60@4.5",
+                "pushed:-60@5",
                 "perturbed:0:0.01",
                 "perturbed:0:0.01:scenarios/freeze.toml",
                 "perturbed:1:0.02",
