@@ -289,14 +289,8 @@ impl<M: Model> Instance<M> {
     }
 
     fn check_value(call: &str, v: &Variable, x: f64) -> CallResult {
-        if !x.is_finite() {
-            return error(format!("{call}: value {x} for {:?} is not a finite number", v.name));
-        }
-        if x < v.min || x > v.max {
-            return error(format!(
-                "{call}: value {x} for {:?} is outside its range [{}, {}]",
-                v.name, v.min, v.max
-            ));
+        if let Some(why) = v.refuses(x) {
+            return error(format!("{call}: value {x} for {:?} {why}", v.name));
         }
         Ok(())
     }
@@ -433,16 +427,11 @@ impl<M: Model> Instance<M> {
         // must be one a set would have accepted
         for v in M::info().variables.iter() {
             let x = saved.values[v.vr as usize];
-            let sane = match v.base_type {
-                BaseType::Boolean => x == 0.0 || x == 1.0,
-                BaseType::Integer => x.is_finite() && x.fract() == 0.0,
-                _ => x.is_finite(),
-            };
-            if matches!(v.causality, Causality::Parameter | Causality::Input) && !(sane && x >= v.min && x <= v.max) {
-                return error(format!(
-                    "FMU state holds {x} for {:?}, outside its range [{}, {}]",
-                    v.name, v.min, v.max
-                ));
+            let why = v
+                .refuses(x)
+                .filter(|_| matches!(v.causality, Causality::Parameter | Causality::Input));
+            if let Some(why) = why {
+                return error(format!("FMU state holds {x} for {:?}, which {why}", v.name));
             }
         }
         if mode != Mode::Instantiated {

@@ -6,7 +6,7 @@
 //! is found beside `resources/`; when it is the built one (the usual case: one string compare)
 //! or absent (an importer without a resource location), the built start values hold.
 
-use crate::{BaseType, Causality, ModelInfo, Values, Variable};
+use crate::{Causality, ModelInfo, Values};
 use std::path::Path;
 
 /// The instance's start values: the built ones, overridden by the archive's description when
@@ -47,22 +47,11 @@ pub fn start_values(info: &ModelInfo, resources: Option<&Path>) -> Result<Values
             continue;
         }
         if let Some(x) = theirs.start().filter(|&x| x != values.get(v.vr)) {
-            check(v, x).map_err(|e| format!("{what}: start value of {:?}: {e}", v.name))?;
+            if let Some(why) = v.refuses(x) {
+                return Err(format!("{what}: start value of {:?}: {x} {why}", v.name));
+            }
             values.set(v.vr, x);
         }
     }
     Ok(values)
-}
-
-fn check(v: &Variable, x: f64) -> Result<(), String> {
-    if !x.is_finite() {
-        return Err(format!("{x} is not a finite number"));
-    }
-    if matches!(v.base_type, BaseType::Integer | BaseType::Boolean) && x.fract() != 0.0 {
-        return Err(format!("{x} is not an integer"));
-    }
-    if x < v.min || x > v.max {
-        return Err(format!("{x} is outside its range [{}, {}]", v.min, v.max));
-    }
-    Ok(())
 }

@@ -32,6 +32,26 @@ pub struct ModelInfo {
     pub model_description3: &'static str,
 }
 
+impl Variable {
+    /// Why `x` cannot be this variable's value (as "is not …": not finite, not an integer for an
+    /// Integer, not 0 or 1 for a Boolean, outside [min, max]), or `None`. One rule for a set call,
+    /// an archive's start value and a restored state.
+    pub fn refuses(&self, x: f64) -> Option<String> {
+        if !x.is_finite() {
+            return Some("is not a finite number".into());
+        }
+        match self.base_type {
+            BaseType::Integer if x.fract() != 0.0 => return Some("is not an integer".into()),
+            BaseType::Boolean if x != 0.0 && x != 1.0 => return Some("is not 0 or 1 (a Boolean)".into()),
+            _ => {}
+        }
+        if x < self.min || x > self.max {
+            return Some(format!("is outside its range [{}, {}]", self.min, self.max));
+        }
+        None
+    }
+}
+
 impl ModelInfo {
     pub fn variable(&self, vr: u32) -> Option<&'static Variable> {
         self.variables.get(vr as usize)
