@@ -30,7 +30,11 @@ pub enum Port {
 
 impl Port {
     pub fn of(v: &ScalarVariable) -> Option<Port> {
-        match v.base_type()? {
+        Port::of_type(v.base_type()?)
+    }
+
+    pub fn of_type(t: BaseType) -> Option<Port> {
+        match t {
             BaseType::Real => Some(Port::Real),
             BaseType::Integer => Some(Port::Integer),
             BaseType::Boolean => Some(Port::Boolean),
@@ -140,8 +144,7 @@ impl System {
                     to_ty.name()
                 ));
             }
-            let ty =
-                Port::of(components[to].fmu.variable(&k.end_connector).expect("checked above")).expect("checked above");
+            let ty = Port::of_type(to_ty).expect("checked above");
             if links.iter().any(|l: &Link| l.to == to && l.to_vr == to_vr) {
                 return Err(format!("{what}: the input is already connected"));
             }

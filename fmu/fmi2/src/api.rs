@@ -116,6 +116,19 @@ pub fn resource_path(uri: &str) -> Option<PathBuf> {
     path.starts_with('/').then(|| PathBuf::from(path))
 }
 
+/// Whether the importer's GUID (FMI 3.0: instantiation token) is this FMU's; if not, logged,
+/// `what` naming the call and the argument.
+pub(crate) unsafe fn token_matches<M: Model>(token: Fmi2String, what: &str, logger: &Logger) -> bool {
+    match c_str(token) {
+        Some(t) if t == M::info().guid => true,
+        t => {
+            let t = t.map_or_else(|| "null".to_string(), |t| format!("{t:?}"));
+            logger.error(&format!("{what} {t} does not match this FMU's {}", M::info().guid));
+            false
+        }
+    }
+}
+
 /// A new instance behind a handle (both standards' instantiate functions), or null with the
 /// reason logged through `loud` (a logger with logging on: the instance's own never came to be).
 pub(crate) fn new_handle<M: Model>(
@@ -177,16 +190,8 @@ pub unsafe fn instantiate<M: Model>(
             ));
             return std::ptr::null_mut();
         }
-        match c_str(guid) {
-            Some(g) if g == info.guid => {}
-            g => {
-                let g = g.map_or_else(|| "null".to_string(), |g| format!("{g:?}"));
-                logger.error(&format!(
-                    "fmi2Instantiate: GUID {g} does not match this FMU's {}",
-                    info.guid
-                ));
-                return std::ptr::null_mut();
-            }
+        if !token_matches::<M>(guid, "fmi2Instantiate: GUID", &logger) {
+            return std::ptr::null_mut();
         }
         let resources = c_str(resource_location).and_then(resource_path);
         new_handle::<M>(name, resources, logger, "fmi2Instantiate", || {

@@ -8,7 +8,7 @@
 //! Instantiation requires `eventModeUsed = false` and no required intermediate variables; the
 //! instance then runs in step mode after initialization, as FMI 2.0's does.
 
-use crate::api::{c_str, get_typed, new_handle, resource_path, set_typed, slice, with};
+use crate::api::{c_str, get_typed, new_handle, resource_path, set_typed, slice, token_matches, with};
 use crate::ffi::{Fmi2Status, Fmi3LogMessageCallback};
 use crate::instance::error;
 use crate::{BaseType, Logger, Model};
@@ -43,17 +43,8 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     let result = catch_unwind(AssertUnwindSafe(|| {
         let name = c_str(instance_name).unwrap_or("").to_string();
         let logger = Logger::new3(log_message, environment, &name, logging_on != 0);
-        let info = M::info();
-        match c_str(token) {
-            Some(t) if t == info.guid => {}
-            t => {
-                let t = t.map_or_else(|| "null".to_string(), |t| format!("{t:?}"));
-                logger.error(&format!(
-                    "fmi3InstantiateCoSimulation: instantiationToken {t} does not match this FMU's {}",
-                    info.guid
-                ));
-                return std::ptr::null_mut();
-            }
+        if !token_matches::<M>(token, "fmi3InstantiateCoSimulation: instantiationToken", &logger) {
+            return std::ptr::null_mut();
         }
         if event_mode_used != 0 || n_required != 0 {
             logger.error(
