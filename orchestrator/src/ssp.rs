@@ -291,9 +291,16 @@ fn ssd_xml(scenario: &Scenario, system: &str, components: &[Packed], connections
 /// An FMU archive with the start values of the named variables replaced (or given) in its
 /// modelDescription.xml; every other entry copied as it is. Every name must be found.
 pub fn with_start_values(fmu: &[u8], starts: &BTreeMap<&str, String>) -> Result<Vec<u8>, String> {
+    with_description(fmu, |xml| description_with_starts(xml, starts))
+}
+
+/// An FMU archive with its modelDescription.xml replaced by `edit` of it; every other entry
+/// copied as it is (not recompressed).
+pub fn with_description(fmu: &[u8], edit: impl FnOnce(&str) -> Result<String, String>) -> Result<Vec<u8>, String> {
     let mut archive = zip::ZipArchive::new(std::io::Cursor::new(fmu)).map_err(|e| format!("not an FMU: {e}"))?;
     let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let z = |e: zip::result::ZipError| format!("rewriting the FMU: {e}");
+    let mut edit = Some(edit);
     for i in 0..archive.len() {
         let entry = archive.by_index(i).map_err(z)?;
         if entry.name() != "modelDescription.xml" {
@@ -308,7 +315,8 @@ pub fn with_start_values(fmu: &[u8], starts: &BTreeMap<&str, String>) -> Result<
         { entry }
             .read_to_string(&mut xml)
             .map_err(|e| format!("modelDescription.xml: {e}"))?;
-        let edited = description_with_starts(&xml, starts)?;
+        let edit = edit.take().ok_or("the FMU holds two modelDescription.xml")?;
+        let edited = edit(&xml)?;
         out.start_file(name, options).map_err(z)?;
         out.write_all(edited.as_bytes()).map_err(|e| e.to_string())?;
     }

@@ -10,38 +10,16 @@ use orchestrator::scenario::{Scenario, Scheme};
 use orchestrator::signals::Signals;
 use orchestrator::ssd::SystemStructure;
 use orchestrator::system::System;
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-fn fmu_dir() -> PathBuf {
-    let dir = std::env::var_os("GAIT_FMU_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu"));
-    assert!(
-        dir.join("counter.fmu").exists(),
-        "counter.fmu missing in {}: run `cargo xtask package`",
-        dir.display()
-    );
-    dir
-}
+mod common;
+use common::{fmu_dir, root};
 
 /// Rewrite an FMU's archive with its model description changed by `edit`.
 fn rewrite_fmu(from: &Path, to: &Path, edit: impl Fn(&str) -> String) {
-    let mut archive = zip::ZipArchive::new(std::fs::File::open(from).unwrap()).unwrap();
-    let mut out = zip::ZipWriter::new(std::fs::File::create(to).unwrap());
-    for i in 0..archive.len() {
-        let mut entry = archive.by_index(i).unwrap();
-        let name = entry.name().to_string();
-        let mut bytes = Vec::new();
-        entry.read_to_end(&mut bytes).unwrap();
-        if name == "modelDescription.xml" {
-            bytes = edit(std::str::from_utf8(&bytes).unwrap()).into_bytes();
-        }
-        let options = zip::write::SimpleFileOptions::default().unix_permissions(entry.unix_mode().unwrap_or(0o644));
-        out.start_file(name, options).unwrap();
-        out.write_all(&bytes).unwrap();
-    }
-    out.finish().unwrap();
+    let bytes = std::fs::read(from).unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package`)", from.display()));
+    let edited = orchestrator::ssp::with_description(&bytes, |xml| Ok(edit(xml))).unwrap();
+    std::fs::write(to, edited).unwrap();
 }
 
 /// The same model description with its variables listed in reverse order (value references
@@ -89,7 +67,7 @@ fn counter_dir(reverse: bool) -> tempfile::TempDir {
     if reverse {
         rewrite_fmu(&built, &into, reversed_variables);
     } else {
-        std::fs::copy(&built, &into).unwrap();
+        std::fs::copy(&built, &into).unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask package`)", built.display()));
     }
     dir
 }
@@ -284,7 +262,7 @@ fn an_fmu_of_an_unknown_fmi_version_is_named_as_such() {
 /// `cpg.fmu`: the same library behind the other standard's calls.
 #[test]
 fn the_fmi3_controller_in_the_master_equals_the_fmi2_one() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let root = root();
     let ssd2 = std::fs::read_to_string(root.join("system/SystemStructure.ssd")).unwrap();
     let ssd3 = ssd2.replace("source=\"resources/cpg.fmu\"", "source=\"resources/cpg3.fmu\"");
     assert_ne!(ssd2, ssd3);
