@@ -10,7 +10,7 @@ use orchestrator::scenario::{Scenario, Scheme};
 use orchestrator::signals::Signals;
 use orchestrator::ssd::SystemStructure;
 use orchestrator::system::System;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 mod common;
 use common::{fmu_dir, root};
