@@ -47,6 +47,16 @@ pub fn file(relative: &str) -> Result<PathBuf, String> {
         })
 }
 
+/// The installation's root: the folder holding its system structure ([`SYSTEM`]).
+pub fn root() -> Result<PathBuf, String> {
+    let system = file(SYSTEM)?;
+    let root = system
+        .ancestors()
+        .nth(2)
+        .expect("system/SystemStructure.ssd has a root");
+    Ok(root.canonicalize().unwrap_or_else(|_| root.to_path_buf()))
+}
+
 /// The folder of the project's packaged FMUs: `fmu` in the program's target folder
 /// (`<target>/<profile>/gait` → `<target>/fmu`, where `cargo xtask package` writes them), else
 /// the building checkout's `target/fmu`.

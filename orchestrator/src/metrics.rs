@@ -28,6 +28,14 @@ pub struct Reference {
     pub grf_vertical: Vec<f64>,
 }
 
+/// The human reference of a kinematics table and Perry's EMG norms beside it ([`EMG_FILE`]): what
+/// a gait's metrics are judged against.
+pub fn read_reference_and_norms(kinematics: &Path) -> Result<(Reference, Vec<(String, String)>), String> {
+    let reference = Reference::read(kinematics)?;
+    let norms = read_emg_norms(&kinematics.with_file_name(EMG_FILE))?;
+    Ok((reference, norms))
+}
+
 /// Winter's ground forces, beside the kinematics table a [`Reference`] is read from.
 pub const GRF_FILE: &str = "grf_winter_normal_cadence.csv";
 /// Perry's EMG timing ([`read_emg_norms`]), in the same folder.

@@ -5,7 +5,7 @@ use crate::csv_writer::CsvWriter;
 use crate::episode::{settings, End, Episode, EpisodeOptions, Sink};
 use crate::install::Setup;
 use crate::master::{InitialInputs, Master};
-use crate::metrics::{GaitMetrics, Reference};
+use crate::metrics::GaitMetrics;
 use crate::scenario::{Scenario, Scheme};
 use crate::ssd::SystemStructure;
 use crate::system::System;
@@ -202,9 +202,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
     // the gait's measures need the human reference; any other system runs without it
     let (reference, emg_norms) = match system.component("body") {
         Some(_) => {
-            let file = opts.setup.reference_file()?;
-            let reference = Reference::read(&file)?;
-            let norms = crate::metrics::read_emg_norms(&file.with_file_name(crate::metrics::EMG_FILE))?;
+            let (reference, norms) = crate::metrics::read_reference_and_norms(&opts.setup.reference_file()?)?;
             (Some(reference), norms)
         }
         None => (None, Vec::new()),

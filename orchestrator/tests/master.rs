@@ -266,15 +266,8 @@ fn a_gait_run_writes_signals_summary_and_an_opensim_motion_file() {
     let signals = orchestrator::signals::Signals::read_run(&out).unwrap();
     // the summary's metrics come from the values kept in memory: the file must give the same
     let opts = options(&out, &root().join("system/SystemStructure.ssd"));
-    let reference = orchestrator::metrics::Reference::read(&opts.setup.reference_file().unwrap()).unwrap();
-    let emg = orchestrator::metrics::read_emg_norms(
-        &opts
-            .setup
-            .reference_file()
-            .unwrap()
-            .with_file_name("emg_onoff_timing_normative.csv"),
-    )
-    .unwrap();
+    let (reference, emg) =
+        orchestrator::metrics::read_reference_and_norms(&opts.setup.reference_file().unwrap()).unwrap();
     let from_file = orchestrator::metrics::metrics(&signals, &reference, &emg, 0.05 / 3.0, &[]);
     assert_eq!(
         serde_json::to_string(&from_file).unwrap(),

@@ -9,10 +9,8 @@ import sys
 import tempfile
 import time
 
-from conftest import local_ray_head
+from conftest import GAIT, ROOT, local_ray_head
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-GAIT = os.environ.get("GAIT_BIN", os.path.join(ROOT, "target", "release", "gait"))
 GENERATIONS, POPULATION = 3, 8
 
 

@@ -27,6 +27,8 @@ from ctypes import cdll, c_void_p
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("GAIT_FMU_DIR", ROOT / "target" / "fmu"))
+# the release `gait` (`cargo xtask test` builds it and says where)
+GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
 
 _libc = cdll.LoadLibrary("libc.so.6")
 _libc.calloc.restype = c_void_p

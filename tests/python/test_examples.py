@@ -1,16 +1,12 @@
 """The examples in examples/ do what they say (on the packaged FMUs and the release `gait`)."""
 
 import importlib.util
-import os
 import subprocess
 import sys
 
 import numpy as np
 
-from conftest import FMU_DIR, ROOT
-
-GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
-
+from conftest import FMU_DIR, GAIT, ROOT
 
 def load_example(name):
     spec = importlib.util.spec_from_file_location(name, ROOT / "examples" / f"{name}.py")

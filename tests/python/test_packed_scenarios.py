@@ -3,7 +3,6 @@ gait as the orchestrator's run of the scenario under fmpy's scheme: Jacobi, conn
 starting at 0) and in libcosim (libcosimpy, its own fixed-step master): the experiment's outcome
 in both (normal walks; freezing stops and walks again)."""
 
-import os
 import subprocess
 import zipfile
 
@@ -12,9 +11,8 @@ import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.validation import validate_fmu
 
-from conftest import FMU_DIR, ROOT, compare_with_fmpy
+from conftest import FMU_DIR, GAIT, ROOT, compare_with_fmpy
 
-GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
 RECORD = ["--record", "body.pelvis.tx", "--record", "body.pelvis.ty"]
 
 

@@ -10,9 +10,8 @@ import time
 
 import pytest
 
-from conftest import FMU_DIR, ROOT, local_ray_head
+from conftest import FMU_DIR, GAIT, ROOT, local_ray_head
 
-GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
 SEARCH = ["optimize", "normal", "--population", "4", "--params", "cpg.ankle.w_m,cpg.knee.w_m",
           "--fmu-dir", str(FMU_DIR)]
 

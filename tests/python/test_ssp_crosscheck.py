@@ -1,16 +1,12 @@
 """Two masters on one wiring: the orchestrator in Jacobi mode and fmpy.ssp.simulate_ssp on the
 same gait.ssp give the same trajectories (2 s of the real coupled system)."""
 
-import os
 import subprocess
 
 import numpy as np
 from fmpy.ssp.simulation import simulate_ssp
 
-from conftest import FMU_DIR, ROOT, compare_with_fmpy
-
-GAIT = os.environ.get("GAIT_BIN", str(ROOT / "target" / "release" / "gait"))
-
+from conftest import FMU_DIR, GAIT, ROOT, compare_with_fmpy
 
 def test_orchestrator_jacobi_equals_fmpy_simulate_ssp(tmp_path):
     ssp = tmp_path / "gait.ssp"

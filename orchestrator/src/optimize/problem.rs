@@ -453,12 +453,13 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
             Ok((c, v.name.clone()))
         })
         .collect::<Result<Vec<_>, String>>()?;
+    let (reference, emg_norms) = crate::metrics::read_reference_and_norms(reference)?;
     Ok(Problem {
         scenario,
         system_file: system_file.clone(),
         fmu_dir: fmu_dir.clone(),
-        reference: Reference::read(reference)?,
-        emg_norms: crate::metrics::read_emg_norms(&reference.with_file_name(crate::metrics::EMG_FILE))?,
+        reference,
+        emg_norms,
         components: system.components.iter().map(|c| c.name.clone()).collect(),
         base: base_settings,
         targets,

@@ -65,21 +65,10 @@ fn copy_tree(from: &Path, to: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The installation's root: where its system structure lives.
-fn installation() -> Result<PathBuf, String> {
-    let system = crate::install::file(crate::install::SYSTEM)?;
-    Ok(system
-        .parent()
-        .and_then(Path::parent)
-        .expect("system/SystemStructure.ssd has a root")
-        .to_path_buf())
-}
-
 /// The bundle the workers run in: `gait`, `fmu/`, `system/`, `data/gait/`, `scenarios/`,
 /// `params/`, `recipes/` and `recipe.toml` (the search's, its paths inside the bundle).
 fn bundle(recipe: &Recipe, setup: &Setup) -> Result<tempfile::TempDir, String> {
-    let root = installation()?;
-    let root = root.canonicalize().unwrap_or(root);
+    let root = crate::install::root()?;
     let dir = tempfile::Builder::new()
         .prefix("gait-ray-bundle-")
         .tempdir()
