@@ -394,16 +394,29 @@ unsafe fn strings_unsupported<M: Model>(
     vr: *const Fmi2ValueReference,
     n: usize,
 ) -> Fmi2Status {
+    refuse_type::<M>(c, call, vr, n, |v| {
+        format!("is {}; String variables are not supported", v.base_type.name())
+    })
+}
+
+/// A call for a type no variable of this FMU has: refused, naming the first reference (unknown,
+/// or its variable and `why`).
+///
+/// # Safety
+/// The typed getters' and setters' contract, FMI 2.0 or 3.0.
+pub(crate) unsafe fn refuse_type<M: Model>(
+    c: Fmi2Component,
+    call: &str,
+    vr: *const Fmi2ValueReference,
+    n: usize,
+    why: impl Fn(&crate::Variable) -> String,
+) -> Fmi2Status {
     with::<M>(c, call, |_| {
         let vrs = slice(call, "vr", vr, n)?;
         match vrs.first().map(|&r| (r, M::info().variable(r))) {
             None => Ok(()),
             Some((r, None)) => error(format!("{call}: unknown value reference {r}")),
-            Some((_, Some(v))) => error(format!(
-                "{call}: variable {:?} is {}; String variables are not supported",
-                v.name,
-                v.base_type.name()
-            )),
+            Some((_, Some(v))) => error(format!("{call}: variable {:?} {}", v.name, why(v))),
         }
     })
 }

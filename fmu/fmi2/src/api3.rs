@@ -8,7 +8,7 @@
 //! Instantiation requires `eventModeUsed = false` and no required intermediate variables; the
 //! instance then runs in step mode after initialization, as FMI 2.0's does.
 
-use crate::api::{c_str, get_typed, new_handle, resource_path, set_typed, slice, token_matches, with};
+use crate::api::{c_str, get_typed, new_handle, refuse_type, resource_path, set_typed, token_matches, with};
 use crate::ffi::{Fmi2Status, Fmi3LogMessageCallback};
 use crate::instance::error;
 use crate::{BaseType, Logger, Model};
@@ -144,17 +144,8 @@ pub unsafe fn set<M: Model, T: Copy>(
 /// # Safety
 /// FMI 3.0 contract of the typed getters and setters.
 pub unsafe fn no_such_type<M: Model>(c: Fmi3Instance, call: &str, ty: &str, vr: *const u32, nvr: usize) -> Fmi2Status {
-    with::<M>(c, call, |_| {
-        let vrs = slice(call, "vr", vr, nvr)?;
-        match vrs.first().map(|&r| (r, M::info().variable(r))) {
-            None => Ok(()),
-            Some((r, None)) => error(format!("{call}: unknown value reference {r}")),
-            Some((_, Some(v))) => error(format!(
-                "{call}: variable {:?} is not a {ty} (its FMI 3.0 type is that of a {})",
-                v.name,
-                v.base_type.name()
-            )),
-        }
+    refuse_type::<M>(c, call, vr, nvr, |v| {
+        format!("is not a {ty} (its FMI 3.0 type is that of a {})", v.base_type.name())
     })
 }
 
