@@ -191,8 +191,7 @@ impl Ray {
 
 impl Drop for Ray {
     fn drop(&mut self) {
-        // end of input ends the driver; it leaves the cluster running
-        let _ = self.to_driver.flush();
+        // the driver holds nothing worth keeping: stop it (the cluster keeps running)
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
