@@ -313,6 +313,12 @@ pub struct GaitMetrics {
     pub mean_trunk_lean_deg: Option<f64>,
     pub fell: bool,
     pub time_survived: f64,
+    /// pelvis forward travel from the start to the fall (or the end), m
+    pub progress: f64,
+    /// heel strikes from the start to the fall (or the end), the fewer of the two legs, and
+    /// whether all of them alternate: what a search climbs before a gait reaches the window
+    pub run_heel_strikes: usize,
+    pub run_alternating: bool,
     pub peak_harness_force: f64,
     pub mean_harness_share_of_body_weight: f64,
     /// mean horizontal speed of the loaded feet's contact points (the heel sphere's while the heel
@@ -359,6 +365,17 @@ pub struct GaitMetrics {
     pub vertical_grf: Option<VerticalGrf>,
     /// the gated score (see [`Score`])
     pub score: Score,
+}
+
+/// The right and left heel strikes alternate in time (R L R L …), at least two of them.
+fn alternate(right: &[f64], left: &[f64]) -> bool {
+    let mut all: Vec<(f64, bool)> = right
+        .iter()
+        .map(|&x| (x, true))
+        .chain(left.iter().map(|&x| (x, false)))
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all.len() >= 2 && all.windows(2).all(|w| w[0].1 != w[1].1)
 }
 
 /// The shape of a foot's vertical ground force over stance, in body weights.
@@ -427,6 +444,17 @@ pub fn metrics(
         ))
     };
     // per foot: its heel strikes and its brief contacts in the window
+    let until = fall_at.unwrap_or(t.len() - 1);
+    m.progress = tx[until] - tx[0];
+    let run_strikes = |side: &str| -> Option<Vec<f64>> {
+        let (heel, toe) = foot_forces(side)?;
+        let mut strikes = heel_strikes(t, heel, toe, body_weight);
+        strikes.retain(|x| *x <= t[until]);
+        Some(strikes)
+    };
+    let (run_r, run_l) = (run_strikes("r")?, run_strikes("l")?);
+    m.run_heel_strikes = run_r.len().min(run_l.len());
+    m.run_alternating = alternate(&run_r, &run_l);
     let foot_events = |side: &str| -> Option<(Vec<f64>, usize)> {
         let (heel, toe) = foot_forces(side)?;
         let strikes = heel_strikes(t, heel, toe, body_weight)
@@ -442,13 +470,7 @@ pub fn metrics(
     m.heel_strikes_left = sl.len();
     let window = end - window_start;
     m.stride_count = stride_count(&sr, window).min(stride_count(&sl, window));
-    let mut all: Vec<(f64, bool)> = sr
-        .iter()
-        .map(|&x| (x, true))
-        .chain(sl.iter().map(|&x| (x, false)))
-        .collect();
-    all.sort_by(|a, b| a.0.total_cmp(&b.0));
-    m.alternating = all.len() >= 2 && all.windows(2).all(|w| w[0].1 != w[1].1);
+    m.alternating = alternate(&sr, &sl);
     if let Some(stride) = mean_stride(&sr) {
         m.stride_time = Some(stride);
         m.stride_frequency = Some(1.0 / stride);

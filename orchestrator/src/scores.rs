@@ -97,6 +97,53 @@ pub const PHYSIOLOGICAL_GRF_PEAK: Hinge = Hinge::at_most(1.5, 0.5);
 pub const PHYSIOLOGICAL_STANCE: Hinge = Hinge::at_least(57.0, 3.0);
 pub const PHYSIOLOGICAL_DOUBLE_SUPPORT: Hinge = Hinge::at_least(14.0, 5.0);
 
+/// [`Objective::Seed`]: the seed's walk (issue 24: 0.8–1.3 m/s over 2–6 s, hip and knee r ≥ 0.8
+/// against Winter, the harness under 40 % of the body weight on average), each limit with a
+/// margin, and the joint-limit torque that halves the score (the seed's controller leans on its
+/// stops at 460 N·m: the gait score's 50 N·m leaves a search of it no slope).
+pub const SEED_SPEED_MIN: Hinge = Hinge::at_least(0.85, 0.1);
+pub const SEED_SPEED_MAX: Hinge = Hinge::at_most(1.25, 0.1);
+pub const SEED_JOINT_R: Hinge = Hinge::at_least(0.85, 0.3);
+pub const SEED_HARNESS: Hinge = Hinge::at_most(0.35, 0.05);
+pub const SEED_LIMIT_TORQUE_SCALE: f64 = 150.0;
+
+/// The seed mode's objective (issue 24), for a controller that falls within a second: every
+/// candidate the gait score ranks at 0.0000 it ranks by how far it got. With a = t_survived/T,
+///
+/// S = h(harness share; 0.35, 0.05) · g_limits · (0.1·a + 0.4·g_travel + 0.5·g_walk)
+///
+/// - g_travel = clamp(x/(0.8 m/s · T), 0, 1) · (0.2 + 0.8·g_run), x the pelvis's forward travel
+///   until the fall (or the end), g_run = min(1, n/(0.75 Hz · T)) (× 0.3 unless they alternate),
+///   n the fewer heel strikes of the two legs from the start: travel counts as far as it is
+///   stepped, so diving a metre forward earns 0.03 and standing still 0.1, a 3-s walk ≈ 0.15;
+/// - g_walk = (1 without a fall, else 0) · h(−v̄; −0.85, 0.1) · h(v̄; 1.25, 0.1) · g_steps · g_r,
+///   the gait score's g_steps over the window, g_r the mean of h(−r; −0.85, 0.3) over the hips and
+///   knees of both legs (the paper compares hip and knee angles alone);
+/// - g_limits = 1/(1 + (τ̄/150 N·m)²).
+pub fn seed(m: &GaitMetrics, run_duration: f64, steps: f64) -> f64 {
+    let a = (m.time_survived / run_duration).clamp(0.0, 1.0);
+    let alternating = if m.run_alternating { 1.0 } else { 0.3 };
+    let run_steps = (m.run_heel_strikes as f64 / (STRIDE_RATE * run_duration)).min(1.0) * alternating;
+    let travel = (m.progress / (FULL_SPEED * run_duration)).clamp(0.0, 1.0) * (0.2 + 0.8 * run_steps);
+    let v = m.mean_forward_speed;
+    let joint_r = if m.joints.len() == 6 {
+        [0, 1, 3, 4]
+            .iter()
+            .map(|&j| SEED_JOINT_R.of(m.joints[j].pearson_r))
+            .sum::<f64>()
+            / 4.0
+    } else {
+        0.0
+    };
+    let walk = if m.fell {
+        0.0
+    } else {
+        SEED_SPEED_MIN.of(v) * SEED_SPEED_MAX.of(v) * steps * joint_r
+    };
+    let limits = 1.0 / (1.0 + (m.mean_limit_torque / SEED_LIMIT_TORQUE_SCALE).powi(2));
+    SEED_HARNESS.of(m.mean_harness_share_of_body_weight) * limits * (0.1 * a + 0.4 * travel + 0.5 * walk)
+}
+
 /// [`freeze_must_hold`]: the freezing checks, each with a margin (a set found at the limit
 /// itself stopped 20 ms inside it, which another start or machine can undo).
 pub const FREEZE_STOP: Hinge = Hinge::at_most(1.9, 0.2);
@@ -199,6 +246,10 @@ pub enum Objective {
     /// a human-like walk at low effort ([`physiological`]): the gait score's stages, its
     /// quality S_kin times effort, ground-force shape, muscle timing and gait phases, at 1.1–1.4 m/s
     Physiological,
+    /// the seed's controller as the paper ran it ([`seed`]): time survived, forward travel with
+    /// alternating heel strikes from the start, then the seed's walk (0.8–1.3 m/s, hip and knee
+    /// like a human's), with the harness under 40 % of the body weight
+    Seed,
 }
 
 /// The factors [`Objective::Physiological`] multiplies into the gait score's last stage, each in
@@ -305,9 +356,11 @@ impl Score {
         let steps = (m.stride_count / needed).min(1.0).powi(2) * if m.alternating { 1.0 } else { 0.3 };
         let slip = match objective {
             Objective::Score => 1.0 / (1.0 + (m.stance_foot_slip / SLIP_SCALE).powi(2)),
-            Objective::Similarity | Objective::MustHold | Objective::Checks | Objective::Physiological => {
-                SIMILARITY_SLIP.of(m.stance_foot_slip)
-            }
+            Objective::Similarity
+            | Objective::MustHold
+            | Objective::Checks
+            | Objective::Physiological
+            | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
         // and the body hanging lower in the harness
@@ -339,6 +392,8 @@ impl Score {
             freeze_must_hold(m, survive)
         } else if objective == Objective::Checks {
             walk_must_hold(m, survive, steps)
+        } else if objective == Objective::Seed {
+            seed(m, run_duration, steps) * stop
         } else {
             must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * quality)
         };

@@ -27,8 +27,16 @@ fn main() {
     let seconds = 2.0;
     let h = 1e-3;
     let steps = (seconds / h) as usize;
-    let cases: [(&str, Vec<(u32, f64)>); 13] = [
+    let cases: [(&str, Vec<(u32, f64)>); 15] = [
         ("linearly implicit Euler, fixed 1 ms (default)", vec![]),
+        (
+            "linearly implicit Euler, fixed 1 ms, fitted paths",
+            vec![(vr::MUSCLES_FITTED_PATHS, 1.0)],
+        ),
+        (
+            "linearly implicit Euler, fixed 1 ms, through a full realization (before the operators)",
+            vec![(vr::INTEGRATOR_METHOD, 7.0)],
+        ),
         (
             "linearly implicit Euler, fixed 0.5 ms",
             vec![(vr::INTEGRATOR_FIXED_STEP, 5e-4)],

@@ -52,7 +52,16 @@ public:
     }
 
     void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&, Vector& mobilityForces) const override {
-        double qa[NQ], ua[NQ], gen[NQ] = {0};
+        double gen[NQ];
+        evaluate(state, gen);
+        for (int i = 0; i < NQ; ++i) mobilityForces[i] += gen[i];
+    }
+
+    // The force model at `state` (realized to Velocity at least): its generalized forces into
+    // `gen`, its state rates into `rates()`, its linearization when `linearize`.
+    void evaluate(const State& state, double (&gen)[NQ]) const {
+        double qa[NQ], ua[NQ];
+        std::fill(gen, gen + NQ, 0.0);
         copyOut(state.getQ(), 0, NQ, qa);
         copyOut(state.getU(), 0, NQ, ua);
         z.resize(nz);
@@ -72,8 +81,10 @@ public:
                                 rust::Slice<double>(rateSpeed.data(), rateSpeed.size()),
                                 rust::Slice<double>(ratePosition.data(), ratePosition.size()));
         if (!ok) throw std::runtime_error("the force model produced a non-finite value");
-        for (int i = 0; i < NQ; ++i) mobilityForces[i] += gen[i];
     }
+
+    // the state rates of the last evaluation
+    const std::vector<double>& rates() const { return zdot; }
 
     void realizeAcceleration(const State& state) const override {
         // calcForce ran at Dynamics stage for this same state
@@ -137,7 +148,7 @@ public:
             const Vec3 com(cx, cy, 0);
             return MassProperties(m, com, Inertia(izz).shiftFromMassCenter(com, m));
         };
-        Force::Gravity(general, matter, -YAxis, spec.gravity);
+        gravity = Force::Gravity(general, matter, -YAxis, spec.gravity);
         MobilizedBody::Planar pelvis(matter.Ground(), Transform(), Body::Rigid(mass(0)), Transform());
         // knee flexion + is a rotation about −z: flip both pin frames by π about x
         const Rotation flip(Pi, XAxis);
@@ -160,12 +171,13 @@ public:
             case 3: integ.reset(new RungeKutta3Integrator(system)); break;
             case 4: integ.reset(new VerletIntegrator(system)); break;
             case 5: integ.reset(new RungeKutta2Integrator(system)); break;
-            case 6: break;
-            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0 to 6");
+            case 6: case 7: break;
+            default: throw std::invalid_argument("integrator " + std::to_string(spec.integrator) + " is not 0 to 7");
         }
-        if (spec.integrator == 6) {
+        if (spec.integrator == 6 || spec.integrator == 7) {
             fixedStep = spec.fixed_step;
             custom->linearize = true;
+            realizedLoop = spec.integrator == 7;
         } else if (spec.integrator != 2) {
             integ->setAccuracy(spec.accuracy);
             integ->setMaximumStepSize(spec.max_step);
@@ -190,6 +202,13 @@ public:
     SimbodyMatterSubsystem matter;
     GeneralForceSubsystem general;
     RustForces* custom = nullptr;  // owned by the force subsystem
+    Force::Gravity gravity;
+    // the linearly implicit loop through a full realization to accelerations each step (method
+    // 7, the implementation before the operators, kept to compare against)
+    bool realizedLoop = false;
+    // the net generalized force f − c(q, u) at `state`, when `netFresh` (the operator loop)
+    double net[NQ] = {0};
+    bool netFresh = false;
     State state;  // the current state while `fresh`, else the integrator holds it
     bool fresh = true;
     double stepHint = 1e-4;
@@ -208,6 +227,13 @@ public:
     // the new speeds, as q; the fibers follow their MTU lengths).
     // Simbody's SemiExplicitEulerIntegrator needs 0.1 ms steps and spends more in its stepping
     // machinery than in the dynamics; this is the scheme of MuJoCo's "implicitfast".
+    //
+    // Per step Simbody realizes positions and velocities only, the force model is called
+    // directly, and Simbody's inverse-dynamics operator gives the net generalized force
+    // f − c(q, u) = −residual(u̇ = 0) with gravity as its body forces: the articulated-body
+    // inertias and the forward dynamics of a realization to accelerations are never needed,
+    // since M comes from the force model's kinematics. Method 7 keeps that realization
+    // (h·M·u̇ on the right-hand side) to compare against; the two agree to rounding.
     int64_t leanAdvance(double t_end) {
         State& s = state;
         const SubsystemIndex sub = general.getMySubsystemIndex();
@@ -220,12 +246,17 @@ public:
         std::vector<double> rate(nz), slope(nz);
         const int na = int(excitation.size());
         for (int k = 0; k < n; ++k) {
-            // a step starts where the last one ended, realized there: the forces do not depend
+            // a step starts where the last one ended, evaluated there: the forces do not depend
             // on the excitations, only the activation rates do, and those are redone below
-            system.realize(s, Stage::Acceleration);
+            if (realizedLoop) {
+                system.realize(s, Stage::Acceleration);
+                copyOut(s.getZDot(sub), zOff, nz, rate.data());
+            } else {
+                if (!netFresh) evaluateNet(s);
+                std::copy(custom->rates().begin(), custom->rates().end(), rate.begin());
+            }
             const std::vector<double>& D = custom->damping;
             copyOut(s.getZ(sub), zOff, nz, z0.data());
-            copyOut(s.getZDot(sub), zOff, nz, rate.data());
             std::copy(custom->rateSlope.begin(), custom->rateSlope.end(), slope.begin());
             forces->activation(rust::Slice<const double>(excitation.data(), na), rust::Slice<const double>(z0.data(), na),
                                rust::Slice<double>(rate.data(), na), rust::Slice<double>(slope.data(), na));
@@ -234,13 +265,13 @@ public:
             double m[NQ * NQ] = {0}, ud[NQ], q[NQ];  // a zero M fails the factorization below
             copyOut(s.getQ(), 0, NQ, q);
             forces->mass_matrix(rust::Slice<const double>(q, NQ), rust::Slice<double>(m, NQ * NQ));
-            copyOut(s.getUDot(), 0, NQ, ud);
             double a[NQ][NQ], b[NQ];
+            if (realizedLoop) copyOut(s.getUDot(), 0, NQ, ud);
             for (int i = 0; i < NQ; ++i) {
-                b[i] = 0;
+                b[i] = realizedLoop ? 0 : h * net[i];
                 for (int j = 0; j < NQ; ++j) {
                     a[i][j] = m[NQ * i + j] - h * D[NQ * i + j];
-                    b[i] += h * m[NQ * i + j] * ud[j];
+                    if (realizedLoop) b[i] += h * m[NQ * i + j] * ud[j];
                 }
             }
             solveSymmetricPositiveDefinite(a, b);  // b is now Δu
@@ -270,10 +301,27 @@ public:
             copyIn(un, NQ, s.updU(), 0);
             copyIn(z0.data(), nz, s.updZ(sub), zOff);
             s.setTime(k + 1 == n ? t_end : t0 + (k + 1) * h);
+            netFresh = false;
         }
         // evaluate at the end state: its results serve the outputs and the next step
-        system.realize(s, Stage::Acceleration);
+        if (realizedLoop)
+            system.realize(s, Stage::Acceleration);
+        else
+            evaluateNet(s);
         return n;
+    }
+
+    // The force model at `s` and Simbody's net generalized force f − c(q, u) into `net`.
+    void evaluateNet(State& s) {
+        system.realize(s, Stage::Velocity);
+        double gen[NQ];
+        custom->evaluate(s, gen);
+        Vector applied(NQ), residual(NQ);
+        copyIn(gen, NQ, applied, 0);
+        matter.calcResidualForceIgnoringConstraints(s, applied, gravity.getBodyForces(s), Vector(), residual);
+        copyOut(residual, 0, NQ, net);
+        for (double& x : net) x = -x;
+        netFresh = true;
     }
 };
 
@@ -293,6 +341,7 @@ void BodySystem::set_state(double t, rust::Slice<const double> q, rust::Slice<co
     impl->stepHint = step_hint;
     if (!impl->fresh && impl->integ) impl->state = impl->integ->getState();
     impl->fresh = true;
+    impl->netFresh = false;
     auto& s = impl->state;
     if (q.size() != NQ || u.size() != NQ || z.size() != size_t(impl->nz))
         throw std::invalid_argument("set_state: wrong sizes");
@@ -344,6 +393,8 @@ int64_t BodySystem::advance(double t_end, rust::Slice<const double> excitation) 
 }
 
 double BodySystem::energy() const {
+    // the operator loop leaves its state realized to velocities only
+    impl->system.realize(impl->current(), Stage::Dynamics);
     return impl->system.calcEnergy(impl->current());
 }
 

@@ -43,6 +43,7 @@ pub fn body_params(v: &Values) -> BodyParams {
         muscles: flag(v, vr::MUSCLES_ENABLED),
         all_rigid_tendons: flag(v, vr::MUSCLES_RIGID_TENDONS),
         walker_knee: flag(v, vr::MUSCLES_WALKER_KNEE),
+        fitted_paths: flag(v, vr::MUSCLES_FITTED_PATHS),
         passive_scale: v.get(vr::MUSCLES_PASSIVE_SCALE),
         contact_enabled: flag(v, vr::CONTACT_ENABLED),
         contact: ContactParams {

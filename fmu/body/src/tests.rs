@@ -210,7 +210,9 @@ fn excitation_out_of_range_or_nan_is_refused() {
 fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_back() {
     // a fixed 10 ms step on a very stiff floor, dropped onto it: Simbody's explicit step and
     // the default linearly implicit one (explicit in the floor's stiffness) blow up
-    for method in [2.0, 6.0] {
+    // the linearly implicit step on the exact muscle paths (on the fitted ones the body lands
+    // in one piece: those paths stay finite past every joint range, so nothing blows up)
+    for method in [2.0, 6.0, 7.0] {
         discards_and_rolls_back(method);
     }
 }
@@ -218,6 +220,7 @@ fn a_step_the_integrator_cannot_handle_is_discarded_with_the_reason_and_rolls_ba
 fn discards_and_rolls_back(method: f64) {
     let mut i = instance(&[
         (vr::INTEGRATOR_METHOD, method),
+        (vr::MUSCLES_FITTED_PATHS, 0.0),
         (vr::INTEGRATOR_FIXED_STEP, 0.01),
         (vr::CONTACT_STIFFNESS, 1e10),
         (vr::INIT_PELVIS_VY, -5.0),
@@ -612,4 +615,32 @@ fn on_a_slope_the_ground_pushes_along_its_normal() {
         assert!(fy > 50.0, "side {side}: {fy} N");
         assert!((fx / fy + 0.1f64.tan()).abs() < 1e-9, "side {side}: {fx} N / {fy} N");
     }
+}
+
+/// The default loop takes f − c(q, u) from Simbody's inverse-dynamics operator after realizing
+/// velocities only; method 7 realizes accelerations each step and takes M·u̇. The same step to
+/// rounding: after a second of the prescribed drive (touchdowns, contact, all muscles) the joint
+/// angles agree to 1e-9 rad.
+#[test]
+fn the_operator_loop_is_the_realized_loop_to_rounding() {
+    for fitted in [0.0, 1.0] {
+        let mut operators = instance(&[(vr::MUSCLES_FITTED_PATHS, fitted)]);
+        let mut realized = instance(&[(vr::MUSCLES_FITTED_PATHS, fitted), (vr::INTEGRATOR_METHOD, 7.0)]);
+        drive_pattern(&mut operators, 1.0).unwrap();
+        drive_pattern(&mut realized, 1.0).unwrap();
+        let d = worst_joint_difference(&mut operators, &mut realized);
+        assert!(d < 1e-9, "fitted paths {fitted}: {d:e} rad apart");
+    }
+}
+
+/// The fitted paths (default) against the exact ones over the same drive: the body goes the same
+/// way, a path error of under 0.1 mm growing to a few thousandths of a radian in 1 s.
+#[test]
+fn fitted_and_exact_paths_move_the_body_alike() {
+    let mut fitted = instance(&[]);
+    let mut exact = instance(&[(vr::MUSCLES_FITTED_PATHS, 0.0)]);
+    drive_pattern(&mut fitted, 1.0).unwrap();
+    drive_pattern(&mut exact, 1.0).unwrap();
+    let d = worst_joint_difference(&mut fitted, &mut exact);
+    assert!(d < 0.01 && d > 0.0, "{d} rad apart");
 }

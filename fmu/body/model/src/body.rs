@@ -11,7 +11,9 @@ use crate::data::{ModelData, SegmentData};
 use crate::kinematics::{foot, hip, shank, thigh, Pose, NQ, NSEG, PELVIS, TY};
 use crate::metabolics::{Energetics, Model as MetabolicModel};
 use crate::muscle::{activation_derivative, activation_derivative_and_slope, Muscle, MuscleState, MIN_ACTIVATION};
-use crate::path::PathModel;
+use crate::path::{KneeMap, PathModel, PathState};
+use crate::path_fit::FittedPaths;
+use std::sync::Arc;
 
 pub const NMUSCLES: usize = 44;
 /// Joint ranges (rad): hip flexion [−30°, 120°], knee flexion [0°, 120°], ankle [−40°, 30°].
@@ -88,6 +90,9 @@ pub struct BodyParams {
     /// The knee-crossing muscles' paths follow the Walker knee's tibial motion (see
     /// [`crate::path::WalkerKnee`]); off: the shank's pin alone.
     pub walker_knee: bool,
+    /// the paths as fitted functions of the joint angles ([`crate::path_fit`]); off: the exact
+    /// geometry at every evaluation
+    pub fitted_paths: bool,
     pub contact_enabled: bool,
     pub contact: ContactParams,
     pub harness: HarnessParams,
@@ -104,6 +109,7 @@ impl Default for BodyParams {
             all_rigid_tendons: c::MUSCLES_RIGID_TENDONS,
             passive_scale: c::MUSCLES_PASSIVE_SCALE,
             walker_knee: c::MUSCLES_WALKER_KNEE,
+            fitted_paths: c::MUSCLES_FITTED_PATHS,
             contact_enabled: c::CONTACT_ENABLED,
             contact: ContactParams::default(),
             harness: HarnessParams {
@@ -248,6 +254,8 @@ pub struct Report {
 pub struct BodyModel {
     pub data: ModelData,
     pub paths: PathModel,
+    /// the paths' fitted functions, when [`BodyParams::fitted_paths`]
+    pub fitted: Option<Arc<FittedPaths>>,
     pub muscles: Vec<Muscle>,
     /// Each muscle's mass and fiber types, for the metabolic rates.
     pub energetics: Vec<Energetics>,
@@ -299,6 +307,11 @@ impl BodyModel {
     pub fn new(params: BodyParams) -> Result<BodyModel, String> {
         let data = params.scale.applied(ModelData::load());
         let paths = PathModel::new(&data, params.walker_knee)?;
+        let fitted = if params.fitted_paths {
+            Some(FittedPaths::for_paths(&paths)?)
+        } else {
+            None
+        };
         let muscles: Vec<Muscle> = data
             .muscles
             .iter()
@@ -333,6 +346,7 @@ impl BodyModel {
         Ok(BodyModel {
             data,
             paths,
+            fitted,
             muscles,
             energetics,
             fiber_state,
@@ -357,6 +371,16 @@ impl BodyModel {
 
     pub fn pose(&self, q: &[f64; NQ]) -> Pose {
         self.paths.geometry.pose(q)
+    }
+
+    /// Muscle `m`'s path at q: its fitted function, or the exact path (with the knee maps of
+    /// [`PathModel::knee_maps`] at q, when given).
+    pub fn path(&self, m: usize, pose: &Pose, q: &[f64; NQ], maps: Option<&[Option<KneeMap>; 2]>) -> PathState {
+        match (&self.fitted, maps) {
+            (Some(f), _) => f.evaluate(m, q),
+            (None, Some(maps)) => self.paths.evaluate_with(m, pose, q, maps),
+            (None, None) => self.paths.evaluate(m, pose, q),
+        }
     }
 
     fn muscle_state(&self, m: usize, a: f64, length: f64, speed: f64, z: &[f64]) -> MuscleState {
@@ -422,9 +446,9 @@ impl BodyModel {
             r.clear();
         }
         if self.params.muscles {
-            let maps = self.paths.knee_maps(q);
+            let maps = self.fitted.is_none().then(|| self.paths.knee_maps(q));
             for m in 0..NMUSCLES {
-                let path = self.paths.evaluate_with(m, &pose, q, &maps);
+                let path = self.path(m, &pose, q, maps.as_ref());
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
                 let s = self.muscle_state(m, z[m], path.length, speed, z);
                 if let Some(r) = record.as_deref_mut() {
@@ -629,7 +653,7 @@ impl BodyModel {
             if rep.muscles.len() == NMUSCLES {
                 break;
             }
-            let path = self.paths.evaluate(m, &pose, q);
+            let path = self.path(m, &pose, q, None);
             let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
             let s = if self.params.muscles {
                 self.muscle_state(m, z[m], path.length, speed, z)
@@ -694,7 +718,7 @@ impl BodyModel {
         z.resize(self.nz(), 0.0);
         for m in 0..NMUSCLES {
             if let Some(k) = self.fiber_state[m] {
-                let length = self.paths.evaluate(m, &pose, q).length;
+                let length = self.path(m, &pose, q, None).length;
                 z[NMUSCLES + k] = self.muscles[m].equilibrium_fiber_length(a.max(MIN_ACTIVATION), length);
             }
         }

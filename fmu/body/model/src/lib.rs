@@ -13,5 +13,6 @@ pub mod kinematics;
 pub mod metabolics;
 pub mod muscle;
 pub mod path;
+pub mod path_fit;
 pub mod spline;
 pub mod wrap;

@@ -211,3 +211,92 @@ fn the_left_leg_mirrors_the_right() {
         }
     }
 }
+
+/// Random joint angles over the joints' ranges (the pelvis where the fits were made): a fixed
+/// xorshift draw, so the test sees the same poses every run.
+fn random_poses(n: usize) -> Vec<[f64; NQ]> {
+    use body_model::body::JOINT_RANGES;
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let mut q = [0.0; NQ];
+            q[2] = 0.94;
+            for side in 0..2 {
+                for (j, (lo, hi)) in JOINT_RANGES.iter().enumerate() {
+                    q[hip(side) + j] = lo + (hi - lo) * next();
+                }
+            }
+            q
+        })
+        .collect()
+}
+
+#[test]
+fn fitted_paths_follow_the_exact_ones_within_a_tenth_of_a_millimetre() {
+    use body_model::path_fit::FittedPaths;
+    for walker_knee in [true, false] {
+        let (d, p) = model_with(walker_knee);
+        let fitted = FittedPaths::fit(&p).unwrap();
+        let (mut length, mut arm) = ((0.0f64, String::new()), (0.0f64, String::new()));
+        for q in random_poses(2000) {
+            let pose = p.geometry.pose(&q);
+            for m in 0..d.muscles.len() {
+                let (e, f) = (p.evaluate(m, &pose, &q), fitted.evaluate(m, &q));
+                let dl = (e.length - f.length).abs();
+                if dl > length.0 {
+                    length = (dl, format!("{} at {q:?}", d.muscles[m].name));
+                }
+                for c in 0..NQ {
+                    let dr = (e.gradient[c] - f.gradient[c]).abs();
+                    if dr > arm.0 {
+                        arm = (dr, format!("{} q{c} at {q:?}", d.muscles[m].name));
+                    }
+                }
+            }
+        }
+        // the limits: 0.1 mm in length, 0.2 mm in moment arm
+        assert!(
+            length.0 < 1e-4,
+            "Walker knee {walker_knee}: length off by {:.3} mm: {}",
+            length.0 * 1e3,
+            length.1
+        );
+        assert!(
+            arm.0 < 2e-4,
+            "Walker knee {walker_knee}: moment arm off by {:.3} mm: {}",
+            arm.0 * 1e3,
+            arm.1
+        );
+    }
+}
+
+#[test]
+fn a_fitted_gradient_is_its_length_s_derivative_inside_and_past_the_fitted_box() {
+    use body_model::path_fit::FittedPaths;
+    let (d, p) = model();
+    let fitted = FittedPaths::fit(&p).unwrap();
+    let h = 1e-6;
+    let mut poses = random_poses(50);
+    // past every joint's box (the fit's margin is 10°): the length continues linearly
+    poses.push([0.0, 0.0, 0.94, 2.6, 2.5, 0.9, -0.9, -0.5, -1.1]);
+    let mut worst = 0.0f64;
+    for q in &poses {
+        for m in 0..d.muscles.len() {
+            let g = fitted.evaluate(m, q).gradient;
+            for j in 0..NQ {
+                let (mut qp, mut qm) = (*q, *q);
+                qp[j] += h;
+                qm[j] -= h;
+                let fd = (fitted.evaluate(m, &qp).length - fitted.evaluate(m, &qm).length) / (2.0 * h);
+                worst = worst.max((g[j] - fd).abs());
+            }
+        }
+    }
+    assert!(worst < 1e-7, "fitted gradient vs central differences: {worst:.2e}");
+}
