@@ -695,3 +695,47 @@ fn the_vertical_ground_force_shows_its_humps_and_dip() {
         assert!((got - want).abs() < 0.03, "{what}: {got} (want {want})");
     }
 }
+
+#[test]
+fn the_seed_objective_ranks_by_how_far_a_falling_controller_got() {
+    use orchestrator::metrics::GaitMetrics;
+    let fell_at = |t: f64, progress: f64, strikes: usize| GaitMetrics {
+        fell: true,
+        time_survived: t,
+        progress,
+        run_heel_strikes: strikes,
+        run_alternating: strikes > 0,
+        mean_limit_torque: 100.0,
+        ..Default::default()
+    };
+    let of = |m: &GaitMetrics| Score::under(Objective::Seed, m, 7.0).total;
+    let (early, later) = (of(&fell_at(0.7, 0.0, 0)), of(&fell_at(2.0, 0.0, 0)));
+    // the gait score gives both nothing to climb; the seed objective a slope
+    assert!(Score::under(Objective::Score, &fell_at(2.0, 0.0, 0), 7.0).total < 1e-3);
+    assert!(early < later, "falling at 0.7 s {early}, at 2 s {later}");
+    let standing = of(&GaitMetrics {
+        time_survived: 7.0,
+        mean_limit_torque: 100.0,
+        ..Default::default()
+    });
+    let dive = of(&fell_at(1.0, 1.0, 0));
+    let stepped = of(&fell_at(3.0, 3.0, 2));
+    // travel counts as far as it is stepped: a metre's dive is worth less than standing, three
+    // stepped metres more
+    assert!(
+        dive < standing && standing < stepped,
+        "dive {dive}, standing {standing}, 3-s walk {stepped}"
+    );
+    // leaning on the joint stops halves the score at 150 N·m
+    let propped = of(&GaitMetrics {
+        mean_limit_torque: 450.0,
+        ..fell_at(3.0, 3.0, 2)
+    });
+    assert!(propped < 0.2 * stepped);
+    // hanging in the harness past 40 % of the body weight costs most of it
+    let hanging = of(&GaitMetrics {
+        mean_harness_share_of_body_weight: 0.45,
+        ..fell_at(3.0, 3.0, 2)
+    });
+    assert!(hanging < 0.25 * stepped);
+}

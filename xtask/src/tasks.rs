@@ -49,7 +49,7 @@ pub fn main_job() -> Result<()> {
 
 /// The seed's experiments, with the full controller and with the seed's own: the main job runs
 /// them, and their signals are the checksums a refactoring must keep.
-const SEED_SCENARIOS: [&str; 4] = ["normal", "freezing", "seed-normal", "seed-standing"];
+const SEED_SCENARIOS: [&str; 5] = ["normal", "freezing", "seed-normal", "seed-standing", "seed-freezing"];
 
 /// Where the signals' checksums are recorded (`sha256  scenario` per line).
 const CHECKSUMS: &str = "docs/signal-checksums.txt";

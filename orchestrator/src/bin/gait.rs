@@ -335,7 +335,7 @@ fn optimize(
             // best or, as around a fragile gait, falling everywhere while the best stands still
             let this_generation = ck.history.last().map_or(f64::NAN, |h| h.1);
             let message = format!(
-                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s); this generation {:.4}, σ {:.3}",
+                "generation {}: best score {:.4} (S_kin {:.3} · survive {:.3} · speed {:.3} · steps {:.3} · slip {:.3} · limits {:.3}; {:.2} m/s, {:.2} s simulated); this generation {:.4}, σ {:.3}",
                 ck.es.generation,
                 ev.score,
                 ev.similarity,
@@ -345,6 +345,7 @@ fn optimize(
                 ev.slip,
                 ev.limits,
                 ev.mean_forward_speed,
+                ev.simulated,
                 this_generation,
                 ck.es.sigma
             );
