@@ -40,5 +40,9 @@ fn main() -> Result<(), String> {
         println!("  {n}.fmu (set inputs, DoStep, get outputs): {:.1} %", 100.0 * t / wall);
     }
     println!("  master itself: {:.2} %", 100.0 * master / wall);
+    println!(
+        "  {}",
+        orchestrator::bench_target("coupled loop", seconds / wall, 35.0, "× real time")
+    );
     Ok(())
 }

@@ -35,5 +35,14 @@ fn main() -> Result<(), String> {
         ok as f64 / wall * 3600.0,
         100.0 * startup / (wall * workers as f64)
     );
+    println!(
+        "  {}",
+        orchestrator::bench_target(
+            "gait optimize",
+            ok as f64 / wall * 3600.0,
+            20_000.0,
+            " seven-second episodes per hour"
+        )
+    );
     Ok(())
 }

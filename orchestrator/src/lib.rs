@@ -27,3 +27,9 @@ pub mod ssv;
 pub mod system;
 pub mod values;
 pub mod workers;
+
+/// A benchmark's line for one of the project's speed targets: the measured value against it.
+pub fn bench_target(what: &str, measured: f64, at_least: f64, unit: &str) -> String {
+    let verdict = if measured >= at_least { "met" } else { "missed" };
+    format!("target for {what}: at least {at_least}{unit}; measured {measured:.1}{unit}: {verdict}")
+}

@@ -126,6 +126,7 @@ pub fn bench() -> Result<()> {
     run(cargo().args(["run", "--release", "-p", "body-fmu", "--example", "bench_body"]))?;
     run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_coupled"]))?;
     run(cargo().args(["run", "--release", "-p", "orchestrator", "--example", "bench_optimize"]))?;
+    bench_gait_run()?;
     run(cargo()
         .args([
             "run",
@@ -140,6 +141,30 @@ pub fn bench() -> Result<()> {
     run(Command::new(python())
         .arg(root().join("tests/python/bench_fmpy.py"))
         .arg(&fmus[0]))?;
+    Ok(())
+}
+
+/// `gait run normal` as a user runs it (the whole process, plots off), fastest of three, against
+/// the target of 25× real time.
+fn bench_gait_run() -> Result<()> {
+    run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
+    let gait = package::target_dir().join("release/gait");
+    let dir = tempfile::tempdir()?;
+    let mut best = f64::INFINITY;
+    for _ in 0..3 {
+        let start = std::time::Instant::now();
+        run(Command::new(&gait)
+            .args(["run", "normal", "--no-plots", "--quiet", "--force", "--out"])
+            .arg(dir.path().join("normal"))
+            .current_dir(root()))?;
+        best = best.min(start.elapsed().as_secs_f64());
+    }
+    let factor = 6.0 / best;
+    println!(
+        "gait run normal (whole process, plots off): {best:.2} s for 6 s = {factor:.1}× real time, fastest of 3; \
+         target at least 25×: {}",
+        if factor >= 25.0 { "met" } else { "missed" }
+    );
     Ok(())
 }
 

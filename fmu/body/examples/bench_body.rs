@@ -85,6 +85,13 @@ fn main() {
             100.0 * best.forces / best.wall,
             100.0 * (best.wall - best.forces - best.outputs) / best.wall,
         );
+        if label.contains("(default)") {
+            let micros = best.wall / steps as f64 * 1e6;
+            println!(
+                "  target for the body step: at most 25 µs; measured {micros:.1} µs: {}",
+                if micros <= 25.0 { "met" } else { "missed" }
+            );
+        }
     }
 }
 

@@ -209,6 +209,9 @@ public:
     // the net generalized force f − c(q, u) at `state`, when `netFresh` (the operator loop)
     double net[NQ] = {0};
     bool netFresh = false;
+    // storage the loop reuses from step to step
+    Vector scratchU, scratchQdot, scratchApplied, scratchResidual, noUdot;
+    std::vector<double> scratchZ, scratchRate, scratchSlope;
     State state;  // the current state while `fresh`, else the integrator holds it
     bool fresh = true;
     double stepHint = 1e-4;
@@ -241,9 +244,17 @@ public:
         const double t0 = s.getTime();
         const int n = std::max(1, int(std::ceil((t_end - t0) / fixedStep - 1e-9)));
         const double h = (t_end - t0) / n;
-        Vector u(NQ), qdot(NQ);
-        std::vector<double> z0(nz);
-        std::vector<double> rate(nz), slope(nz);
+        // the loop's vectors live with the system: a step allocates nothing
+        Vector& u = scratchU;
+        Vector& qdot = scratchQdot;
+        std::vector<double>& z0 = scratchZ;
+        std::vector<double>& rate = scratchRate;
+        std::vector<double>& slope = scratchSlope;
+        u.resize(NQ);
+        qdot.resize(NQ);
+        z0.resize(nz);
+        rate.resize(nz);
+        slope.resize(nz);
         const int na = int(excitation.size());
         for (int k = 0; k < n; ++k) {
             // a step starts where the last one ended, evaluated there: the forces do not depend
@@ -316,10 +327,11 @@ public:
         system.realize(s, Stage::Velocity);
         double gen[NQ];
         custom->evaluate(s, gen);
-        Vector applied(NQ), residual(NQ);
+        Vector& applied = scratchApplied;
+        applied.resize(NQ);
         copyIn(gen, NQ, applied, 0);
-        matter.calcResidualForceIgnoringConstraints(s, applied, gravity.getBodyForces(s), Vector(), residual);
-        copyOut(residual, 0, NQ, net);
+        matter.calcResidualForceIgnoringConstraints(s, applied, gravity.getBodyForces(s), noUdot, scratchResidual);
+        copyOut(scratchResidual, 0, NQ, net);
         for (double& x : net) x = -x;
         netFresh = true;
     }

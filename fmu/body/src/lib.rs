@@ -116,6 +116,9 @@ struct Simulation {
     last: Arc<std::sync::Mutex<bridge::LastEvaluation>>,
     /// the pelvis push the force model adds, set from the inputs before each step
     push: Arc<std::sync::Mutex<[f64; 2]>>,
+    /// the values a step writes its outputs into before they replace the instance's (kept
+    /// between steps for its storage)
+    scratch: Option<Values>,
 }
 
 /// The FMU state of the simulation.
@@ -189,6 +192,7 @@ impl Simulation {
             full_evaluations,
             last,
             push,
+            scratch: None,
         })
     }
 
@@ -270,7 +274,7 @@ impl Simulation {
             1 => MetabolicModel::Bhargava2004,
             _ => MetabolicModel::Umberger2010,
         };
-        let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| v.get(r)).collect();
+        let excitation = tables::MUSCLE_EXCITATION.map(|r| v.get(r));
         let rates = self.model.metabolic_rates(model, &excitation, &rep);
         for (m, rate) in rates.iter().enumerate() {
             v.set(tables::MUSCLE_METABOLIC_RATE[m], *rate);
@@ -287,7 +291,7 @@ impl Simulation {
         v.set(vr::EFFORT_ACTIVATION_CUBED, cubed);
         v.set(vr::HARNESS_FORCE, rep.harness_force);
         for (k, (name, m)) in rep.markers.iter().enumerate() {
-            debug_assert_eq!(name, tables::MARKER_NAMES[k]);
+            debug_assert_eq!(*name, tables::MARKER_NAMES[k]);
             v.set(tables::MARKER_X[k], m[0]);
             v.set(tables::MARKER_Y[k], m[1]);
             v.set(tables::MARKER_VX[k], m[2]);
@@ -398,7 +402,7 @@ impl Model for BodyFmu {
             return StepOutcome::Error("the body was not initialized".into());
         };
         let before = sim.state();
-        let excitation: Vec<f64> = tables::MUSCLE_EXCITATION.iter().map(|&r| values.get(r)).collect();
+        let excitation = tables::MUSCLE_EXCITATION.map(|r| values.get(r));
         *sim.push.lock().unwrap_or_else(|e| e.into_inner()) =
             [values.get(vr::PELVIS_PUSH_X), values.get(vr::PELVIS_PUSH_Y)];
         let t_end = before.time + h;
@@ -414,7 +418,8 @@ impl Model for BodyFmu {
             }
         }
         let after = sim.state();
-        let mut next = values.clone();
+        let mut next = sim.scratch.take().unwrap_or_else(|| values.clone());
+        next.clone_from(values);
         sim.write_outputs(&after, &mut next);
         let finite = after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite())
             && MODEL.variables.iter().all(|v| next.get(v.vr).is_finite());
@@ -424,12 +429,13 @@ impl Model for BodyFmu {
                 .pin_mut()
                 .set_state(before.time, &before.q, &before.u, &before.z, before.step);
             sim.steps = before.steps;
+            sim.scratch = Some(next);
             return StepOutcome::Discard(format!(
                 "the state or an output became non-finite in the step from t = {}",
                 before.time
             ));
         }
-        *values = next;
+        sim.scratch = Some(std::mem::replace(values, next));
         StepOutcome::Ok
     }
 

@@ -61,9 +61,23 @@ impl ModelInfo {
 /// Values of every Real, Integer and Boolean variable of an instance, indexed by value reference.
 /// Integers and Booleans are stored as exact f64 values. Models read inputs and parameters from
 /// it and write their outputs into it; the FMI layer does all checking on the way in and out.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Values {
     values: Vec<f64>,
+}
+
+// By hand for `clone_from`, which keeps the storage: a model that writes a step's outputs into
+// a copy (to keep the last good ones when a step fails) needs no allocation per step.
+impl Clone for Values {
+    fn clone(&self) -> Self {
+        Values {
+            values: self.values.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.values.clone_from(&source.values);
+    }
 }
 
 impl Values {

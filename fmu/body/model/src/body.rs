@@ -16,6 +16,11 @@ use crate::path_fit::FittedPaths;
 use std::sync::Arc;
 
 pub const NMUSCLES: usize = 44;
+/// The report's markers, in its order: the head, then per side (right, left) hip, knee, ankle,
+/// heel and toe.
+pub const MARKERS: [&str; 11] = [
+    "head", "hip_r", "knee_r", "ankle_r", "heel_r", "toe_r", "hip_l", "knee_l", "ankle_l", "heel_l", "toe_l",
+];
 /// Joint ranges (rad): hip flexion [−30°, 120°], knee flexion [0°, 120°], ankle [−40°, 30°].
 pub const JOINT_RANGES: [(f64, f64); 3] = [
     (-0.5235987755982988, 2.0943951023931953),
@@ -247,7 +252,7 @@ pub struct Report {
     pub com: [f64; 2],
     pub com_velocity: [f64; 2],
     /// head, then per side hip, knee, ankle, heel, toe: (x, y, vx).
-    pub markers: Vec<(String, [f64; 3])>,
+    pub markers: Vec<(&'static str, [f64; 3])>,
 }
 
 #[derive(Debug, Clone)]
@@ -681,14 +686,15 @@ impl BodyModel {
                 rep.com_velocity[c] += s.mass * j.iter().zip(u).map(|(jc, ui)| jc[c] * ui).sum::<f64>() / total;
             }
         }
-        let marker = |name: String, seg: usize, local: [f64; 2]| {
+        let marker = |name: &'static str, seg: usize, local: [f64; 2]| {
             let p = pose.point(seg, local);
             let j = pose.jacobian(seg, p);
             let vx: f64 = j.iter().zip(u).map(|(jc, ui)| jc[0] * ui).sum();
             (name, [p[0], p[1], vx])
         };
-        rep.markers.push(marker("head".into(), PELVIS, HEAD_IN_PELVIS));
-        for (side, s) in ["r", "l"].iter().enumerate() {
+        rep.markers.push(marker(MARKERS[0], PELVIS, HEAD_IN_PELVIS));
+        for side in 0..2 {
+            let names = &MARKERS[1 + 5 * side..6 + 5 * side];
             let g = &self.paths.geometry;
             let kf = g.knee_in_femur[side];
             let at = g.ankle_in_tibia[side];
@@ -697,14 +703,11 @@ impl BodyModel {
                 0.5 * (self.spheres[side][1][0] + self.spheres[side][2][0]),
                 self.spheres[side][1][1],
             ];
-            rep.markers.push(marker(format!("hip_{s}"), thigh(side), [0.0, 0.0]));
-            rep.markers
-                .push(marker(format!("knee_{s}"), thigh(side), [kf[0], kf[1]]));
-            rep.markers
-                .push(marker(format!("ankle_{s}"), shank(side), [at[0], at[1]]));
-            rep.markers
-                .push(marker(format!("heel_{s}"), foot(side), [heel[0], heel[1]]));
-            rep.markers.push(marker(format!("toe_{s}"), foot(side), toe));
+            rep.markers.push(marker(names[0], thigh(side), [0.0, 0.0]));
+            rep.markers.push(marker(names[1], thigh(side), [kf[0], kf[1]]));
+            rep.markers.push(marker(names[2], shank(side), [at[0], at[1]]));
+            rep.markers.push(marker(names[3], foot(side), [heel[0], heel[1]]));
+            rep.markers.push(marker(names[4], foot(side), toe));
         }
         rep
     }
