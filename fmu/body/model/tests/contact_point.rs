@@ -25,7 +25,7 @@ fn the_heel_contact_velocity_is_the_centres_plus_the_rolling() {
     let z = model.initial_z(&q, 0.1);
     let rep = model.report(&q, &u, &z);
     let marker = |rep: &body_model::body::Report, name: &str| {
-        rep.markers.iter().find(|(n, _)| n == name).map(|(_, m)| *m).unwrap()
+        rep.markers.iter().find(|(n, _)| *n == name).map(|(_, m)| *m).unwrap()
     };
     let (heel, toe) = (marker(&rep, "heel_r"), marker(&rep, "toe_r"));
     // the foot's angular velocity from its markers one small step later
