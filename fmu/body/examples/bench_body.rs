@@ -28,14 +28,14 @@ fn main() {
     let h = 1e-3;
     let steps = (seconds / h) as usize;
     let cases: [(&str, Vec<(u32, f64)>); 15] = [
-        ("linearly implicit Euler, fixed 1 ms (default)", vec![]),
+        ("linearly implicit Euler, fixed 1 ms, fitted paths (default)", vec![]),
         (
-            "linearly implicit Euler, fixed 1 ms, fitted paths",
-            vec![(vr::MUSCLES_FITTED_PATHS, 1.0)],
+            "linearly implicit Euler, fixed 1 ms, exact paths",
+            vec![(vr::MUSCLES_FITTED_PATHS, 0.0)],
         ),
         (
-            "linearly implicit Euler, fixed 1 ms, through a full realization (before the operators)",
-            vec![(vr::INTEGRATOR_METHOD, 7.0)],
+            "linearly implicit Euler, fixed 1 ms, exact paths, through a full realization (the step before fitted paths and operators)",
+            vec![(vr::MUSCLES_FITTED_PATHS, 0.0), (vr::INTEGRATOR_METHOD, 7.0)],
         ),
         (
             "linearly implicit Euler, fixed 0.5 ms",
