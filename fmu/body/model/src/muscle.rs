@@ -1,6 +1,6 @@
 //! Hill-type muscle–tendon units with De Groote 2016 curves: rigid tendon (fiber length follows
 //! the path) or compliant tendon (normalized fiber length l̃ is a state; its rate comes from the
-//! damped force equilibrium a·fL·fV(ṽ) + β·ṽ = F_T/(Fmax·cos α) − fPE, solved for ṽ).
+//! damped force equilibrium a·fL·fV(v_norm) + β·v_norm = F_T/(Fmax·cos α) − fPE, solved for v_norm).
 //! Pennation keeps the fiber thickness h = l_opt·sin α0 constant.
 
 use crate::curves::*;
@@ -35,6 +35,10 @@ pub struct MuscleState {
     pub fiber_length: f64,
     /// Fiber velocity (l_opt/s, + = lengthening).
     pub fiber_velocity: f64,
+    /// The active force–length multiplier fL and the passive multiplier fP at the fiber's
+    /// length (kept for the metabolic rates, which need them again)
+    pub force_length: f64,
+    pub passive: f64,
 }
 
 /// See [`Muscle::equilibrium_terms`].
@@ -50,6 +54,9 @@ struct Equilibrium {
     target: f64,
     /// a·fL
     fl: f64,
+    /// fL and fP
+    force_length: f64,
+    passive: f64,
 }
 
 impl Muscle {
@@ -93,7 +100,7 @@ impl Muscle {
         forces_on: bool,
     ) -> crate::metabolics::Instant {
         let l = state.fiber_length / self.optimal_length;
-        let fl = active_force_length(l);
+        let fl = state.force_length;
         let on = if forces_on { 1.0 } else { 0.0 };
         crate::metabolics::Instant {
             excitation,
@@ -105,7 +112,7 @@ impl Muscle {
                 * a
                 * fl
                 * force_velocity((state.fiber_velocity / MAX_CONTRACTION_VELOCITY).clamp(-1.0, 1.0)),
-            passive_force: on * self.max_force * self.passive(l),
+            passive_force: on * self.max_force * state.passive,
             force_length: fl,
         }
     }
@@ -116,18 +123,32 @@ impl Muscle {
         let lf = (x * x + self.thickness * self.thickness).sqrt();
         let v = x * mtu_speed / lf / self.optimal_length; // l_opt/s
         let cos = x / lf;
-        let f = self.fiber_multiplier(a, lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
+        // the fiber multiplier a·fL·fV + fP + β·v_norm, its parts kept
+        let l = lf / self.optimal_length;
+        let v_norm = v / MAX_CONTRACTION_VELOCITY;
+        let (force_length, passive) = (active_force_length(l), self.passive(l));
+        let f = a * force_length * force_velocity(v_norm.clamp(-1.0, 1.0)) + passive + self.damping * v_norm;
         MuscleState {
             force: (self.max_force * f * cos).max(0.0),
             fiber_length: lf,
             fiber_velocity: v,
+            force_length,
+            passive,
         }
     }
 
     /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
     pub fn compliant_state(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> MuscleState {
-        let Equilibrium { lf, ft, target, fl, .. } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
-        // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
+        let Equilibrium {
+            lf,
+            ft,
+            target,
+            fl,
+            force_length,
+            passive,
+            ..
+        } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        // g(v_norm) = fl·fV(v_norm) + β·v_norm − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
         let v = if g(-1.0) >= 0.0 {
             -1.0
@@ -161,29 +182,34 @@ impl Muscle {
             force: self.max_force * ft,
             fiber_length: lf,
             fiber_velocity: v * MAX_CONTRACTION_VELOCITY,
+            force_length,
+            passive,
         }
     }
 
-    /// The terms of the compliant muscle's force balance fl·fV(ṽ) + β·ṽ = target at a
+    /// The terms of the compliant muscle's force balance fl·fV(v_norm) + β·v_norm = target at a
     /// normalized fiber length.
     fn equilibrium_terms(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> Equilibrium {
         let lf = (norm_fiber_length * self.optimal_length).max(self.thickness * 1.001);
         let l = lf / self.optimal_length;
         let cos = self.cos_pennation(lf);
         let ft = tendon_force_length((mtu_length - lf * cos) / self.slack_length);
+        let (force_length, passive) = (active_force_length(l), self.passive(l));
         Equilibrium {
             lf,
             cos,
             ft,
-            target: ft / cos - self.passive(l),
-            fl: a * active_force_length(l),
+            target: ft / cos - passive,
+            fl: a * force_length,
+            force_length,
+            passive,
         }
     }
 
     /// Slopes of a compliant muscle's fiber velocity (l_opt/s, as [`Muscle::compliant_state`]
     /// gives it) in its normalized fiber length and in the MTU length (m), by the implicit
-    /// function theorem on the force balance r(ṽ, l̃, L) = fl·fV(ṽ) + β·ṽ − target = 0:
-    /// ∂ṽ/∂x = −(∂r/∂x)/(∂r/∂ṽ), ∂r/∂ṽ analytic, ∂r/∂x by forward differences of the balance's
+    /// function theorem on the force balance r(v_norm, l̃, L) = fl·fV(v_norm) + β·v_norm − target = 0:
+    /// ∂v_norm/∂x = −(∂r/∂x)/(∂r/∂v_norm), ∂r/∂v_norm analytic, ∂r/∂x by forward differences of the balance's
     /// terms in the fiber length and analytically in the MTU length (no second velocity solve).
     /// Zero where the velocity is saturated at ±1.
     pub fn compliant_slopes(&self, a: f64, mtu_length: f64, norm_fiber_length: f64, fiber_velocity: f64) -> (f64, f64) {
@@ -209,7 +235,7 @@ impl Muscle {
         )
     }
 
-    /// Normalized fiber length in static equilibrium (ṽ = 0) at this MTU length and activation.
+    /// Normalized fiber length in static equilibrium (v_norm = 0) at this MTU length and activation.
     pub fn equilibrium_fiber_length(&self, a: f64, mtu_length: f64) -> f64 {
         let h = |l: f64| {
             let lf = l * self.optimal_length;
