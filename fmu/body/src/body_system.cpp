@@ -297,7 +297,9 @@ public:
             const std::vector<double>& Rq = custom->ratePosition;
             for (int i = 0; i < nz; ++i) {
                 double r = rate[i];
-                for (int j = 0; j < NQ; ++j) r += Ru[NQ * i + j] * b[j] + Rq[NQ * i + j] * dq[j];
+                // an activation's rate depends on neither speeds nor coordinates (its rows are 0)
+                if (i >= na)
+                    for (int j = 0; j < NQ; ++j) r += Ru[NQ * i + j] * b[j] + Rq[NQ * i + j] * dq[j];
                 const double sl = std::min(slope[i], 0.0);  // only relaxing modes are made implicit
                 z0[i] += h * r / (1.0 - h * sl);
             }

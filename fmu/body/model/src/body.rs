@@ -455,7 +455,16 @@ impl BodyModel {
             for m in 0..NMUSCLES {
                 let path = self.path(m, &pose, q, maps.as_ref());
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
-                let s = self.muscle_state(m, z[m], path.length, speed, z);
+                // a compliant muscle's fiber slopes for the linearization come with its state
+                let compliant_slopes = lin.is_some() && self.fiber_state[m].is_some();
+                let (s, slopes) = match self.fiber_state[m] {
+                    Some(k) if compliant_slopes => {
+                        let a = z[m].clamp(MIN_ACTIVATION, 1.0);
+                        let (s, slopes) = self.muscles[m].compliant_state_and_slopes(a, path.length, z[NMUSCLES + k]);
+                        (s, Some(slopes))
+                    }
+                    _ => (self.muscle_state(m, z[m], path.length, speed, z), None),
+                };
                 if let Some(r) = record.as_deref_mut() {
                     r.push(RecordedMuscle {
                         state: s,
@@ -480,8 +489,7 @@ impl BodyModel {
                         }
                         // compliant tendon: the fiber velocity's slope in the fiber length
                         Some(k) => {
-                            let (in_fiber, along) =
-                                self.muscles[m].compliant_slopes(a, path.length, z[NMUSCLES + k], s.fiber_velocity);
+                            let (in_fiber, along) = slopes.expect("computed with the state");
                             l.rate_slope[NMUSCLES + k] = in_fiber;
                             for (r, g) in l.rate_position[NMUSCLES + k].iter_mut().zip(&path.gradient) {
                                 *r = along * g;

@@ -139,6 +139,24 @@ impl Muscle {
 
     /// Compliant tendon: force and fiber velocity for the state l̃ (normalized fiber length).
     pub fn compliant_state(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> MuscleState {
+        self.compliant_state_of(self.equilibrium_terms(a, mtu_length, norm_fiber_length))
+    }
+
+    /// [`Muscle::compliant_state`] and [`Muscle::compliant_slopes`] at the same point, the force
+    /// balance's terms computed once (the linearly implicit step asks for both).
+    pub fn compliant_state_and_slopes(
+        &self,
+        a: f64,
+        mtu_length: f64,
+        norm_fiber_length: f64,
+    ) -> (MuscleState, (f64, f64)) {
+        let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        let state = self.compliant_state_of(here);
+        let slopes = self.compliant_slopes_at(here, a, mtu_length, norm_fiber_length, state.fiber_velocity);
+        (state, slopes)
+    }
+
+    fn compliant_state_of(&self, terms: Equilibrium) -> MuscleState {
         let Equilibrium {
             lf,
             ft,
@@ -147,7 +165,7 @@ impl Muscle {
             force_length,
             passive,
             ..
-        } = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        } = terms;
         // g(v_norm) = fl·fV(v_norm) + β·v_norm − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
         let v = if g(-1.0) >= 0.0 {
@@ -213,12 +231,24 @@ impl Muscle {
     /// terms in the fiber length and analytically in the MTU length (no second velocity solve).
     /// Zero where the velocity is saturated at ±1.
     pub fn compliant_slopes(&self, a: f64, mtu_length: f64, norm_fiber_length: f64, fiber_velocity: f64) -> (f64, f64) {
+        let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
+        self.compliant_slopes_at(here, a, mtu_length, norm_fiber_length, fiber_velocity)
+    }
+
+    /// [`Muscle::compliant_slopes`] with the balance's terms at the point (`here`) given.
+    fn compliant_slopes_at(
+        &self,
+        here: Equilibrium,
+        a: f64,
+        mtu_length: f64,
+        norm_fiber_length: f64,
+        fiber_velocity: f64,
+    ) -> (f64, f64) {
         let v = fiber_velocity / MAX_CONTRACTION_VELOCITY;
         if v.abs() >= 1.0 {
             return (0.0, 0.0);
         }
         let r = |e: Equilibrium| e.fl * force_velocity(v) + self.damping * v - e.target;
-        let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
         let dl = 1e-7;
         let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r(here)) / dl;
         // only the tendon term depends on the MTU length: ∂f̃T/∂l̃T = kT·(f̃T + 0.25) where it
