@@ -497,3 +497,33 @@ fn the_committed_recipes_name_real_files_and_parameters_within_bounds() {
     }
     assert!(seen >= 3, "{seen} recipes");
 }
+
+#[test]
+fn the_attempted_recipes_still_define_their_searches() {
+    // recipes/attempts/ produced no set; each must still name real scenarios, parameters and
+    // bounds, so that it reruns as its page in docs/ says
+    use orchestrator::optimize::recipe::Recipe;
+    let mut seen = 0;
+    for entry in std::fs::read_dir(root().join("recipes/attempts")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let recipe = Recipe::read(&path).unwrap_or_else(|e| panic!("{e}"));
+        let p =
+            problem(recipe.spec().unwrap(), &setup(&reference())).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(
+            p.dims.len(),
+            recipe.parameters.as_ref().map_or(46, |n| n.len()),
+            "{}",
+            path.display()
+        );
+        assert!(
+            p.dims.iter().all(|d| (d.lo..=d.hi).contains(&d.start)),
+            "{}",
+            path.display()
+        );
+        seen += 1;
+    }
+    assert!(seen >= 7, "{seen} attempted recipes");
+}
