@@ -443,28 +443,22 @@ pub fn metrics(
             g(&format!("foot_{side}.toe.force"))?,
         ))
     };
-    // per foot: its heel strikes and its brief contacts in the window
-    let until = fall_at.unwrap_or(t.len() - 1);
-    m.progress = tx[until] - tx[0];
-    let run_strikes = |side: &str| -> Option<Vec<f64>> {
+    // per foot: its heel strikes over the run, those in the window, and its brief contacts there
+    let foot_events = |side: &str| -> Option<(Vec<f64>, Vec<f64>, usize)> {
         let (heel, toe) = foot_forces(side)?;
-        let mut strikes = heel_strikes(t, heel, toe, body_weight);
-        strikes.retain(|x| *x <= t[until]);
-        Some(strikes)
+        let strikes = heel_strikes(t, heel, toe, body_weight);
+        let in_window = strikes.iter().copied().filter(|x| *x >= window_start).collect();
+        let load: Vec<f64> = heel.iter().zip(toe).map(|(h, t)| h + t).collect();
+        Some((strikes, in_window, brief_contacts(t, &load, body_weight, window_start)))
     };
-    let (run_r, run_l) = (run_strikes("r")?, run_strikes("l")?);
+    let ((run_r, sr, brief_r), (run_l, sl, brief_l)) = (foot_events("r")?, foot_events("l")?);
+    // from the start to the fall (or the end)
+    let last = fall_at.unwrap_or(t.len() - 1);
+    m.progress = tx[last] - tx[0];
+    let until_fall = |strikes: &[f64]| -> Vec<f64> { strikes.iter().copied().filter(|x| *x <= t[last]).collect() };
+    let (run_r, run_l) = (until_fall(&run_r), until_fall(&run_l));
     m.run_heel_strikes = run_r.len().min(run_l.len());
     m.run_alternating = alternate(&run_r, &run_l);
-    let foot_events = |side: &str| -> Option<(Vec<f64>, usize)> {
-        let (heel, toe) = foot_forces(side)?;
-        let strikes = heel_strikes(t, heel, toe, body_weight)
-            .into_iter()
-            .filter(|x| *x >= window_start)
-            .collect();
-        let load: Vec<f64> = heel.iter().zip(toe).map(|(h, t)| h + t).collect();
-        Some((strikes, brief_contacts(t, &load, body_weight, window_start)))
-    };
-    let ((sr, brief_r), (sl, brief_l)) = (foot_events("r")?, foot_events("l")?);
     m.brief_foot_contacts = brief_r + brief_l;
     m.heel_strikes_right = sr.len();
     m.heel_strikes_left = sl.len();

@@ -465,46 +465,12 @@ fn short_problem_also(also: &[Also]) -> Result<Problem, String> {
     problem_for_also(short_scenario(), Some(vec!["cpg.knee.w_m".into()]), &[], also)
 }
 
-#[test]
-fn the_committed_recipes_name_real_files_and_parameters_within_bounds() {
+/// Every recipe in `folder` builds its search: real scenarios and sets, each searched name a
+/// parameter, each start within its bounds. The recipes, for the caller's own checks.
+fn recipes_that_build(folder: &str) -> Vec<(PathBuf, orchestrator::optimize::recipe::Recipe)> {
     use orchestrator::optimize::recipe::Recipe;
-    let mut seen = 0;
-    for entry in std::fs::read_dir(root().join("recipes")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "toml") {
-            continue;
-        }
-        let recipe = Recipe::read(&path).unwrap_or_else(|e| panic!("{e}"));
-        let produced = recipe
-            .produces
-            .as_ref()
-            .expect("a committed recipe names the set it produced");
-        assert!(
-            produced.is_file(),
-            "{}: {} is missing",
-            path.display(),
-            produced.display()
-        );
-        let p =
-            problem(recipe.spec().unwrap(), &setup(&reference())).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        assert_eq!(p.dims.len(), recipe.parameters.as_ref().map_or(46, |n| n.len()));
-        assert!(
-            p.dims.iter().all(|d| (d.lo..=d.hi).contains(&d.start)),
-            "{}",
-            path.display()
-        );
-        seen += 1;
-    }
-    assert!(seen >= 3, "{seen} recipes");
-}
-
-#[test]
-fn the_attempted_recipes_still_define_their_searches() {
-    // recipes/attempts/ produced no set; each must still name real scenarios, parameters and
-    // bounds, so that it reruns as its page in docs/ says
-    use orchestrator::optimize::recipe::Recipe;
-    let mut seen = 0;
-    for entry in std::fs::read_dir(root().join("recipes/attempts")).unwrap() {
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir(root().join(folder)).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
             continue;
@@ -523,7 +489,33 @@ fn the_attempted_recipes_still_define_their_searches() {
             "{}",
             path.display()
         );
-        seen += 1;
+        out.push((path, recipe));
     }
-    assert!(seen >= 7, "{seen} attempted recipes");
+    out
+}
+
+#[test]
+fn the_committed_recipes_name_real_files_and_parameters_within_bounds() {
+    let recipes = recipes_that_build("recipes");
+    for (path, recipe) in &recipes {
+        let produced = recipe
+            .produces
+            .as_ref()
+            .expect("a committed recipe names the set it produced");
+        assert!(
+            produced.is_file(),
+            "{}: {} is missing",
+            path.display(),
+            produced.display()
+        );
+    }
+    assert!(recipes.len() >= 3, "{} recipes", recipes.len());
+}
+
+#[test]
+fn the_attempted_recipes_still_define_their_searches() {
+    // recipes/attempts/ produced no set; each must still name real scenarios, parameters and
+    // bounds, so that it reruns as its page in docs/ says
+    let recipes = recipes_that_build("recipes/attempts");
+    assert!(recipes.len() >= 7, "{} attempted recipes", recipes.len());
 }

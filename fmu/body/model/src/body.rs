@@ -456,9 +456,8 @@ impl BodyModel {
                 let path = self.path(m, &pose, q, maps.as_ref());
                 let speed: f64 = path.gradient.iter().zip(u).map(|(g, v)| g * v).sum();
                 // a compliant muscle's fiber slopes for the linearization come with its state
-                let compliant_slopes = lin.is_some() && self.fiber_state[m].is_some();
                 let (s, slopes) = match self.fiber_state[m] {
-                    Some(k) if compliant_slopes => {
+                    Some(k) if lin.is_some() => {
                         let a = z[m].clamp(MIN_ACTIVATION, 1.0);
                         let (s, slopes) = self.muscles[m].compliant_state_and_slopes(a, path.length, z[NMUSCLES + k]);
                         (s, Some(slopes))

@@ -1,6 +1,6 @@
 //! Hill-type muscle–tendon units with De Groote 2016 curves: rigid tendon (fiber length follows
 //! the path) or compliant tendon (normalized fiber length l̃ is a state; its rate comes from the
-//! damped force equilibrium a·fL·fV(v_norm) + β·v_norm = F_T/(Fmax·cos α) − fPE, solved for v_norm).
+//! damped force equilibrium a·fL·fV(ṽ) + β·ṽ = F_T/(Fmax·cos α) − fPE, solved for ṽ).
 //! Pennation keeps the fiber thickness h = l_opt·sin α0 constant.
 
 use crate::curves::*;
@@ -86,7 +86,14 @@ impl Muscle {
 
     /// Fiber force multiplier (force along the fiber / Fmax) at normalized length and velocity.
     pub fn fiber_multiplier(&self, a: f64, l: f64, v: f64) -> f64 {
-        a * active_force_length(l) * force_velocity(v.clamp(-1.0, 1.0)) + self.passive(l) + self.damping * v
+        self.fiber_terms(a, l, v).0
+    }
+
+    /// [`Muscle::fiber_multiplier`] a·fL·fV + fP + β·ṽ, with its fL and fP.
+    fn fiber_terms(&self, a: f64, l: f64, v: f64) -> (f64, f64, f64) {
+        let (force_length, passive) = (active_force_length(l), self.passive(l));
+        let f = a * force_length * force_velocity(v.clamp(-1.0, 1.0)) + passive + self.damping * v;
+        (f, force_length, passive)
     }
 
     /// What the metabolic rates need of this muscle in `state` at activation `a` and
@@ -123,11 +130,7 @@ impl Muscle {
         let lf = (x * x + self.thickness * self.thickness).sqrt();
         let v = x * mtu_speed / lf / self.optimal_length; // l_opt/s
         let cos = x / lf;
-        // the fiber multiplier a·fL·fV + fP + β·v_norm, its parts kept
-        let l = lf / self.optimal_length;
-        let v_norm = v / MAX_CONTRACTION_VELOCITY;
-        let (force_length, passive) = (active_force_length(l), self.passive(l));
-        let f = a * force_length * force_velocity(v_norm.clamp(-1.0, 1.0)) + passive + self.damping * v_norm;
+        let (f, force_length, passive) = self.fiber_terms(a, lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
         MuscleState {
             force: (self.max_force * f * cos).max(0.0),
             fiber_length: lf,
@@ -142,8 +145,9 @@ impl Muscle {
         self.compliant_state_of(self.equilibrium_terms(a, mtu_length, norm_fiber_length))
     }
 
-    /// [`Muscle::compliant_state`] and [`Muscle::compliant_slopes`] at the same point, the force
-    /// balance's terms computed once (the linearly implicit step asks for both).
+    /// [`Muscle::compliant_state`] and the slopes of its fiber velocity (`compliant_slopes`) at
+    /// the same point, the force balance's terms computed once (the linearly implicit step asks
+    /// for both).
     pub fn compliant_state_and_slopes(
         &self,
         a: f64,
@@ -152,7 +156,7 @@ impl Muscle {
     ) -> (MuscleState, (f64, f64)) {
         let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
         let state = self.compliant_state_of(here);
-        let slopes = self.compliant_slopes_at(here, a, mtu_length, norm_fiber_length, state.fiber_velocity);
+        let slopes = self.compliant_slopes(here, a, mtu_length, norm_fiber_length, state.fiber_velocity);
         (state, slopes)
     }
 
@@ -166,7 +170,7 @@ impl Muscle {
             passive,
             ..
         } = terms;
-        // g(v_norm) = fl·fV(v_norm) + β·v_norm − target is increasing: bracketed Newton on [−1, 1]
+        // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
         let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
         let v = if g(-1.0) >= 0.0 {
             -1.0
@@ -205,7 +209,7 @@ impl Muscle {
         }
     }
 
-    /// The terms of the compliant muscle's force balance fl·fV(v_norm) + β·v_norm = target at a
+    /// The terms of the compliant muscle's force balance fl·fV(ṽ) + β·ṽ = target at a
     /// normalized fiber length.
     fn equilibrium_terms(&self, a: f64, mtu_length: f64, norm_fiber_length: f64) -> Equilibrium {
         let lf = (norm_fiber_length * self.optimal_length).max(self.thickness * 1.001);
@@ -226,17 +230,13 @@ impl Muscle {
 
     /// Slopes of a compliant muscle's fiber velocity (l_opt/s, as [`Muscle::compliant_state`]
     /// gives it) in its normalized fiber length and in the MTU length (m), by the implicit
-    /// function theorem on the force balance r(v_norm, l̃, L) = fl·fV(v_norm) + β·v_norm − target = 0:
-    /// ∂v_norm/∂x = −(∂r/∂x)/(∂r/∂v_norm), ∂r/∂v_norm analytic, ∂r/∂x by forward differences of the balance's
+    /// function theorem on the force balance r(ṽ, l̃, L) = fl·fV(ṽ) + β·ṽ − target = 0:
+    /// ∂ṽ/∂x = −(∂r/∂x)/(∂r/∂ṽ), ∂r/∂ṽ analytic, ∂r/∂x by forward differences of the balance's
     /// terms in the fiber length and analytically in the MTU length (no second velocity solve).
     /// Zero where the velocity is saturated at ±1.
-    pub fn compliant_slopes(&self, a: f64, mtu_length: f64, norm_fiber_length: f64, fiber_velocity: f64) -> (f64, f64) {
-        let here = self.equilibrium_terms(a, mtu_length, norm_fiber_length);
-        self.compliant_slopes_at(here, a, mtu_length, norm_fiber_length, fiber_velocity)
-    }
-
-    /// [`Muscle::compliant_slopes`] with the balance's terms at the point (`here`) given.
-    fn compliant_slopes_at(
+    /// `here` are the balance's terms at the point, as [`Muscle::compliant_state_and_slopes`]
+    /// computed them for the state.
+    fn compliant_slopes(
         &self,
         here: Equilibrium,
         a: f64,
@@ -265,7 +265,7 @@ impl Muscle {
         )
     }
 
-    /// Normalized fiber length in static equilibrium (v_norm = 0) at this MTU length and activation.
+    /// Normalized fiber length in static equilibrium (ṽ = 0) at this MTU length and activation.
     pub fn equilibrium_fiber_length(&self, a: f64, mtu_length: f64) -> f64 {
         let h = |l: f64| {
             let lf = l * self.optimal_length;

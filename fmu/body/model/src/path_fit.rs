@@ -128,17 +128,20 @@ fn pose_with(joints: &[(usize, f64)]) -> [f64; NQ] {
     q
 }
 
+/// Spread poses at which the exact paths are probed: which joints a path crosses, whether a
+/// left path mirrors its right twin, and the cache key of a geometry.
+const PROBES: [[f64; NQ]; 3] = [
+    [0.0, 0.0, 0.94, 0.3, 0.5, 0.1, -0.2, 0.8, -0.3],
+    [0.0, 0.0, 0.94, 1.2, 1.5, -0.4, 0.6, 0.2, 0.3],
+    [0.0, 0.0, 0.94, -0.3, 0.1, 0.4, 1.5, 1.9, -0.6],
+];
+
 /// The joints (coordinate indices) muscle `m`'s exact length depends on: its gradient is nonzero
 /// there at some of a few spread poses.
 fn crossed(paths: &PathModel, m: usize) -> Vec<usize> {
-    let poses = [
-        [0.0, 0.0, 0.94, 0.3, 0.5, 0.1, -0.2, 0.8, -0.3],
-        [0.0, 0.0, 0.94, 1.2, 1.5, -0.4, 0.6, 0.2, 0.3],
-        [0.0, 0.0, 0.94, -0.3, 0.1, 0.4, 1.5, 1.9, -0.6],
-    ];
     let mut out = Vec::new();
     for c in hip(0)..NQ {
-        let moves = poses
+        let moves = PROBES
             .iter()
             .any(|q| paths.evaluate(m, &paths.geometry.pose(q), q).gradient[c].abs() > 1e-9);
         if moves {
@@ -196,13 +199,8 @@ impl FittedPaths {
 /// Muscle `left`'s exact path is muscle `right`'s with the sides' joints swapped, to rounding,
 /// at a few poses.
 fn mirrors(paths: &PathModel, right: usize, left: usize) -> bool {
-    let poses = [
-        [0.0, 0.0, 0.94, 0.3, 0.5, 0.1, -0.2, 0.8, -0.3],
-        [0.0, 0.0, 0.94, 1.2, 1.5, -0.4, 0.6, 0.2, 0.3],
-        [0.0, 0.0, 0.94, -0.3, 0.1, 0.4, 1.5, 1.9, -0.6],
-    ];
     let (r0, l0) = (hip(0), hip(1));
-    poses.iter().all(|q| {
+    PROBES.iter().all(|q| {
         let mut swapped = *q;
         for j in 0..3 {
             (swapped[r0 + j], swapped[l0 + j]) = (q[l0 + j], q[r0 + j]);
@@ -214,12 +212,8 @@ fn mirrors(paths: &PathModel, right: usize, left: usize) -> bool {
 }
 
 fn fingerprint(paths: &PathModel) -> Vec<u64> {
-    let poses = [
-        [0.0, 0.0, 0.94, 0.31, 0.52, 0.13, -0.21, 0.83, -0.34],
-        [0.0, 0.0, 0.94, 1.17, 1.49, -0.41, 0.62, 0.24, 0.29],
-    ];
     let mut key = Vec::new();
-    for q in &poses {
+    for q in &PROBES {
         let pose = paths.geometry.pose(q);
         for m in 0..paths.paths.len() {
             let s = paths.evaluate(m, &pose, q);
