@@ -614,7 +614,15 @@ pub struct FreezeMetrics {
     pub time_to_regain_speed: Option<f64>,
     /// mean forward speed over the last 3 s of the run
     pub final_speed: f64,
+    /// standing, from [`STANDING_AFTER`] s after `on` to `off`: the harness' mean share of the
+    /// body weight, and how far any heel or toe marker moved forward or back (m; the largest
+    /// range of the four)
+    pub standing_harness_share: Option<f64>,
+    pub standing_feet_motion: Option<f64>,
 }
+
+/// A frozen body is judged standing from this long after the command (s): the stop takes a step.
+pub const STANDING_AFTER: f64 = 1.0;
 
 /// Freezing metrics of a run's signals for the window [on, off).
 pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetrics> {
@@ -632,6 +640,26 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
     let first =
         |from: f64, ok: &dyn Fn(usize) -> bool| (0..t.len()).find(|&i| t[i] >= from && ok(i)).map(|i| t[i] - from);
     let end = *t.last()?;
+    let standing: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] >= on + STANDING_AFTER && t[i] < off)
+        .collect();
+    let standing_harness_share = match (s.get("body.harness.force"), s.body_weight) {
+        (Some(h), Some(w)) if !standing.is_empty() => Some(mean(standing.iter().map(|&i| h[i])) / w),
+        _ => None,
+    };
+    let standing_feet_motion = ["heel_r", "toe_r", "heel_l", "toe_l"]
+        .iter()
+        .map(|m| {
+            let x = s.get(&format!("body.marker.{m}.x"))?;
+            let (lo, hi) = standing
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &i| {
+                    (lo.min(x[i]), hi.max(x[i]))
+                });
+            (!standing.is_empty()).then_some(hi - lo)
+        })
+        .collect::<Option<Vec<f64>>>()
+        .map(|r| r.into_iter().fold(0.0, f64::max));
     Some(FreezeMetrics {
         window: (on, off),
         mean_excitation_in_window: mean(
@@ -651,6 +679,8 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
                 _ => 0.0,
             }
         },
+        standing_harness_share,
+        standing_feet_motion,
     })
 }
 

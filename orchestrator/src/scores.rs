@@ -150,6 +150,44 @@ pub const FREEZE_STOP: Hinge = Hinge::at_most(1.9, 0.2);
 pub const FREEZE_SILENCE: Hinge = Hinge::at_most(0.04, 0.01);
 pub const FREEZE_RESTART: Hinge = Hinge::at_least(0.8, 0.2);
 
+/// [`standing_freeze_must_hold`]: the checks of a freeze that stands, each with a margin inside
+/// issue 23's limit (stopped within 1.5 s, harness ≤ 15 % of the body weight and feet still to
+/// 2 cm while frozen, ≥ 0.8 m/s over the last 3 s).
+/// The scales are wide (a stop 0.5 s late, feet moving 5 cm too far halve the score): a body
+/// that steps through the freeze must still find a slope towards standing.
+pub const STANDING_STOP: Hinge = Hinge::at_most(1.4, 0.5);
+pub const STANDING_HARNESS: Hinge = Hinge::at_most(0.12, 0.05);
+pub const STANDING_FEET: Hinge = Hinge::at_most(0.015, 0.05);
+pub const STANDING_RESTART: Hinge = Hinge::at_least(0.85, 0.2);
+
+/// A freeze that stands on its own feet (issue 23) as a score in [0, 1], staged: a run that
+/// falls scores 0.1·(t_survived/T)³ alone (the checks of a body on the floor say nothing), one
+/// that does not 0.1 + 0.9 × the product of, per window, h(t_stop; 1.4 s, 0.5 s) · h(harness share; 0.12, 0.05) ·
+/// h(feet motion; 1.5 cm, 5 cm) over the standing part of the window
+/// ([`crate::metrics::STANDING_AFTER`] on), times the restart h(−v̄; −0.85 m/s, 0.2 m/s), v̄ the
+/// mean speed over the run's last 3 s. A window without the harness or feet signals scores 0.
+pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64) -> f64 {
+    if m.fell {
+        return 0.1 * alive;
+    }
+    if m.freezes.len() != m.freeze_stop_times.len() {
+        return 0.0;
+    }
+    let windows: f64 = m
+        .freezes
+        .iter()
+        .zip(&m.freeze_stop_times)
+        .map(
+            |(f, &t_stop)| match (f.standing_harness_share, f.standing_feet_motion) {
+                (Some(h), Some(feet)) => STANDING_STOP.of(t_stop) * STANDING_HARNESS.of(h) * STANDING_FEET.of(feet),
+                _ => 0.0,
+            },
+        )
+        .product();
+    let restart = m.freezes.last().map_or(0.0, |f| STANDING_RESTART.of(f.final_speed));
+    0.1 + 0.9 * windows * restart
+}
+
 /// The seed's frozen body stops within this time of the freeze command (θMLR = 5 at 3 s, below
 /// 0.1 m/s by 5 s): the score's g_stop is full up to it.
 pub const STOP_WITHIN: f64 = must_hold::STOP;
@@ -246,6 +284,9 @@ pub enum Objective {
     /// a human-like walk at low effort ([`physiological`]): the gait score's stages, its
     /// quality S_kin times effort, ground-force shape, muscle timing and gait phases, at 1.1–1.4 m/s
     Physiological,
+    /// a freeze that stands (issue 23, with the tonic postural layer) by its must-holds alone
+    /// ([`standing_freeze_must_hold`]); a walk as under `checks`
+    StandingFreeze,
     /// the seed's controller as the paper ran it ([`seed`]): time survived, forward travel with
     /// alternating heel strikes from the start, then the seed's walk (0.8–1.3 m/s, hip and knee
     /// like a human's), with the harness under 40 % of the body weight
@@ -360,6 +401,7 @@ impl Score {
             | Objective::MustHold
             | Objective::Checks
             | Objective::Physiological
+            | Objective::StandingFreeze
             | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
@@ -390,7 +432,9 @@ impl Score {
         let freezing = !m.freeze_stop_times.is_empty();
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, survive)
-        } else if objective == Objective::Checks {
+        } else if freezing && objective == Objective::StandingFreeze {
+            standing_freeze_must_hold(m, alive)
+        } else if matches!(objective, Objective::Checks | Objective::StandingFreeze) {
             walk_must_hold(m, survive, steps)
         } else if objective == Objective::Seed {
             seed(m, run_duration, steps) * stop

@@ -430,6 +430,69 @@ fn the_must_hold_objective_scores_a_freeze_by_its_checks_alone() {
 }
 
 #[test]
+fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_and_walks_again() {
+    let standing = FreezeMetrics {
+        window: (3.0, 7.0),
+        mean_excitation_in_window: 0.2,
+        time_to_stop: Some(1.2),
+        final_speed: 1.0,
+        standing_harness_share: Some(0.05),
+        standing_feet_motion: Some(0.01),
+        ..FreezeMetrics::default()
+    };
+    let frozen = |stop: f64, f: FreezeMetrics| GaitMetrics {
+        window_start: 2.0,
+        window_end: 12.0,
+        time_survived: 12.0,
+        freeze_stop_times: vec![stop],
+        freezes: vec![f],
+        ..GaitMetrics::default()
+    };
+    let of = |m: &GaitMetrics| Score::under(Objective::StandingFreeze, m, 12.0).total;
+    // every check held with its margin, however loud the muscles that hold the posture
+    assert_eq!(of(&frozen(1.2, standing.clone())), 1.0);
+    // each check one scale past its margin halves the part above the 0.1 a survivor gets
+    let half = 0.1 + 0.9 * 0.5;
+    assert!((of(&frozen(1.9, standing.clone())) - half).abs() < 1e-12, "slow stop");
+    let hanging = FreezeMetrics {
+        standing_harness_share: Some(0.17),
+        ..standing.clone()
+    };
+    assert!(
+        (of(&frozen(1.2, hanging)) - half).abs() < 1e-12,
+        "hanging in the harness"
+    );
+    let shuffling = FreezeMetrics {
+        standing_feet_motion: Some(0.065),
+        ..standing.clone()
+    };
+    assert!((of(&frozen(1.2, shuffling)) - half).abs() < 1e-12, "feet moving");
+    let stuck = FreezeMetrics {
+        final_speed: 0.65,
+        ..standing.clone()
+    };
+    assert!((of(&frozen(1.2, stuck)) - half).abs() < 1e-12, "no restart");
+    // a fall scores by the time it came alone: at 6 s of 12, 0.1 · (1/2)³
+    let fell = GaitMetrics {
+        fell: true,
+        time_survived: 6.0,
+        ..frozen(1.2, standing.clone())
+    };
+    assert!((of(&fell) - 0.0125).abs() < 1e-12);
+    // a window without the harness or feet signals holds nothing
+    let blind = FreezeMetrics {
+        standing_feet_motion: None,
+        ..standing.clone()
+    };
+    assert_eq!(of(&frozen(1.2, blind)), 0.1);
+    use clap::ValueEnum;
+    assert_eq!(
+        Objective::from_str("standing-freeze", false),
+        Ok(Objective::StandingFreeze)
+    );
+}
+
+#[test]
 fn the_checks_objective_scores_a_walk_by_its_must_holds_alone() {
     // a walk inside every limit with a margin
     let walk = GaitMetrics {

@@ -11,7 +11,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// The Rust type of each struct along the fields' paths (`[]` for an array element).
-const TYPES: [(&str, &str); 7] = [
+const TYPES: [(&str, &str); 8] = [
     ("", "Params"),
     ("rg", "RgParams"),
     ("cpg[]", "CpgParams"),
@@ -19,6 +19,7 @@ const TYPES: [(&str, &str); 7] = [
     ("sensors", "SensorParams"),
     ("reflex", "ReflexParams"),
     ("stance", "StanceParams"),
+    ("tonic", "TonicParams"),
 ];
 
 enum Node {

@@ -162,6 +162,14 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::REFLEX_DELAY_KNEE, 0.012);
     base.set(vr::REFLEX_DELAY_ANKLE, 0.018);
     varied_inputs(&mut base, 1.0);
+    // the tonic layer on, and the rhythm half blocked, so that it acts beside the rest
+    base.set(vr::TONIC_ENABLED, 1.0);
+    base.set(vr::MLR_THETA, 0.5);
+    // (with every gain and level at 0 the layer is on but adds nothing)
+    base.set(vr::TONIC_ANKLE_EXT, 0.1);
+    base.set(vr::TONIC_ANKLE_KP, 1.0);
+    base.set(vr::TONIC_KNEE_KP, 1.0);
+    base.set(vr::TONIC_HIP_KP, 1.0);
     for out in MODEL.variables.iter().filter(|x| x.causality == Causality::Output) {
         base.set(out.vr, f64::NAN);
     }

@@ -616,6 +616,20 @@ fn run_command(args: RunArgs) -> Result<(), String> {
             );
         }
     }
+    for f in &summary.freezing {
+        let cm = |x: Option<f64>| x.map_or("–".into(), |x| format!("{:.1}", 100.0 * x));
+        println!(
+            "  freeze [{}, {}) s: mean excitation {:.3}, {}; from {} s on the harness carries {} % of the body weight and the feet move {} cm; {:.2} m/s over the last 3 s",
+            f.window.0,
+            f.window.1,
+            f.mean_excitation_in_window,
+            f.time_to_stop.map_or("never below 0.1 m/s".into(), |t| format!("below 0.1 m/s {t:.2} s after the command")),
+            f.window.0 + orchestrator::metrics::STANDING_AFTER,
+            cm(f.standing_harness_share),
+            cm(f.standing_feet_motion),
+            f.final_speed
+        );
+    }
     if !no_plots {
         // a failed or interrupted run is plotted up to where it got
         let reference = setup.reference_file().ok();

@@ -11,7 +11,8 @@
 //!
 //! Extensions, each behind a switch and off by default (the seed's network): a Geyer–Herr
 //! reflex layer ([`reflex`]), a stance/swing switch with phase reset at touchdown ([`stance`]),
-//! and a gain per half-centre on the excitation.
+//! a gain per half-centre on the excitation, and a tonic postural layer that holds the standing
+//! posture while θMLR blocks the rhythm ([`tonic`]).
 //!
 //! Equations, connections and defaults: `shared/design/cpg.md`, restated in the docs of each
 //! module. Use [`Network::new`] and [`Network::step`]; no FMI involved.
@@ -23,12 +24,14 @@ pub mod rhythm;
 pub mod sensors;
 mod sigmoid;
 pub mod stance;
+pub mod tonic;
 
 pub use network::{Inputs, Network, Outputs};
 pub use params::{CpgParams, ParamError, Parameter, Params, RgParams, SensorParams, Weights, PARAMETERS};
 pub use reflex::ReflexParams;
 pub use sigmoid::sigmoid;
 pub use stance::StanceParams;
+pub use tonic::TonicParams;
 
 /// Right (0) and left (1).
 pub const SIDES: [&str; 2] = ["r", "l"];

@@ -34,6 +34,7 @@ use crate::params::{ParamError, Params};
 use crate::reflex::{self, LegDrive, LegSignals};
 use crate::rhythm::{self, LimitCycle, PairState};
 use crate::stance::LegPhase;
+use crate::tonic::{self, PosturalSignals};
 use crate::{sensors, sigmoid, PerHalf, ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -231,6 +232,8 @@ pub struct Network {
     last_step: f64,
     /// Reflex inputs of the latest steps, newest first.
     history: VecDeque<Sample>,
+    /// The tonic layer's block b ([`crate::tonic`]).
+    block: f64,
     outputs: Outputs,
 }
 
@@ -282,6 +285,7 @@ impl Network {
             time: 0.0,
             last_step: 0.0,
             history: VecDeque::from([Sample::of(inputs)]),
+            block: 1.0 - reflex::gate(&params.reflex, inputs.mlr_theta),
             outputs: Outputs::default(),
         };
         net.compute_outputs(inputs);
@@ -346,6 +350,12 @@ impl Network {
             }
         }
         self.time += dt;
+        self.block = tonic::follow(
+            &p.tonic,
+            self.block,
+            1.0 - reflex::gate(&p.reflex, inputs.mlr_theta),
+            dt,
+        );
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
             let other = self.legs[1 - side];
@@ -427,12 +437,37 @@ impl Network {
         out
     }
 
+    /// Tonic drive of both legs, after the block b.
+    fn tonic_drive(&self) -> [[[f64; 2]; 4]; 2] {
+        let p = &self.params;
+        let [hip, knee, ankle] = [0, 1, 2].map(|k| self.delayed(p.reflex.delay[k]));
+        let b = self.block;
+        [0, 1].map(|side| {
+            let signals = PosturalSignals {
+                com_offset: ankle.com_x - 0.5 * (ankle.ankle_x[0] + ankle.ankle_x[1]),
+                forward_speed: ankle.forward_speed,
+                knee_angle: knee.knee_angle[side],
+                knee_speed: knee.knee_speed[side],
+                lean: -hip.trunk_pitch,
+                lean_rate: -hip.trunk_pitch_speed,
+            };
+            tonic::leg_drive(&p.tonic, &signals).map(|h| h.map(|t| b * t))
+        })
+    }
+
     fn compute_outputs(&mut self, inputs: &Inputs) {
         let p = &self.params;
         let s = &p.sensors;
         let w = &p.weights;
         let (drive_r, drive_bfsh) = if p.reflex.enabled {
-            let g = reflex::gate(&p.reflex, inputs.mlr_theta);
+            // with the tonic layer, the reflexes hand over to it as its block rises (over
+            // `tonic.tau`, so that the step under way can catch the body) down to the share
+            // `tonic.reflex` they keep while blocked; else they are gated at once
+            let g = if p.tonic.enabled {
+                1.0 - self.block * (1.0 - p.tonic.reflex)
+            } else {
+                reflex::gate(&p.reflex, inputs.mlr_theta)
+            };
             let legs = self.reflex_drive();
             (
                 legs.map(|l| l.group.map(|h| h.map(|r| g * r))),
@@ -440,6 +475,18 @@ impl Network {
             )
         } else {
             ([[[0.0; 2]; 4]; 2], [0.0; 2])
+        };
+        let tonic = if p.tonic.enabled {
+            Some(self.tonic_drive())
+        } else {
+            None
+        };
+        // with the tonic layer, the share `tonic.rhythm_lag` of θMLR reaches the PF neurons only as
+        // the posture's block rises (the rest at once, as in the seed)
+        let theta = if p.tonic.enabled {
+            inputs.mlr_theta * (1.0 - p.tonic.rhythm_lag * (1.0 - self.block))
+        } else {
+            inputs.mlr_theta
         };
         let stance = self.stance();
         let o = &mut self.outputs;
@@ -475,14 +522,15 @@ impl Network {
                 let pair = &self.rg[side][c];
                 for x in 0..2 {
                     let v = pair.v[x];
-                    let pf =
-                        sigmoid(cp.pf_alpha * inputs.mlr_alpha * (v + drive[c][x] - cp.pf_theta - inputs.mlr_theta));
+                    let pf = sigmoid(cp.pf_alpha * inputs.mlr_alpha * (v + drive[c][x] - cp.pf_theta - theta));
                     let mn = sigmoid(cp.mn_alpha * (pf + cp.w_ia * ia[c][x] - cp.mn_theta));
                     o.rg[side][c][x] = v;
                     o.pf[side][c][x] = pf;
                     o.mn[side][c][x] = mn;
                     o.ia[side][c][x] = ia[c][x];
-                    let e = p.gain[c][x] * (cp.w_m * mn + reflex[c][x]);
+                    let own = cp.w_m * mn + reflex[c][x];
+                    // BFSH gets none of the tonic drive: it would flex the knee the vasti hold
+                    let e = p.gain[c][x] * tonic.map_or(own, |t| own + t[side][c][x]);
                     o.excitation[side][c][x] = e.clamp(0.0, 1.0);
                     if (c, x) == (KNEE, FLEX) {
                         // BFSH is no gastrocnemius: it takes only the share bfsh_gas of the

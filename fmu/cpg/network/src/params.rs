@@ -6,6 +6,7 @@
 
 use crate::reflex::ReflexParams;
 use crate::stance::StanceParams;
+use crate::tonic::TonicParams;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
@@ -140,6 +141,8 @@ pub struct Params {
     pub stance: StanceParams,
     /// Extension: gain `[cpg][half]` on the final excitation (1 by default).
     pub gain: [[f64; 2]; 4],
+    /// Extension: the tonic postural layer (off by default).
+    pub tonic: TonicParams,
 }
 
 /// A parameter of the network as the contract declares it: its FMI name, start value, bounds

@@ -694,3 +694,57 @@ fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
     net.step(&i, 0.001).unwrap();
     assert_eq!(net.outputs().excitation[RIGHT][ANKLE][EXT], 0.0);
 }
+
+#[test]
+fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.gate_theta = 1.0;
+    let mut tonic = p;
+    tonic.tonic = TonicParams {
+        enabled: true,
+        tau: 0.1,
+        knee_kp: 2.0,
+        knee_ref: 0.1,
+        level: [[0.0, 0.05], [0.0, 0.05], [0.0, 0.2], [0.0, 0.3]],
+        ..p.tonic
+    };
+    let walking = |theta: f64| Inputs {
+        mlr_theta: theta,
+        knee_angle: [0.3; 2],
+        ..right_foot_load(0.6)
+    };
+    let run = |p: Params, theta: &dyn Fn(usize) -> f64| {
+        let mut net = Network::new(p, &walking(theta(0))).unwrap();
+        (0..3000)
+            .map(|k| {
+                net.step(&walking(theta(k)), DT).unwrap();
+                *net.outputs()
+            })
+            .collect::<Vec<_>>()
+    };
+    // walking (θ = 0): the layer changes nothing, bit for bit
+    assert_eq!(run(p, &|_| 0.0), run(tonic, &|_| 0.0));
+    // frozen from step 1000 to 2000: the seed's layer goes silent, the tonic one holds the soleus
+    // at its level and the vasti at level + k·(φ − φ_ref), reached over tau
+    let freeze = |k: usize| if (1000..2000).contains(&k) { 5.0 } else { 0.0 };
+    let (silent, held) = (run(p, &freeze), run(tonic, &freeze));
+    let sol = |o: &Outputs| o.excitation[LEFT][ANKLE][EXT];
+    let vas = |o: &Outputs| o.excitation[LEFT][KNEE][EXT];
+    assert!(sol(&silent[1990]) < 0.05 && vas(&silent[1990]) < 0.05);
+    assert!(
+        (sol(&held[1990]) - sol(&silent[1990]) - 0.3).abs() < 1e-3,
+        "{}",
+        sol(&held[1990])
+    );
+    assert!((vas(&held[1990]) - vas(&silent[1990]) - (0.2 + 2.0 * 0.2)).abs() < 1e-3);
+    // one time constant in: 1 − 1/e of the level
+    let rise = sol(&held[1099]) - sol(&silent[1099]);
+    assert!((rise - 0.3 * (1.0 - (-1.0f64).exp())).abs() < 0.01, "{rise}");
+    // the tonic layer gives BFSH nothing (the reflexes' share left by the lag aside)
+    for side in [RIGHT, LEFT] {
+        assert!((held[1990].bfsh_excitation[side] - silent[1990].bfsh_excitation[side]).abs() < 1e-3);
+    }
+    // and fades out over tau after the freeze
+    assert!(sol(&held[2999]) - sol(&silent[2999]) < 0.3 * 1e-3);
+}
