@@ -1,7 +1,7 @@
 //! The scores a run is judged by: the staged gait score S and the searches' objectives (the
 //! must-hold checks as smooth scores), each limit a named constant here.
 
-use crate::metrics::GaitMetrics;
+use crate::metrics::{FreezeMetrics, GaitMetrics};
 use serde::Serialize;
 
 /// The checks of the seed's two experiments (`shared/design/objective.md`), as the acceptance
@@ -170,22 +170,28 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64) -> f64 {
     if m.fell {
         return 0.1 * alive;
     }
+    let window = |f: &FreezeMetrics, t_stop: f64| match (f.standing_harness_share, f.standing_feet_motion) {
+        (Some(h), Some(feet)) => STANDING_STOP.of(t_stop) * STANDING_HARNESS.of(h) * STANDING_FEET.of(feet),
+        _ => 0.0,
+    };
+    freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| 0.1 + 0.9 * windows * restart)
+}
+
+/// The product over a run's freeze windows of `window(its metrics, t_stop)`, and `restart` of the
+/// mean speed over the run's last 3 s (apart, so that each objective multiplies in its own
+/// order, bit for bit as before); `None` when a window lacks the CPG's signals (its
+/// [`FreezeMetrics`] could not be measured). The freeze objectives differ only in these.
+fn freeze_checks(m: &GaitMetrics, window: impl Fn(&FreezeMetrics, f64) -> f64, restart: Hinge) -> Option<(f64, f64)> {
     if m.freezes.len() != m.freeze_stop_times.len() {
-        return 0.0;
+        return None;
     }
     let windows: f64 = m
         .freezes
         .iter()
         .zip(&m.freeze_stop_times)
-        .map(
-            |(f, &t_stop)| match (f.standing_harness_share, f.standing_feet_motion) {
-                (Some(h), Some(feet)) => STANDING_STOP.of(t_stop) * STANDING_HARNESS.of(h) * STANDING_FEET.of(feet),
-                _ => 0.0,
-            },
-        )
+        .map(|(f, &t_stop)| window(f, t_stop))
         .product();
-    let restart = m.freezes.last().map_or(0.0, |f| STANDING_RESTART.of(f.final_speed));
-    0.1 + 0.9 * windows * restart
+    Some((windows, m.freezes.last().map_or(0.0, |f| restart.of(f.final_speed))))
 }
 
 /// The seed's frozen body stops within this time of the freeze command (θMLR = 5 at 3 s, below
@@ -357,17 +363,9 @@ pub fn walk_must_hold(m: &GaitMetrics, survive: f64, steps: f64) -> f64 {
 /// set found at the limit itself stopped 20 ms inside it, which another start or machine can undo.
 /// 0 for a freeze window without the CPG's signals.
 pub fn freeze_must_hold(m: &GaitMetrics, survive: f64) -> f64 {
-    if m.freezes.len() != m.freeze_stop_times.len() {
-        return 0.0;
-    }
-    let windows: f64 = m
-        .freezes
-        .iter()
-        .zip(&m.freeze_stop_times)
-        .map(|(f, &t_stop)| FREEZE_STOP.of(t_stop) * FREEZE_SILENCE.of(f.mean_excitation_in_window))
-        .product();
-    let restart = m.freezes.last().map_or(0.0, |f| FREEZE_RESTART.of(f.final_speed));
-    survive * windows * restart
+    let window =
+        |f: &FreezeMetrics, t_stop: f64| FREEZE_STOP.of(t_stop) * FREEZE_SILENCE.of(f.mean_excitation_in_window);
+    freeze_checks(m, window, FREEZE_RESTART).map_or(0.0, |(windows, restart)| survive * windows * restart)
 }
 
 /// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
