@@ -285,7 +285,7 @@ impl Network {
             time: 0.0,
             last_step: 0.0,
             history: VecDeque::from([Sample::of(inputs)]),
-            block: 1.0 - reflex::gate(&params.reflex, inputs.mlr_theta),
+            block: tonic::target(&params.reflex, inputs.mlr_theta),
             outputs: Outputs::default(),
         };
         net.compute_outputs(inputs);
@@ -350,12 +350,7 @@ impl Network {
             }
         }
         self.time += dt;
-        self.block = tonic::follow(
-            &p.tonic,
-            self.block,
-            1.0 - reflex::gate(&p.reflex, inputs.mlr_theta),
-            dt,
-        );
+        self.block = tonic::follow(&p.tonic, self.block, tonic::target(&p.reflex, inputs.mlr_theta), dt);
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
             let other = self.legs[1 - side];

@@ -29,6 +29,7 @@
 //!
 //! With the layer off (the default) the network is the one without it, bit for bit.
 
+use crate::reflex::ReflexParams;
 use crate::{ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
 use serde::{Deserialize, Serialize};
 
@@ -85,6 +86,11 @@ pub fn leg_drive(p: &TonicParams, s: &PosturalSignals) -> [[f64; 2]; 4] {
     t[HIP2][EXT] += pos(trunk);
     t[HIP1][FLEX] += pos(-trunk);
     t
+}
+
+/// What the block b follows: 1 − the reflex layer's descending gate at this θMLR.
+pub fn target(reflex: &ReflexParams, mlr_theta: f64) -> f64 {
+    1.0 - crate::reflex::gate(reflex, mlr_theta)
 }
 
 /// The block b after a step of `dt` s from `b` towards `target` (= 1 − the gate).
