@@ -18,7 +18,7 @@ if ((${#apt_packages[@]})); then
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${apt_packages[@]}"
 fi
 
-if ! .venv/bin/python -c "import fmpy, pytest, matplotlib, numpy, libcosimpy, fmu_manipulation_toolbox, ray" >/dev/null 2>&1; then
+if ! .venv/bin/python -c "import fmpy, pytest, matplotlib, numpy, libcosimpy, fmu_manipulation_toolbox, ray, pyarrow" >/dev/null 2>&1; then
     echo "setup: creating .venv with $(grep -v '^#' tools/requirements.txt | tr '\n' ' ')"
     python3 -m venv .venv
     .venv/bin/pip install -q --disable-pip-version-check -r tools/requirements.txt

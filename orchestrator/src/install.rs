@@ -113,11 +113,12 @@ impl Setup {
 }
 
 /// A named file of a folder (`scenarios/NAME.toml`, `recipes/NAME.toml`): in the working
-/// directory's folder when it holds it (a user's own), else the installation's; a path (with an
-/// extension or a folder) as given.
+/// directory's folder when it holds it (a user's own), else the installation's; a path (ending in
+/// `.toml`, or with a folder) as given. A name may hold dots (`speed-1.0`); a bare file name that
+/// no folder holds but the working directory does is that file.
 pub fn named(name: &str, folder: &str) -> PathBuf {
     let p = Path::new(name);
-    if p.extension().is_some() || p.components().count() > 1 {
+    if name.ends_with(".toml") || p.components().count() > 1 {
         return p.to_path_buf();
     }
     let relative = format!("{folder}/{name}.toml");
@@ -125,7 +126,11 @@ pub fn named(name: &str, folder: &str) -> PathBuf {
     if local.exists() {
         return local;
     }
-    file(&relative).unwrap_or(local)
+    match file(&relative) {
+        Ok(installed) => installed,
+        Err(_) if p.is_file() => p.to_path_buf(),
+        Err(_) => local,
+    }
 }
 
 #[cfg(test)]
@@ -145,6 +150,8 @@ mod tests {
         assert!(named("normal", "scenarios").is_file());
         assert_eq!(named("x/normal", "scenarios"), PathBuf::from("x/normal"));
         assert_eq!(named("a.toml", "scenarios"), PathBuf::from("a.toml"));
+        // a dotted name is a name
+        assert!(named("speed-1.0", "scenarios").ends_with("scenarios/speed-1.0.toml"));
         let e = file("data/no-such-file.csv").unwrap_err();
         assert!(
             e.contains("data/no-such-file.csv") && e.contains("give its path"),

@@ -3,7 +3,6 @@
 //! algorithm ([`master`]) and runs with their results ([`run`]).
 
 pub mod cmaes;
-pub mod csv_writer;
 pub mod episode;
 pub mod events;
 pub mod files;
@@ -20,6 +19,7 @@ pub mod robustness;
 pub mod run;
 pub mod scenario;
 pub mod scores;
+pub mod signal_writer;
 pub mod signals;
 pub mod ssd;
 pub mod ssp;

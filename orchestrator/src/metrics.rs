@@ -13,6 +13,7 @@
 //! Without a complete right cycle S_kin is 0.
 
 use crate::events::{brief_contacts, first_fall, heel_strikes, mean_stride, stride_count, time_to_stop};
+use crate::scenario::{Scenario, SpeedRequest};
 use crate::scores::Score;
 use crate::signals::{detrend, mean, mean_cycle, moving_average, pearson, resample_periodic, rmse, roll, Signals, N};
 use serde::Serialize;
@@ -363,6 +364,10 @@ pub struct GaitMetrics {
     /// its mean stance from heel strike the two humps and the dip between them (human: humps
     /// ≈ 1.1–1.2, dip ≈ 0.7–0.8)
     pub vertical_grf: Option<VerticalGrf>,
+    /// each speed the scenario requests ([`crate::scenario::Scenario::speed_requests`]) against
+    /// the speed reached ([`speed_tracking`]); set by the caller, as the requests are the
+    /// scenario's
+    pub speed_tracking: Vec<SpeedTracking>,
     /// the gated score (see [`Score`])
     pub score: Score,
 }
@@ -598,6 +603,84 @@ pub fn metrics(
     }
     m.score = Score::of(&m, end - t[0]);
     Some(m)
+}
+
+/// [`metrics`] of a run of `scenario`: from its scoring window, with its freeze windows and
+/// speed requests.
+pub fn scenario_metrics(
+    s: &Signals,
+    reference: &Reference,
+    emg_norms: &[(String, String)],
+    scenario: &Scenario,
+) -> Option<GaitMetrics> {
+    let mut m = metrics(
+        s,
+        reference,
+        emg_norms,
+        scenario.scoring_window_start(),
+        &scenario.freeze_windows(),
+    )?;
+    m.speed_tracking = speed_tracking(s, &scenario.speed_requests());
+    Some(m)
+}
+
+/// A requested walking speed against the speed reached.
+#[derive(Debug, Clone, Default, Serialize, serde::Deserialize)]
+pub struct SpeedTracking {
+    pub from: f64,
+    pub to: f64,
+    pub requested: f64,
+    /// the mean forward speed of the pelvis over the request's last half, at most its last
+    /// [`SPEED_JUDGED_OVER`] s (none when the run ended before the request did)
+    pub reached: Option<f64>,
+    /// from `from` until the 1-s moving-average speed stays within [`SPEED_BAND`] of the request
+    /// to [`SPEED_BAND_END`] s before its end (none when it does not, or the run ended first)
+    pub time_to_reach: Option<f64>,
+}
+
+/// [`SpeedTracking::reached`] averages over at most this long (s; issue 23: the last 10 s).
+pub const SPEED_JUDGED_OVER: f64 = 10.0;
+/// A requested speed is reached within this much (m/s; issue 23: ±0.1).
+pub const SPEED_BAND: f64 = 0.1;
+/// The band is not checked over a request's last half second: the centred 1-s average there
+/// already sees the next request.
+pub const SPEED_BAND_END: f64 = 0.5;
+
+/// Each request against the pelvis speed of a run's signals.
+pub fn speed_tracking(s: &Signals, requests: &[SpeedRequest]) -> Vec<SpeedTracking> {
+    let t = &s.time;
+    let (Some(tx), Some(vx), Some(&end)) = (s.get("body.pelvis.tx"), s.get("body.pelvis.vx"), t.last()) else {
+        return Vec::new();
+    };
+    let average = moving_average(t, vx, 1.0);
+    let dt = if t.len() > 1 { t[1] - t[0] } else { 0.0 };
+    requests
+        .iter()
+        .map(|r| {
+            let ran = end >= r.to - dt - 1e-9;
+            let from = r.from.max(r.to - SPEED_JUDGED_OVER).max(0.5 * (r.from + r.to));
+            let judged: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= from && t[i] < r.to).collect();
+            let reached = match (ran, judged.first(), judged.last()) {
+                (true, Some(&a), Some(&b)) if t[b] > t[a] => Some((tx[b] - tx[a]) / (t[b] - t[a])),
+                _ => None,
+            };
+            let band: Vec<usize> = (0..t.len())
+                .filter(|&i| t[i] >= r.from && t[i] < r.to - SPEED_BAND_END)
+                .collect();
+            let time_to_reach = match band.iter().rposition(|&i| (average[i] - r.speed).abs() > SPEED_BAND) {
+                _ if !ran || band.is_empty() => None,
+                None => Some(0.0),
+                Some(k) => band.get(k + 1).map(|&i| t[i] - r.from),
+            };
+            SpeedTracking {
+                from: r.from,
+                to: r.to,
+                requested: r.speed,
+                reached,
+                time_to_reach,
+            }
+        })
+        .collect()
 }
 
 /// For a run with a freezing window [on, off): how the gait stops and restarts.

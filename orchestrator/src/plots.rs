@@ -1,9 +1,10 @@
 //! PNG plots of a run, in the spirit of the seed's figures: the CPG layers and sensory signals,
 //! muscle activations by group, joint angles against the human mean ± SD over a gait cycle,
-//! pelvis height and speed, and a stick-figure filmstrip coloured by activation. They read the
-//! run's `signals.csv`, so `gait plot <folder>` can redraw any run.
+//! pelvis height and speed, requested against walked speed, and a stick-figure filmstrip coloured by activation. They read the
+//! run's signals (`signals.csv` or `signals.arrows`), so `gait plot <folder>` can redraw any run.
 
 use crate::events::heel_strikes;
+use crate::metrics::{SpeedTracking, SPEED_BAND};
 use crate::signals::Signals;
 
 use plotters::coord::Shift;
@@ -231,7 +232,8 @@ pub fn fraction_bars(path: &Path, title: &str, bars: &[(String, f64, String)]) -
 }
 
 fn need<'a>(s: &'a Signals, name: &str) -> Result<&'a [f64], String> {
-    s.get(name).ok_or_else(|| format!("signals.csv has no column {name}"))
+    s.get(name)
+        .ok_or_else(|| format!("the run's signals have no column {name}"))
 }
 
 fn cpg_layers(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
@@ -335,6 +337,58 @@ fn pelvis(s: &Signals, dir: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, Stri
             ],
             shade,
         )
+    })
+}
+
+/// The requested speeds against the pelvis' speed over time, and each request's reached speed
+/// against it (the ±[`SPEED_BAND`] band shaded).
+fn speed(s: &Signals, dir: &Path, tracking: &[SpeedTracking], shade: &[(f64, f64)]) -> Result<PathBuf, String> {
+    let vx = need(s, "body.pelvis.vx")?;
+    let avg = crate::signals::moving_average(&s.time, vx, 1.0);
+    let (t, v): (Vec<f64>, Vec<f64>) = tracking
+        .iter()
+        .flat_map(|r| [(r.from, r.requested), (r.to, r.requested)])
+        .unzip();
+    save(&dir.join("speed.png"), 1200, 500, |root| {
+        let cells = root.split_evenly((1, 2));
+        panel_xy(
+            &cells[0],
+            "requested and walked speed (m/s)",
+            &[
+                ("requested".into(), &t, &v, RED),
+                ("pelvis, 1 s moving average".into(), &s.time, &avg, BLUE),
+            ],
+            shade,
+        )?;
+        let reached: Vec<(f64, f64)> = tracking
+            .iter()
+            .filter_map(|r| r.reached.map(|x| (r.requested, x)))
+            .collect();
+        let all: Vec<f64> = tracking
+            .iter()
+            .flat_map(|r| [r.requested, r.reached.unwrap_or(r.requested)])
+            .collect();
+        let (lo, hi) = range(&[&all]);
+        let (lo, hi) = (lo.min(0.0), hi + SPEED_BAND);
+        let mut chart = chart(&cells[1], "reached against requested speed (m/s)", lo..hi, lo..hi)?;
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                vec![
+                    (lo, lo - SPEED_BAND),
+                    (hi, hi - SPEED_BAND),
+                    (hi, hi + SPEED_BAND),
+                    (lo, lo + SPEED_BAND),
+                ],
+                RGBColor(225, 225, 225).filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new([(lo, lo), (hi, hi)], GREY.stroke_width(1)))
+            .map_err(err)?;
+        chart
+            .draw_series(reached.iter().map(|&p| Circle::new(p, 4, BLUE.filled())))
+            .map_err(err)?;
+        Ok(())
     })
 }
 
@@ -665,10 +719,7 @@ fn mid2(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 /// average) and pelvis height, with `b`'s freezing window shaded.
 pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<PathBuf, String> {
     register_font()?;
-    let runs = [
-        Signals::read(&a.join("signals.csv"))?,
-        Signals::read(&b.join("signals.csv"))?,
-    ];
+    let runs = [Signals::read_run(a)?, Signals::read_run(b)?];
     let label = |p: &Path| {
         p.file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -717,12 +768,17 @@ pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<P
 pub fn plot_run(dir: &Path, reference: Option<&Path>, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
     register_font()?;
     let s = Signals::read_run(dir)?;
-    // the cycles from the run's scoring window on
-    let from = std::fs::read_to_string(dir.join("summary.json"))
+    let summary = std::fs::read_to_string(dir.join("summary.json"))
         .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
+    // the cycles from the run's scoring window on
+    let from = summary
+        .as_ref()
         .and_then(|v| v["metrics"]["window_start"].as_f64())
         .unwrap_or(2.0);
+    let tracking: Vec<SpeedTracking> = summary
+        .and_then(|v| serde_json::from_value(v["metrics"]["speed_tracking"].clone()).ok())
+        .unwrap_or_default();
     if s.time.len() < 2 {
         return Err(format!("{}: too few samples to plot", dir.display()));
     }
@@ -736,6 +792,9 @@ pub fn plot_run(dir: &Path, reference: Option<&Path>, shade: &[(f64, f64)]) -> R
             reference.ok_or("the joint-angle and ground-force plots need the human reference: give --reference")?;
         out.push(activations(&s, dir, shade)?);
         out.push(pelvis(&s, dir, shade)?);
+        if !tracking.is_empty() {
+            out.push(speed(&s, dir, &tracking, shade)?);
+        }
         out.push(joint_angles(&s, dir, reference, shade, from)?);
         out.push(ground_forces(&s, dir, reference, from)?);
         if s.get("body.joint.hip_r.moment").is_some() {

@@ -13,7 +13,7 @@
 use crate::episode::{settings, Episode, EpisodeOptions, NoSink, Outcome};
 use crate::install::Setup;
 use crate::master::InitialInputs;
-use crate::metrics::{metrics, Reference};
+use crate::metrics::{scenario_metrics, Reference};
 use crate::scenario::{Scenario, Schedule, ScheduleKind};
 use crate::signals::Signals;
 use crate::ssd::SystemStructure;
@@ -96,14 +96,7 @@ fn run_to_fall(system: System, sc: &Scenario) -> Result<crate::episode::Outcome,
 /// How `trial`'s episode went, from its outcome.
 fn judge(trial: &Trial, outcome: &Outcome, reference: &Reference) -> Result<TrialResult, String> {
     let sc = &trial.scenario;
-    let m = metrics(
-        &outcome.signals,
-        reference,
-        &[],
-        sc.scoring_window_start(),
-        &sc.freeze_windows(),
-    )
-    .ok_or("the run has no body signals")?;
+    let m = scenario_metrics(&outcome.signals, reference, &[], sc).ok_or("the run has no body signals")?;
     let fell_at = outcome.fell_at.or(m.fell.then_some(sc.start + m.time_survived));
     Ok(TrialResult {
         kind: trial.kind.clone(),

@@ -1,12 +1,13 @@
-//! A scenario run: system + scenario → master → one output folder with every signal as CSV
-//! (written as the run goes, so a failed run keeps what it computed) and a JSON summary.
+//! A scenario run: system + scenario → master → one output folder with every signal as CSV or
+//! an Arrow IPC stream (written as the run goes, so a failed run keeps what it computed) and a
+//! JSON summary.
 
-use crate::csv_writer::CsvWriter;
 use crate::episode::{settings, End, Episode, EpisodeOptions, Sink};
 use crate::install::Setup;
 use crate::master::{InitialInputs, Master};
 use crate::metrics::GaitMetrics;
 use crate::scenario::{Scenario, Scheme};
+use crate::signal_writer::{SignalFormat, SignalWriter};
 use crate::ssd::SystemStructure;
 use crate::system::System;
 use serde::Serialize;
@@ -26,6 +27,8 @@ pub struct RunOptions {
     pub initial_inputs: InitialInputs,
     /// when set (by a signal handler), the run stops at the next step and says so
     pub stop: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
+    /// how the signals are written (`signals.csv` or `signals.arrows`)
+    pub signals: SignalFormat,
 }
 
 /// What a run reports in `summary.json`.
@@ -60,13 +63,14 @@ pub struct Summary {
 /// line. `--force` replaces only a folder holding it, and only those files.
 pub const RUN_MARKER: &str = ".gait-run";
 
-/// The files a run writes before its plots.
-const RUN_FILES: [&str; 3] = ["signals.csv", "summary.json", "coordinates.mot"];
+/// The files a run writes before its plots, besides its signals.
+const RUN_FILES: [&str; 2] = ["summary.json", "coordinates.mot"];
 
-/// Make the output folder. An existing empty folder is used as it is; any other existing folder
-/// is an error unless `force`, and `force` replaces only a folder that a run wrote (it holds
-/// [`RUN_MARKER`]): the files that run wrote are removed, anything else in it stays.
-pub fn prepare_output(out: &Path, force: bool) -> Result<(), String> {
+/// Make the output folder for a run that writes `signals` and [`RUN_FILES`]. An existing empty
+/// folder is used as it is; any other existing folder is an error unless `force`, and `force`
+/// replaces only a folder that a run wrote (it holds [`RUN_MARKER`]): the files that run wrote
+/// are removed, anything else in it stays.
+pub fn prepare_output(out: &Path, force: bool, signals: SignalFormat) -> Result<(), String> {
     let empty = |p: &Path| std::fs::read_dir(p).map(|mut d| d.next().is_none()).unwrap_or(false);
     if out.exists() && !(out.is_dir() && empty(out)) {
         if !force {
@@ -92,7 +96,11 @@ pub fn prepare_output(out: &Path, force: bool) -> Result<(), String> {
         std::fs::remove_file(&marker).map_err(|e| format!("cannot replace {}: {e}", marker.display()))?;
     }
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    note_written(out, &RUN_FILES.map(PathBuf::from))
+    let files: Vec<PathBuf> = std::iter::once(signals.file_name())
+        .chain(RUN_FILES)
+        .map(PathBuf::from)
+        .collect();
+    note_written(out, &files)
 }
 
 /// A bare name of a file in the folder itself (no separator, not `.` or `..`): the marker can
@@ -121,12 +129,12 @@ pub fn note_written(out: &Path, files: &[PathBuf]) -> Result<(), String> {
     std::fs::write(&marker, names.join("\n") + "\n").map_err(|e| format!("cannot write {}: {e}", marker.display()))
 }
 
-/// Streams every output of every component to CSV ([`CsvWriter`], on its own thread), one row
+/// Streams every output of every component to the signals file ([`SignalWriter`], on its own thread), one row
 /// per communication point (the episode keeps the same values in memory for the run's metrics,
 /// so the file need not be parsed back), and keeps `summary.json` up to date once per simulated
 /// second.
-struct CsvSink<'a, P: FnMut(u64, u64)> {
-    writer: CsvWriter,
+struct RecordingSink<'a, P: FnMut(u64, u64)> {
+    writer: SignalWriter,
     summary: &'a mut Summary,
     out: &'a Path,
     wall: Instant,
@@ -135,12 +143,18 @@ struct CsvSink<'a, P: FnMut(u64, u64)> {
     progress: P,
 }
 
-impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
-    fn new(path: &Path, m: &Master, summary: &'a mut Summary, out: &'a Path, progress: P) -> Result<Self, String> {
+impl<'a, P: FnMut(u64, u64)> RecordingSink<'a, P> {
+    fn new(
+        format: SignalFormat,
+        m: &Master,
+        summary: &'a mut Summary,
+        out: &'a Path,
+        progress: P,
+    ) -> Result<Self, String> {
         let names: Vec<String> = (0..m.system.components.len()).flat_map(|c| m.output_names(c)).collect();
         let step = summary.step;
-        Ok(CsvSink {
-            writer: CsvWriter::create(path, &names)?,
+        Ok(RecordingSink {
+            writer: SignalWriter::create(&out.join(format.file_name()), &names, format)?,
             summary,
             out,
             wall: Instant::now(),
@@ -171,7 +185,7 @@ impl<'a, P: FnMut(u64, u64)> CsvSink<'a, P> {
     }
 }
 
-impl<P: FnMut(u64, u64)> Sink for CsvSink<'_, P> {
+impl<P: FnMut(u64, u64)> Sink for RecordingSink<'_, P> {
     fn row(&mut self, m: &Master) -> Result<(), String> {
         let values = (0..m.system.components.len()).flat_map(|c| m.outputs(c).iter().copied());
         self.writer.row(m.time(), values)
@@ -215,7 +229,7 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
         stop_at_fall: false,
     };
     let episode = Episode::new(system, scenario, &settings, options)?;
-    prepare_output(&opts.out, opts.force)?;
+    prepare_output(&opts.out, opts.force, opts.signals)?;
     let windows = scenario.freeze_windows();
     let mut summary = Summary {
         scenario: scenario.name.clone(),
@@ -230,14 +244,13 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
         simulated_until: episode.master().time(),
         steps: 0,
         wall_seconds: 0.0,
-        signals: "signals.csv".into(),
+        signals: opts.signals.file_name().into(),
         body_weight: episode.body_weight(),
         freeze_windows: windows.clone(),
         metrics: None,
         freezing: Vec::new(),
     };
-    let signals = opts.out.join("signals.csv");
-    let mut sink = CsvSink::new(&signals, episode.master(), &mut summary, &opts.out, progress)?;
+    let mut sink = RecordingSink::new(opts.signals, episode.master(), &mut summary, &opts.out, progress)?;
     sink.provisional(episode.master())?;
     let outcome = episode.run(&mut sink, opts.stop.as_deref())?;
     sink.finish()?;
@@ -250,10 +263,9 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
             Some(format!("interrupted at t = {} s", outcome.until))
         }
     };
-    let window = scenario.scoring_window_start();
     let metrics = reference
         .as_ref()
-        .and_then(|r| crate::metrics::metrics(recorded, r, &emg_norms, window, &windows));
+        .and_then(|r| crate::metrics::scenario_metrics(recorded, r, &emg_norms, scenario));
     // the gait metrics hold them already; a run without the body's signals has none of those
     let freezing = match &metrics {
         Some(m) => m.freezes.clone(),

@@ -64,6 +64,17 @@ impl Schedule {
     }
 }
 
+/// The cpg FMU's input of the requested walking speed.
+pub const SPEED_INPUT: &str = "cpg.mlr.speed";
+
+/// A walking speed requested over [from, to) (s, m/s).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct SpeedRequest {
+    pub from: f64,
+    pub to: f64,
+    pub speed: f64,
+}
+
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
@@ -282,6 +293,46 @@ impl Scenario {
         out
     }
 
+    /// The walking speeds the scenario requests of the speed layer (`cpg.mlr.speed`), each over
+    /// the time it holds: a value in `[set]` over the whole run, or the constant pieces of a
+    /// schedule (a linear ramp between two values is a transition, no request).
+    pub fn speed_requests(&self) -> Vec<SpeedRequest> {
+        let (start, end) = (self.start, self.start + self.duration);
+        let Some(s) = self.schedules.iter().find(|s| s.variable == SPEED_INPUT) else {
+            return match self.set.get(SPEED_INPUT) {
+                Some(v) => vec![SpeedRequest {
+                    from: start,
+                    to: end,
+                    speed: v.number(),
+                }],
+                None => Vec::new(),
+            };
+        };
+        let mut cuts: Vec<f64> = s
+            .points
+            .iter()
+            .map(|p| p.0)
+            .filter(|t| *t > start && *t < end)
+            .collect();
+        cuts.insert(0, start);
+        cuts.push(end);
+        let mut out: Vec<SpeedRequest> = Vec::new();
+        for w in cuts.windows(2) {
+            let speed = s.value(0.5 * (w[0] + w[1]));
+            let constant = s.kind == ScheduleKind::PiecewiseConstant || s.value(w[0]) == s.value(w[1]);
+            match out.last_mut() {
+                Some(r) if constant && r.to == w[0] && r.speed == speed => r.to = w[1],
+                _ if constant => out.push(SpeedRequest {
+                    from: w[0],
+                    to: w[1],
+                    speed,
+                }),
+                _ => {}
+            }
+        }
+        out
+    }
+
     /// `gait run --params component=file.ssv` (a component's set replaced) and `--set
     /// component.variable=value` (values on top of the scenario's; a name given twice is
     /// refused).
@@ -439,6 +490,25 @@ mod tests {
             sc("piecewise-linear", "[[2.0, 0.0], [4.0, 2.0], [8.0, 2.0], [10.0, 0.0]]").freeze_windows(),
             vec![(3.0, 9.0)]
         );
+    }
+
+    #[test]
+    fn speed_requests_are_the_constant_pieces_of_the_requested_speed() {
+        let sc = |body: &str| Scenario::parse(&format!("name = 's'\nduration = 20.0\n{body}"), Path::new(".")).unwrap();
+        let r = |from: f64, to: f64, speed: f64| SpeedRequest { from, to, speed };
+        assert_eq!(sc("").speed_requests(), vec![]);
+        assert_eq!(
+            sc("[set]\n'cpg.mlr.speed' = 1.3").speed_requests(),
+            vec![r(0.0, 20.0, 1.3)]
+        );
+        let steps = "[[schedule]]\nvariable = 'cpg.mlr.speed'\nkind = 'piecewise-constant'\npoints = [[0.0, 0.8], [5.0, 1.0], [10.0, 1.0], [15.0, 1.6]]";
+        assert_eq!(
+            sc(steps).speed_requests(),
+            vec![r(0.0, 5.0, 0.8), r(5.0, 15.0, 1.0), r(15.0, 20.0, 1.6)]
+        );
+        // a ramp is a transition between two requests
+        let ramp = "[[schedule]]\nvariable = 'cpg.mlr.speed'\nkind = 'piecewise-linear'\npoints = [[0.0, 1.0], [8.0, 1.0], [10.0, 1.4]]";
+        assert_eq!(sc(ramp).speed_requests(), vec![r(0.0, 8.0, 1.0), r(10.0, 20.0, 1.4)]);
     }
 
     #[test]

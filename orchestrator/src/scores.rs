@@ -293,6 +293,9 @@ pub enum Objective {
     /// a freeze that stands (issue 23, with the tonic postural layer) by its must-holds alone
     /// ([`standing_freeze_must_hold`]); a walk as under `checks`
     StandingFreeze,
+    /// the requested walking speeds reached (issue 23, with the speed layer) by their
+    /// must-holds alone ([`speed_tracking_must_hold`])
+    SpeedTracking,
     /// the seed's controller as the paper ran it ([`seed`]): time survived, forward travel with
     /// alternating heel strikes from the start, then the seed's walk (0.8–1.3 m/s, hip and knee
     /// like a human's), with the harness under 40 % of the body weight
@@ -368,6 +371,43 @@ pub fn freeze_must_hold(m: &GaitMetrics, survive: f64) -> f64 {
     freeze_checks(m, window, FREEZE_RESTART).map_or(0.0, |(windows, restart)| survive * windows * restart)
 }
 
+/// [`speed_tracking_must_hold`]: a request's reached speed off by at most this (m/s; issue 23:
+/// ±0.1) ...
+pub const SPEED_ERROR: Hinge = Hinge::at_most(0.08, 0.1);
+/// ... a request after the start reached within this long (s; issue 23: 3 s) ...
+pub const SPEED_REACH_TIME: Hinge = Hinge::at_most(2.5, 2.0);
+/// ... and the harness slack (issue 23: 0 % of the body weight).
+pub const SPEED_HARNESS: Hinge = Hinge::at_most(0.0, 0.02);
+
+/// Issue 23's speed checks as a score: a fall scores 0.1·(t/T)³; a run to the end
+/// 0.1 + 0.9·g_slip·h(harness share)·Π_requests h(|v_reached − v*|)·g_reach, g_reach =
+/// h(time to reach; 2.5 s, 2 s) for a request that starts after the run does (a step of the
+/// request; a request from the start is judged by its reached speed alone: the walk starts
+/// from rest) and 1 for the others. A request never reached counts its whole length.
+pub fn speed_tracking_must_hold(m: &GaitMetrics, alive: f64) -> f64 {
+    if m.fell {
+        return 0.1 * alive;
+    }
+    let start = m.speed_tracking.iter().map(|r| r.from).fold(f64::INFINITY, f64::min);
+    let requests: f64 = m
+        .speed_tracking
+        .iter()
+        .map(|r| {
+            let error = r.reached.map_or(f64::INFINITY, |v| (v - r.requested).abs());
+            let reach = if r.from > start {
+                SPEED_REACH_TIME.of(r.time_to_reach.unwrap_or(r.to - r.from))
+            } else {
+                1.0
+            };
+            SPEED_ERROR.of(error) * reach
+        })
+        .product();
+    0.1 + 0.9
+        * SIMILARITY_SLIP.of(m.stance_foot_slip)
+        * SPEED_HARNESS.of(m.mean_harness_share_of_body_weight)
+        * requests
+}
+
 /// 1 up to `limit`, then 1/(1 + ((x − limit)/scale)²).
 fn hinge(x: f64, limit: f64, scale: f64) -> f64 {
     if x <= limit {
@@ -400,6 +440,7 @@ impl Score {
             | Objective::Checks
             | Objective::Physiological
             | Objective::StandingFreeze
+            | Objective::SpeedTracking
             | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
         // the speed and excursion limits are the normal gait's: a freeze's window holds a stop
@@ -434,6 +475,8 @@ impl Score {
             standing_freeze_must_hold(m, alive)
         } else if matches!(objective, Objective::Checks | Objective::StandingFreeze) {
             walk_must_hold(m, survive, steps)
+        } else if objective == Objective::SpeedTracking {
+            speed_tracking_must_hold(m, alive)
         } else if objective == Objective::Seed {
             seed(m, run_duration, steps) * stop
         } else {

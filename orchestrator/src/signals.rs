@@ -1,6 +1,7 @@
 //! A run's signals by column name, and the signal maths the metrics and plots share
 //! (resampling, cycles, correlations, moving averages).
 
+use crate::signal_writer::SignalFormat;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -19,9 +20,13 @@ pub struct Signals {
 }
 
 impl Signals {
-    /// Read a run's `signals.csv`. A last row without its line end (a run killed while
-    /// writing) is left out: every row read is whole.
+    /// Read a run's signals: `signals.csv` (a last row without its line end, a run killed while
+    /// writing, is left out: every row read is whole) or an Arrow IPC stream (`.arrows`,
+    /// [`crate::signal_writer`]; a stream cut short keeps its whole batches).
     pub fn read(path: &Path) -> Result<Signals, String> {
+        if path.extension().is_some_and(|e| e == "arrows") {
+            return Self::read_arrow(path);
+        }
         let mut bytes = std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         if let Some(end) = bytes.iter().rposition(|&b| b == b'\n') {
             bytes.truncate(end + 1);
@@ -48,14 +53,52 @@ impl Signals {
         })
     }
 
-    /// A run folder's signals, with the body weight its `summary.json` records.
+    fn read_arrow(path: &Path) -> Result<Signals, String> {
+        use arrow_array::Float64Array;
+        let bad = |e: &dyn std::fmt::Display| format!("{}: not a stream of signals: {e}", path.display());
+        let file = std::fs::File::open(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let reader =
+            arrow_ipc::reader::StreamReader::try_new(std::io::BufReader::new(file), None).map_err(|e| bad(&e))?;
+        let names: Vec<String> = reader.schema().fields().iter().map(|f| f.name().clone()).collect();
+        let mut cols = vec![Vec::new(); names.len()];
+        for batch in reader {
+            // a stream cut short (a killed run) ends in a partial batch: the whole ones are kept
+            let Ok(batch) = batch else { break };
+            for (c, column) in cols.iter_mut().zip(batch.columns()) {
+                let values = column
+                    .as_any()
+                    .downcast_ref::<Float64Array>()
+                    .ok_or_else(|| bad(&"a column is not Float64"))?;
+                c.extend_from_slice(values.values());
+            }
+        }
+        Ok(Signals {
+            time: cols.first().cloned().unwrap_or_default(),
+            columns: names.into_iter().zip(cols).collect(),
+            body_weight: None,
+        })
+    }
+
+    /// A run folder's signals (the file its `summary.json` names, else `signals.csv` or
+    /// `signals.arrows`, whichever it holds), with the body weight the summary records.
     pub fn read_run(folder: &Path) -> Result<Signals, String> {
-        let signals = Signals::read(&folder.join("signals.csv"))?;
         let summary: serde_json::Value = std::fs::read_to_string(folder.join("summary.json"))
             .ok()
             .and_then(|t| serde_json::from_str(&t).ok())
             .unwrap_or_default();
-        Ok(signals.with_body_weight(summary["body_weight"].as_f64()))
+        let named = summary["signals"]
+            .as_str()
+            .map(|n| folder.join(n))
+            .filter(|p| p.is_file());
+        let file = named.unwrap_or_else(|| {
+            let arrow = folder.join(SignalFormat::Arrow.file_name());
+            if arrow.is_file() && !folder.join(SignalFormat::Csv.file_name()).is_file() {
+                arrow
+            } else {
+                folder.join(SignalFormat::Csv.file_name())
+            }
+        });
+        Ok(Signals::read(&file)?.with_body_weight(summary["body_weight"].as_f64()))
     }
 
     /// Signals made in memory (tests, synthetic trajectories).

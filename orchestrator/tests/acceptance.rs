@@ -39,6 +39,7 @@ fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         stop: None,
+        signals: Default::default(),
     };
     let summary = run(&sc, &opts, |_, _| ()).unwrap();
     assert!(summary.completed, "{name}: {:?}", summary.error);

@@ -535,3 +535,47 @@ fn pack_replaces_an_existing_archive_only_when_told() {
     let archive = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
     assert!(archive.file_names().any(|n| n == "resources/cpg.ssv"));
 }
+
+#[test]
+fn a_run_written_as_an_arrow_stream_is_plotted_and_replaced_like_a_csv_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = walk_scenario(dir.path(), "brief", 0.3);
+    let run = dir.path().join("run");
+    let o = output(gait(&["run", p(&scenario), "--out", p(&run), "--quiet", "--no-plots"]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv_summary = summary(&run);
+    // the same run as an Arrow stream replaces the CSV one: its signals.csv goes with it
+    let o = output(gait(&[
+        "run",
+        p(&scenario),
+        "--out",
+        p(&run),
+        "--force",
+        "--quiet",
+        "--no-plots",
+        "--signals",
+        "arrow",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!run.join("signals.csv").exists());
+    assert!(run.join("signals.arrows").exists());
+    let arrow_summary = summary(&run);
+    assert_eq!(arrow_summary["signals"], "signals.arrows");
+    assert_eq!(arrow_summary["metrics"], csv_summary["metrics"]);
+    // gait plot reads it back
+    let o = output(gait(&["plot", p(&run)]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in PLOTS {
+        assert!(run.join(format!("{name}.png")).exists(), "{name}");
+    }
+    // an unknown format is named
+    let o = output(gait(&[
+        "run",
+        p(&scenario),
+        "--out",
+        p(&dir.path().join("x")),
+        "--signals",
+        "parquet",
+    ]));
+    assert!(!o.status.success() && stderr(&o).contains("parquet"), "{}", stderr(&o));
+}

@@ -173,6 +173,7 @@ fn options(out: &Path, system: &Path) -> RunOptions {
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         stop: None,
+        signals: Default::default(),
     }
 }
 

@@ -802,3 +802,125 @@ fn the_seed_objective_ranks_by_how_far_a_falling_controller_got() {
     });
     assert!(hanging < 0.25 * stepped);
 }
+
+/// Pelvis signals of a walk whose speed follows `v(t)` (1 ms samples to `duration`).
+fn walk_at(v: impl Fn(f64) -> f64, duration: f64) -> Signals {
+    let dt = 1e-3;
+    let t: Vec<f64> = (0..=(duration / dt).round() as usize).map(|k| k as f64 * dt).collect();
+    let vx: Vec<f64> = t.iter().map(|&x| v(x)).collect();
+    let mut tx = vec![0.0];
+    for w in vx.windows(2) {
+        tx.push(tx.last().unwrap() + 0.5 * (w[0] + w[1]) * dt);
+    }
+    Signals::from_columns(t, vec![("body.pelvis.tx".into(), tx), ("body.pelvis.vx".into(), vx)])
+}
+
+#[test]
+fn a_requested_speed_is_judged_by_the_speed_reached_and_how_soon_it_stays_within_its_band() {
+    use orchestrator::metrics::speed_tracking;
+    use orchestrator::scenario::SpeedRequest;
+    let requests = [
+        SpeedRequest {
+            from: 0.0,
+            to: 10.0,
+            speed: 0.8,
+        },
+        SpeedRequest {
+            from: 10.0,
+            to: 20.0,
+            speed: 1.3,
+        },
+    ];
+    // 0.8 m/s, then a ramp to 1.3 over 10–11.5 s
+    let ramp = |x: f64| 0.8 + 0.5 * ((x - 10.0) / 1.5).clamp(0.0, 1.0);
+    let got = speed_tracking(&walk_at(ramp, 20.0), &requests);
+    assert_eq!(got.len(), 2);
+    assert!((got[0].reached.unwrap() - 0.8).abs() < 1e-9);
+    assert_eq!(got[0].time_to_reach, Some(0.0));
+    assert!((got[1].reached.unwrap() - 1.3).abs() < 1e-9);
+    // the 1-s centred average comes within 0.1 m/s of 1.3 as the ramp passes 1.2 (at 1.2 s)
+    let reach = got[1].time_to_reach.unwrap();
+    assert!((1.15..1.4).contains(&reach), "{reach}");
+    // a walk that keeps its 0.8 m/s: the step is never reached
+    let flat = speed_tracking(&walk_at(|_| 0.8, 20.0), &requests);
+    assert!((flat[1].reached.unwrap() - 0.8).abs() < 1e-9);
+    assert_eq!(flat[1].time_to_reach, None);
+    // the reached speed is the mean over the last half (at most 10 s): a slow start is not held
+    // against a long request
+    let long = [SpeedRequest {
+        from: 0.0,
+        to: 30.0,
+        speed: 1.0,
+    }];
+    let start = speed_tracking(&walk_at(|x| (x / 5.0).min(1.0), 30.0), &long);
+    assert!((start[0].reached.unwrap() - 1.0).abs() < 1e-9);
+    assert!((start[0].time_to_reach.unwrap() - 4.5).abs() < 0.1);
+    // a run that ended before a request did has reached nothing
+    let short = speed_tracking(&walk_at(ramp, 15.0), &requests);
+    assert!(short[0].reached.is_some());
+    assert_eq!((short[1].reached, short[1].time_to_reach), (None, None));
+}
+
+#[test]
+fn the_speed_tracking_objective_asks_for_every_requested_speed_reached_in_time() {
+    use orchestrator::metrics::SpeedTracking;
+    let request = |from: f64, requested: f64, reached: f64, time_to_reach: Option<f64>| SpeedTracking {
+        from,
+        to: from + 10.0,
+        requested,
+        reached: Some(reached),
+        time_to_reach,
+    };
+    let run = |tracking: Vec<SpeedTracking>| GaitMetrics {
+        window_start: 2.0,
+        window_end: 20.0,
+        time_survived: 20.0,
+        speed_tracking: tracking,
+        ..GaitMetrics::default()
+    };
+    let of = |m: &GaitMetrics| Score::under(Objective::SpeedTracking, m, 20.0).total;
+    // both requests reached, the step within 2.5 s
+    let good = run(vec![
+        request(0.0, 0.8, 0.85, Some(6.0)),
+        request(10.0, 1.3, 1.27, Some(2.0)),
+    ]);
+    assert_eq!(of(&good), 1.0);
+    // one scale past a margin halves the part above a survivor's 0.1
+    let half = 0.1 + 0.9 * 0.5;
+    let off = run(vec![
+        request(0.0, 0.8, 0.98, Some(6.0)),
+        request(10.0, 1.3, 1.27, Some(2.0)),
+    ]);
+    assert!((of(&off) - half).abs() < 1e-12, "off by 0.18 m/s");
+    let late = run(vec![
+        request(0.0, 0.8, 0.85, Some(6.0)),
+        request(10.0, 1.3, 1.27, Some(4.5)),
+    ]);
+    assert!((of(&late) - half).abs() < 1e-12, "the step reached after 4.5 s");
+    // a step never reached counts its whole length: (10 − 2.5)/2 scales past the margin
+    let never = run(vec![request(0.0, 0.8, 0.85, Some(6.0)), request(10.0, 1.3, 1.27, None)]);
+    assert!((of(&never) - (0.1 + 0.9 / (1.0 + 3.75f64.powi(2)))).abs() < 1e-12);
+    // the harness must stay slack and the feet must not slip
+    let hanging = GaitMetrics {
+        mean_harness_share_of_body_weight: 0.02,
+        ..good.clone()
+    };
+    assert!((of(&hanging) - half).abs() < 1e-12);
+    let slipping = GaitMetrics {
+        stance_foot_slip: 0.1,
+        ..good.clone()
+    };
+    assert!((of(&slipping) - half).abs() < 1e-12);
+    // a fall scores by the time it came: at 10 s of 20, 0.1 · (1/2)³
+    let fell = GaitMetrics {
+        fell: true,
+        time_survived: 10.0,
+        ..good.clone()
+    };
+    assert!((of(&fell) - 0.0125).abs() < 1e-12);
+    use clap::ValueEnum;
+    assert_eq!(
+        Objective::from_str("speed-tracking", false),
+        Ok(Objective::SpeedTracking)
+    );
+}

@@ -87,6 +87,7 @@ fn run_options(out: &Path) -> RunOptions {
         scheme: None,
         initial_inputs: Default::default(),
         stop: None,
+        signals: Default::default(),
     }
 }
 

@@ -26,6 +26,7 @@ fn run_into(sc: &Scenario, system: &Path, fmus: &Path, out: &Path) -> Signals {
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         stop: None,
+        signals: Default::default(),
     };
     let summary = run(sc, &opts, |_, _| ()).unwrap();
     assert!(summary.completed, "{:?}", summary.error);

@@ -203,6 +203,7 @@ fn a_run_of_a_system_without_the_body_needs_no_gait_data_and_records_every_type(
         scheme: None,
         initial_inputs: InitialInputs::FromOutputs,
         stop: None,
+        signals: Default::default(),
     };
     let summary = run(&sc, &opts, |_, _| ()).unwrap();
     assert!(summary.completed, "{:?}", summary.error);

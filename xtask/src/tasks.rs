@@ -145,26 +145,42 @@ pub fn bench() -> Result<()> {
 }
 
 /// `gait run normal` as a user runs it (the whole process, plots off), fastest of three, against
-/// the target of 25× real time.
+/// the target of 25× real time; with its signals as CSV (the default) and as an Arrow stream,
+/// alternated in one run so that the ratio holds on this host's drifting speed.
 fn bench_gait_run() -> Result<()> {
     run(cargo().args(["build", "--release", "-p", "orchestrator", "--bin", "gait"]))?;
     let gait = package::target_dir().join("release/gait");
     let dir = tempfile::tempdir()?;
-    let mut best = f64::INFINITY;
+    let formats = ["csv", "arrow"];
+    let mut best = [f64::INFINITY; 2];
     for _ in 0..3 {
-        let start = std::time::Instant::now();
-        run(Command::new(&gait)
-            .args(["run", "normal", "--no-plots", "--quiet", "--force", "--out"])
-            .arg(dir.path().join("normal"))
-            .current_dir(root()))?;
-        best = best.min(start.elapsed().as_secs_f64());
+        for (k, format) in formats.iter().enumerate() {
+            let start = std::time::Instant::now();
+            run(Command::new(&gait)
+                .args([
+                    "run",
+                    "normal",
+                    "--no-plots",
+                    "--quiet",
+                    "--force",
+                    "--signals",
+                    format,
+                    "--out",
+                ])
+                .arg(dir.path().join(format))
+                .current_dir(root()))?;
+            best[k] = best[k].min(start.elapsed().as_secs_f64());
+        }
     }
-    let factor = 6.0 / best;
-    println!(
-        "gait run normal (whole process, plots off): {best:.2} s for 6 s = {factor:.1}× real time, fastest of 3; \
-         target at least 25×: {}",
-        if factor >= 25.0 { "met" } else { "missed" }
-    );
+    for (format, best) in formats.iter().zip(best) {
+        let factor = 6.0 / best;
+        println!(
+            "gait run normal --signals {format} (whole process, plots off): {best:.2} s for 6 s = {factor:.1}× real time, \
+             fastest of 3; target at least 25×: {}",
+            if factor >= 25.0 { "met" } else { "missed" }
+        );
+    }
+    println!("  the Arrow stream's run takes {:.2}× the CSV's", best[1] / best[0]);
     Ok(())
 }
 

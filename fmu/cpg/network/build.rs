@@ -11,7 +11,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// The Rust type of each struct along the fields' paths (`[]` for an array element).
-const TYPES: [(&str, &str); 8] = [
+const TYPES: [(&str, &str); 9] = [
     ("", "Params"),
     ("rg", "RgParams"),
     ("cpg[]", "CpgParams"),
@@ -20,6 +20,7 @@ const TYPES: [(&str, &str); 8] = [
     ("reflex", "ReflexParams"),
     ("stance", "StanceParams"),
     ("tonic", "TonicParams"),
+    ("speed", "SpeedParams"),
 ];
 
 enum Node {

@@ -60,6 +60,7 @@ pub fn inputs_from(v: &Values) -> Inputs {
         mlr_alpha: v.get(vr::MLR_ALPHA),
         mlr_theta: v.get(vr::MLR_THETA),
         mlr_rhythm: v.get(vr::MLR_RHYTHM),
+        mlr_speed: v.get(vr::MLR_SPEED),
         trunk_pitch: v.get(vr::TRUNK_PITCH),
         heel_force: tables::HEEL_FORCE.map(|r| v.get(r)),
         toe_force: tables::TOE_FORCE.map(|r| v.get(r)),

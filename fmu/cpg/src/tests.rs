@@ -170,6 +170,17 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::TONIC_ANKLE_KP, 1.0);
     base.set(vr::TONIC_KNEE_KP, 1.0);
     base.set(vr::TONIC_HIP_KP, 1.0);
+    // the speed layer on, each of its gains acting (the lean within its bound)
+    base.set(vr::SPEED_ENABLED, 1.0);
+    base.set(vr::SPEED_LEAN_FF, 0.1);
+    base.set(vr::SPEED_LEAN_KP, 0.01);
+    base.set(vr::SPEED_LEAN_KI, 0.1);
+    base.set(vr::SPEED_SWING_FF, 0.1);
+    base.set(vr::SPEED_SWING_KP, 0.1);
+    base.set(vr::SPEED_PUSH_FF, 0.3);
+    base.set(vr::SPEED_SWING_GAIN_FF, 0.3);
+    base.set(vr::SPEED_HFL_FF, 0.3);
+    base.set(vr::SPEED_VAS_FF, 0.3);
     for out in MODEL.variables.iter().filter(|x| x.causality == Causality::Output) {
         base.set(out.vr, f64::NAN);
     }
@@ -191,6 +202,8 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
         "stance.swing_min",
         "reflex.stumble_flexion",
         "stance.keep_one",
+        // the speed layer's bound acts only on a lean past it: held in its unit tests
+        "speed.lean_max",
     ];
     for var in MODEL
         .variables

@@ -8,6 +8,7 @@ use orchestrator::optimize::expand_parameter_files;
 use orchestrator::optimize::recipe::{is_recipe, OtherStart, Recipe};
 use orchestrator::run::{run, RunOptions};
 use orchestrator::scenario::{Scenario, Scheme};
+use orchestrator::signal_writer::SignalFormat;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -187,6 +188,10 @@ struct RunArgs {
     /// no plots
     #[arg(long)]
     no_plots: bool,
+    /// how the signals are written: signals.csv (text) or signals.arrows (an Arrow IPC stream,
+    /// for pyarrow, polars and pandas; smaller and quicker to write and read)
+    #[arg(long, value_enum, default_value_t)]
+    signals: SignalFormat,
     /// use this parameter set for a component instead of the scenario's, `component=file.ssv`
     #[arg(long = "params")]
     parameter_sets: Vec<String>,
@@ -508,6 +513,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
         zero_initial_inputs,
         quiet,
         no_plots,
+        signals,
         parameter_sets,
         values,
     } = args;
@@ -528,6 +534,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
             InitialInputs::FromOutputs
         },
         stop: Some(stop_on_signal()?),
+        signals,
     };
     let bar = if quiet {
         ProgressBar::hidden()
@@ -615,6 +622,20 @@ fn run_command(args: RunArgs) -> Result<(), String> {
                 groups.join(", ")
             );
         }
+    }
+    for r in summary.metrics.iter().flat_map(|m| &m.speed_tracking) {
+        println!(
+            "  requested {:.2} m/s over [{}, {}) s: {}, {}",
+            r.requested,
+            r.from,
+            r.to,
+            r.reached
+                .map_or("the run ended before it".into(), |v| format!("reached {v:.3} m/s")),
+            r.time_to_reach.map_or(
+                format!("not within ±{} m/s to its end", orchestrator::metrics::SPEED_BAND),
+                |t| format!("within ±{} m/s from {t:.2} s on", orchestrator::metrics::SPEED_BAND)
+            )
+        );
     }
     for f in &summary.freezing {
         let cm = |x: Option<f64>| x.map_or("–".into(), |x| format!("{:.1}", 100.0 * x));

@@ -3,7 +3,7 @@
 
 use crate::episode::{settings, Episode, EpisodeOptions, NoSink};
 use crate::master::{InitialInputs, Setting};
-use crate::metrics::{metrics, GaitMetrics, Reference};
+use crate::metrics::{scenario_metrics, GaitMetrics, Reference};
 use crate::scenario::Scenario;
 use crate::scores::{Objective, Score};
 use crate::ssd::SystemStructure;
@@ -322,7 +322,7 @@ impl Problem {
         let episode = Episode::new(system, sc, &all, options)?;
         *self.startup_seconds.lock().unwrap_or_else(|e| e.into_inner()) += built.elapsed().as_secs_f64();
         let outcome = episode.run(&mut NoSink, None)?;
-        let mut gm: GaitMetrics = metrics(
+        let mut gm: GaitMetrics = scenario_metrics(
             &outcome.signals,
             &self.reference,
             // the muscle timing is judged by the physiological objective alone
@@ -331,8 +331,7 @@ impl Problem {
             } else {
                 &[]
             },
-            sc.scoring_window_start(),
-            &sc.freeze_windows(),
+            sc,
         )
         .ok_or("no body signals")?;
         // a fall in the extra second, or a stopped episode, is judged against the full duration

@@ -11,8 +11,9 @@
 //!
 //! Extensions, each behind a switch and off by default (the seed's network): a Geyer–Herr
 //! reflex layer ([`reflex`]), a stance/swing switch with phase reset at touchdown ([`stance`]),
-//! a gain per half-centre on the excitation, and a tonic postural layer that holds the standing
-//! posture while θMLR blocks the rhythm ([`tonic`]).
+//! a gain per half-centre on the excitation, a tonic postural layer that holds the standing
+//! posture while θMLR blocks the rhythm ([`tonic`]), and descending speed control that walks at
+//! the requested speed `mlr.speed` ([`speed`]).
 //!
 //! Equations, connections and defaults: `shared/design/cpg.md`, restated in the docs of each
 //! module. Use [`Network::new`] and [`Network::step`]; no FMI involved.
@@ -23,6 +24,7 @@ pub mod reflex;
 pub mod rhythm;
 pub mod sensors;
 mod sigmoid;
+pub mod speed;
 pub mod stance;
 pub mod tonic;
 
@@ -30,6 +32,7 @@ pub use network::{Inputs, Network, Outputs};
 pub use params::{CpgParams, ParamError, Parameter, Params, RgParams, SensorParams, Weights, PARAMETERS};
 pub use reflex::ReflexParams;
 pub use sigmoid::sigmoid;
+pub use speed::SpeedParams;
 pub use stance::StanceParams;
 pub use tonic::TonicParams;
 

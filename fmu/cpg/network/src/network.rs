@@ -33,6 +33,7 @@
 use crate::params::{ParamError, Params};
 use crate::reflex::{self, LegDrive, LegSignals};
 use crate::rhythm::{self, LimitCycle, PairState};
+use crate::speed::{self, SpeedState};
 use crate::stance::LegPhase;
 use crate::tonic::{self, PosturalSignals};
 use crate::{sensors, sigmoid, PerHalf, ANKLE, EXT, FLEX, HIP1, HIP2, KNEE};
@@ -110,6 +111,8 @@ pub struct Inputs {
     pub mlr_theta: f64,
     /// R(t), the descending teaching rhythm (default 0).
     pub mlr_rhythm: f64,
+    /// The requested walking speed (m/s) of the speed layer ([`crate::speed`]; default 1.2).
+    pub mlr_speed: f64,
     /// Trunk pitch (rad, + = leaning back).
     pub trunk_pitch: f64,
     /// Vertical heel force per side (N).
@@ -143,6 +146,7 @@ impl Default for Inputs {
             mlr_alpha: 1.0,
             mlr_theta: 0.0,
             mlr_rhythm: 0.0,
+            mlr_speed: 1.2,
             trunk_pitch: 0.0,
             heel_force: [0.0; 2],
             toe_force: [0.0; 2],
@@ -178,11 +182,10 @@ impl Inputs {
         let muscles = [self.fiber_velocity, self.force, self.fiber_length];
         let muscles = muscles.iter().flatten().flatten().flatten();
         let all = scalars.iter().chain(legs).chain(&self.knee_speed).chain(muscles);
-        if all.copied().all(f64::is_finite) {
-            Ok(())
-        } else {
-            Err(ParamError(format!("network inputs must be finite: {self:?}")))
+        if !all.copied().all(f64::is_finite) {
+            return Err(ParamError(format!("network inputs must be finite: {self:?}")));
         }
+        speed::check_request(self.mlr_speed)
     }
 }
 
@@ -234,6 +237,8 @@ pub struct Network {
     history: VecDeque<Sample>,
     /// The tonic layer's block b ([`crate::tonic`]).
     block: f64,
+    /// The speed layer's measured speed and integral ([`crate::speed`]).
+    speed: SpeedState,
     outputs: Outputs,
 }
 
@@ -286,6 +291,7 @@ impl Network {
             last_step: 0.0,
             history: VecDeque::from([Sample::of(inputs)]),
             block: tonic::target(&params.reflex, inputs.mlr_theta),
+            speed: SpeedState::new(inputs.forward_speed),
             outputs: Outputs::default(),
         };
         net.compute_outputs(inputs);
@@ -351,6 +357,11 @@ impl Network {
         }
         self.time += dt;
         self.block = tonic::follow(&p.tonic, self.block, tonic::target(&p.reflex, inputs.mlr_theta), dt);
+        if p.speed.enabled {
+            self.speed = self
+                .speed
+                .step(&p.speed, inputs.mlr_speed, inputs.forward_speed, self.block, dt);
+        }
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
             let other = self.legs[1 - side];
@@ -392,9 +403,8 @@ impl Network {
         self.history[k].lerp(&self.history[k + 1], back - k as f64)
     }
 
-    /// Reflex drive of both legs (before the gate).
-    fn reflex_drive(&self) -> [LegDrive; 2] {
-        let p = &self.params.reflex;
+    /// Reflex drive of both legs (before the gate), with the reflex values `p`.
+    fn reflex_drive(&self, p: &reflex::ReflexParams) -> [LegDrive; 2] {
         let mut out = [LegDrive::default(); 2];
         let loads = [0, 1].map(|s| self.load[s][0] + self.load[s][1]);
         let stance = self.stance();
@@ -463,7 +473,12 @@ impl Network {
             } else {
                 reflex::gate(&p.reflex, inputs.mlr_theta)
             };
-            let legs = self.reflex_drive();
+            // the speed layer moves the reflexes' speed levers towards the requested speed
+            let legs = if p.speed.enabled {
+                self.reflex_drive(&speed::modulate(&p.speed, &p.reflex, &self.speed, inputs.mlr_speed))
+            } else {
+                self.reflex_drive(&p.reflex)
+            };
             (
                 legs.map(|l| l.group.map(|h| h.map(|r| g * r))),
                 legs.map(|l| g * l.bfsh),

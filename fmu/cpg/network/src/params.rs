@@ -5,6 +5,7 @@
 //! `build.rs` generates [`PARAMETERS`], `Default` and `Params::get`/`set` from it.
 
 use crate::reflex::ReflexParams;
+use crate::speed::SpeedParams;
 use crate::stance::StanceParams;
 use crate::tonic::TonicParams;
 use serde::{Deserialize, Serialize};
@@ -143,6 +144,8 @@ pub struct Params {
     pub gain: [[f64; 2]; 4],
     /// Extension: the tonic postural layer (off by default).
     pub tonic: TonicParams,
+    /// Extension: descending speed control (off by default).
+    pub speed: SpeedParams,
 }
 
 /// A parameter of the network as the contract declares it: its FMI name, start value, bounds

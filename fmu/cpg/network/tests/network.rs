@@ -668,12 +668,18 @@ fn bfsh_takes_only_its_share_of_the_gastrocnemius_force_feedback() {
     assert_eq!(none.bfsh_excitation, [0.0, 0.0]);
 }
 
-#[test]
-fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
+/// The reflex layer alone on the motoneurons: no prestimulation, no CPG drive.
+fn reflexes_alone() -> Params {
     let mut p = Params::default();
     p.reflex.enabled = true;
     p.reflex.prestim = [[0.0; 2]; 4];
     p.cpg.iter_mut().for_each(|c| c.w_m = 0.0);
+    p
+}
+
+#[test]
+fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
+    let p = reflexes_alone();
     let mut net = Network::new(p, &right_foot_load(1.0)).unwrap();
     assert_eq!(net.stance(), [true, false]);
     // a step of soleus force at t = 0: the drive follows 20 ms later (ankle delay)
@@ -747,4 +753,45 @@ fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
     }
     // and fades out over tau after the freeze
     assert!(sol(&held[2999]) - sol(&silent[2999]) < 0.3 * 1e-3);
+}
+
+#[test]
+fn the_speed_layer_changes_nothing_at_its_reference_and_pushes_off_harder_for_a_faster_request() {
+    let p = reflexes_alone();
+    let mut layer = p;
+    layer.speed = SpeedParams {
+        enabled: true,
+        reference: 1.2,
+        push_ff: 0.5,
+        lean_ff: 0.1,
+        ..p.speed
+    };
+    let inputs = |requested: f64| {
+        let mut i = right_foot_load(1.0);
+        i.force[RIGHT][ANKLE][EXT] = 0.5;
+        i.forward_speed = 1.2;
+        i.mlr_speed = requested;
+        i
+    };
+    let run = |p: Params, requested: f64| {
+        let mut net = Network::new(p, &inputs(requested)).unwrap();
+        (0..100)
+            .map(|_| {
+                net.step(&inputs(requested), DT).unwrap();
+                *net.outputs()
+            })
+            .collect::<Vec<_>>()
+    };
+    // requested = the reference = the speed walked: the set's own reflexes, bit for bit
+    assert_eq!(run(p, 1.2), run(layer, 1.2));
+    // off, the request reaches nothing
+    assert_eq!(run(p, 1.2), run(p, 1.6));
+    // 0.4 m/s faster: the soleus' force feedback × (1 + 0.5·0.4)
+    let sol = |o: &[Outputs]| o[99].excitation[RIGHT][ANKLE][EXT];
+    assert!((sol(&run(p, 1.6)) - 1.2 * 0.5).abs() < 1e-12);
+    assert!((sol(&run(layer, 1.6)) - 1.2 * 1.2 * 0.5).abs() < 1e-12);
+    // a request must be a speed
+    let mut net = Network::new(layer, &inputs(1.2)).unwrap();
+    let e = net.step(&inputs(-1.0), DT).unwrap_err().0;
+    assert!(e.contains("mlr.speed = -1"), "{e}");
 }
