@@ -154,3 +154,43 @@ fn freezing_stops_and_restarts_like_the_seed() {
         "mean speed 9-12 s {restart:.3} m/s"
     );
 }
+
+/// Issue 23's speed control, for a constant request: with one CPG parameter set, each of
+/// `speed-0.8/1.0/1.3/1.6` walks 20 s without a fall and reaches its requested speed within
+/// ±0.1 m/s over its last 10 s, the stance feet slipping ≤ 0.05 m/s and the harness slack.
+#[test]
+fn each_requested_speed_is_walked_with_one_parameter_set() {
+    use orchestrator::metrics::scenario_metrics;
+    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let speeds = ["0.8", "1.0", "1.3", "1.6"];
+    let sets: Vec<PathBuf> = speeds
+        .iter()
+        .map(|v| {
+            committed_scenario(&format!("speed-{v}")).parameters["cpg"]
+                .canonicalize()
+                .unwrap()
+        })
+        .collect();
+    assert!(sets.iter().all(|s| s == &sets[0]), "{sets:?}");
+    for v in speeds {
+        let name = format!("speed-{v}");
+        let s = run_scenario(&name, None);
+        let m = scenario_metrics(&s, &reference, &[], &committed_scenario(&name)).unwrap();
+        assert!(!m.fell, "{name}: fell at {} s", m.time_survived);
+        let [r] = m.speed_tracking.as_slice() else {
+            panic!("{name}: one request over the whole run, got {:?}", m.speed_tracking)
+        };
+        assert_eq!((r.from, r.to, r.requested), (0.0, 20.0, v.parse().unwrap()));
+        let reached = r.reached.unwrap();
+        assert!(
+            (reached - r.requested).abs() <= 0.1,
+            "{name}: {reached:.3} m/s over the last 10 s"
+        );
+        assert!(
+            m.stance_foot_slip <= must_hold::SLIP,
+            "{name}: slip {}",
+            m.stance_foot_slip
+        );
+        assert_eq!(m.mean_harness_share_of_body_weight, 0.0, "{name}");
+    }
+}

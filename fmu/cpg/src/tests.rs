@@ -181,6 +181,7 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
     base.set(vr::SPEED_SWING_GAIN_FF, 0.3);
     base.set(vr::SPEED_HFL_FF, 0.3);
     base.set(vr::SPEED_VAS_FF, 0.3);
+    base.set(vr::SPEED_REQUEST_TAU, 0.05);
     for out in MODEL.variables.iter().filter(|x| x.causality == Causality::Output) {
         base.set(out.vr, f64::NAN);
     }

@@ -291,7 +291,7 @@ impl Network {
             last_step: 0.0,
             history: VecDeque::from([Sample::of(inputs)]),
             block: tonic::target(&params.reflex, inputs.mlr_theta),
-            speed: SpeedState::new(inputs.forward_speed),
+            speed: SpeedState::new(inputs.mlr_speed, inputs.forward_speed),
             outputs: Outputs::default(),
         };
         net.compute_outputs(inputs);
@@ -475,7 +475,7 @@ impl Network {
             };
             // the speed layer moves the reflexes' speed levers towards the requested speed
             let legs = if p.speed.enabled {
-                self.reflex_drive(&speed::modulate(&p.speed, &p.reflex, &self.speed, inputs.mlr_speed))
+                self.reflex_drive(&speed::modulate(&p.speed, &p.reflex, &self.speed))
             } else {
                 self.reflex_drive(&p.reflex)
             };

@@ -5,9 +5,11 @@
 //!
 //! The seed's drive signals do not set a reflex walker's speed: its rhythm follows the legs'
 //! touchdowns and its speed follows its posture. What does is where the body's weight is held
-//! and where the swing foot lands. With Δv = v* − v_ref (v* the requested speed, v_ref
-//! `speed.reference`, the speed the set's own values walk at) and e = v* − v̄ (v̄ the pelvis'
-//! forward speed through a first-order low-pass of time constant `speed.tau`, about a stride):
+//! and where the swing foot lands. With Δv = v* − v_ref (v* the requested speed through a
+//! first-order low-pass of time constant `speed.request_tau`, so that a step of the request
+//! reaches the legs as a ramp; v_ref `speed.reference`, the speed the set's own values walk at)
+//! and e = v* − v̄ (v̄ the pelvis' forward speed through a first-order low-pass of time constant
+//! `speed.tau`, about a stride):
 //!
 //! | lever | modulated value |
 //! |---|---|
@@ -22,7 +24,7 @@
 //! placement nearer the vertical brakes less, a stronger push-off adds energy each step, a
 //! stiffer and harder-driven swing shortens it (cadence), firmer knees carry the larger loads. The
 //! integral I pauses while the tonic layer's block is up (a frozen body is not behind its
-//! speed); it starts at 0 and v̄ at the pelvis' speed at construction.
+//! speed); it starts at 0, v̄ at the pelvis' speed and v* at the request at construction.
 //!
 //! With the layer off (the default) the network is the one without it, bit for bit.
 
@@ -54,20 +56,36 @@ pub struct SpeedParams {
     pub hfl_ff: f64,
     /// Stance support: k_ff (s/m), the vasti's force feedback per requested m/s.
     pub vas_ff: f64,
+    /// Time constant (s) of the request v* following `mlr.speed` (0: at once).
+    pub request_tau: f64,
 }
 
 /// What the layer carries from step to step.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct SpeedState {
+    /// v* (m/s).
+    pub request: f64,
     /// v̄ (m/s).
     pub measured: f64,
     /// I (rad).
     pub integral: f64,
 }
 
+/// One exact step of a first-order low-pass of time constant `tau` (0: the input) from `x`
+/// towards `input`.
+fn follow(x: f64, input: f64, tau: f64, dt: f64) -> f64 {
+    if tau <= 0.0 {
+        input
+    } else {
+        input + (x - input) * (-dt / tau).exp()
+    }
+}
+
 impl SpeedState {
-    pub fn new(forward_speed: f64) -> SpeedState {
+    /// At the request `requested` and the pelvis speed `forward_speed`.
+    pub fn new(requested: f64, forward_speed: f64) -> SpeedState {
         SpeedState {
+            request: requested,
             measured: forward_speed,
             integral: 0.0,
         }
@@ -76,21 +94,22 @@ impl SpeedState {
     /// After a step of `dt` s at the pelvis speed `forward_speed` and the request `requested`;
     /// `hold` in [0, 1] is the share of the step the integral pauses (the tonic block).
     pub fn step(self, p: &SpeedParams, requested: f64, forward_speed: f64, hold: f64, dt: f64) -> SpeedState {
-        let measured = if p.tau <= 0.0 {
-            forward_speed
-        } else {
-            forward_speed + (self.measured - forward_speed) * (-dt / p.tau).exp()
-        };
-        let e = requested - measured;
+        let request = follow(self.request, requested, p.request_tau, dt);
+        let measured = follow(self.measured, forward_speed, p.tau, dt);
+        let e = request - measured;
         let integral = (self.integral + (1.0 - hold) * p.lean_ki * e * dt).clamp(-p.lean_max, p.lean_max);
-        SpeedState { measured, integral }
+        SpeedState {
+            request,
+            measured,
+            integral,
+        }
     }
 }
 
-/// The reflex layer's values at the request `requested` (m/s) and the layer's state.
-pub fn modulate(p: &SpeedParams, reflex: &ReflexParams, state: &SpeedState, requested: f64) -> ReflexParams {
-    let dv = requested - p.reference;
-    let e = requested - state.measured;
+/// The reflex layer's values at the layer's state (its request v*, measured speed and integral).
+pub fn modulate(p: &SpeedParams, reflex: &ReflexParams, state: &SpeedState) -> ReflexParams {
+    let dv = state.request - p.reference;
+    let e = state.request - state.measured;
     let lean = (p.lean_ff * dv + p.lean_kp * e + state.integral).clamp(-p.lean_max, p.lean_max);
     let scale = |k: f64| (1.0 + k * dv).max(0.0);
     let (push, swing) = (scale(p.push_ff), scale(p.swing_gain_ff));
@@ -137,6 +156,7 @@ mod tests {
             swing_gain_ff: 0.25,
             hfl_ff: -0.5,
             vas_ff: 1.0,
+            request_tau: 0.0,
         }
     }
 
@@ -156,15 +176,15 @@ mod tests {
 
     #[test]
     fn at_the_reference_speed_walked_the_reflex_values_are_the_sets_own() {
-        let s = SpeedState::new(1.2);
-        assert_eq!(modulate(&layer(), &reflex(), &s, 1.2), reflex());
+        let s = SpeedState::new(1.2, 1.2);
+        assert_eq!(modulate(&layer(), &reflex(), &s), reflex());
     }
 
     #[test]
     fn a_faster_request_leans_further_forward_places_the_foot_nearer_and_pushes_off_harder() {
         let (p, r) = (layer(), reflex());
         // requested 1.6 m/s, walking 1.2: Δv = e = 0.4
-        let m = modulate(&p, &r, &SpeedState::new(1.2), 1.6);
+        let m = modulate(&p, &r, &SpeedState::new(1.6, 1.2));
         assert!((m.trunk_ref - (0.05 + 0.1 * 0.4 + 0.05 * 0.4)).abs() < 1e-12);
         assert!((m.swing_angle - (0.3 - 0.2 * 0.4 - 0.1 * 0.4)).abs() < 1e-12);
         assert!((m.sol_force - 1.2 * 1.2).abs() < 1e-12);
@@ -177,17 +197,17 @@ mod tests {
         assert_eq!(m.swing_offset_gain, r.swing_offset_gain);
         assert_eq!(m.trunk_kp, r.trunk_kp);
         // the lean is bounded; a push-off gain never turns negative
-        let far = modulate(&p, &r, &SpeedState::new(0.0), 4.0);
+        let far = modulate(&p, &r, &SpeedState::new(4.0, 0.0));
         assert!((far.trunk_ref - (0.05 + 0.15)).abs() < 1e-12);
-        assert_eq!(modulate(&p, &r, &SpeedState::new(0.0), 0.0).sol_force, 1.2 * 0.4);
+        assert_eq!(modulate(&p, &r, &SpeedState::new(0.0, 0.0)).sol_force, 1.2 * 0.4);
         let slow = SpeedParams { push_ff: 2.0, ..p };
-        assert_eq!(modulate(&slow, &r, &SpeedState::new(0.0), 0.0).sol_force, 0.0);
+        assert_eq!(modulate(&slow, &r, &SpeedState::new(0.0, 0.0)).sol_force, 0.0);
     }
 
     #[test]
     fn the_integral_winds_up_behind_the_request_pauses_when_held_and_is_bounded() {
         let p = layer();
-        let mut s = SpeedState::new(1.0);
+        let mut s = SpeedState::new(1.2, 1.0);
         for _ in 0..1000 {
             s = s.step(&p, 1.2, 1.0, 0.0, 0.001);
         }
@@ -203,15 +223,24 @@ mod tests {
     }
 
     #[test]
-    fn the_measured_speed_is_a_first_order_low_pass() {
-        let p = layer();
-        let mut s = SpeedState::new(0.0);
+    fn the_measured_speed_and_the_request_are_first_order_low_passes() {
+        let p = SpeedParams {
+            request_tau: 0.5,
+            ..layer()
+        };
+        let mut s = SpeedState::new(0.0, 0.0);
         for _ in 0..1000 {
             s = s.step(&p, 1.0, 1.0, 0.0, 0.001);
         }
         assert!((s.measured - (1.0 - (-1.0f64).exp())).abs() < 1e-9);
-        let instant = SpeedParams { tau: 0.0, ..p };
-        assert_eq!(SpeedState::new(0.0).step(&instant, 1.0, 0.7, 0.0, 0.001).measured, 0.7);
+        assert!((s.request - (1.0 - (-2.0f64).exp())).abs() < 1e-9);
+        let instant = SpeedParams {
+            tau: 0.0,
+            request_tau: 0.0,
+            ..p
+        };
+        let s = SpeedState::new(0.0, 0.0).step(&instant, 1.3, 0.7, 0.0, 0.001);
+        assert_eq!((s.request, s.measured), (1.3, 0.7));
     }
 
     #[test]
