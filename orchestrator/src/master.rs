@@ -232,6 +232,16 @@ impl Master {
                 };
                 r.map_err(|e| fmu_error(t0, e))?;
             }
+            // a scheduled input starts at its schedule's value: the FMU initializes from it
+            for (_, vr, port, schedule) in resolved.iter().filter(|s| s.0 == ci) {
+                let (vr, x) = ([*vr], schedule.value(t0));
+                let r = match port {
+                    Port::Real => inst.set_real(&vr, &[x]),
+                    Port::Integer => inst.set_integer(&vr, &[x.round() as i32]),
+                    Port::Boolean => inst.set_boolean(&vr, &[x != 0.0]),
+                };
+                r.map_err(|e| fmu_error(t0, e))?;
+            }
             inst.enter_initialization_mode().map_err(|e| fmu_error(t0, e))?;
             inst.exit_initialization_mode().map_err(|e| fmu_error(t0, e))?;
             instances.push(inst);

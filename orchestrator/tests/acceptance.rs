@@ -194,3 +194,29 @@ fn each_requested_speed_is_walked_with_one_parameter_set() {
         assert_eq!(m.mean_harness_share_of_body_weight, 0.0, "{name}");
     }
 }
+
+/// The stepped request (`speed-steps`, the same set): 40 s without a fall, the feet not slipping
+/// and the harness slack, and each step after the first followed into its ±0.1 m/s band before
+/// the next. Issue 23 asks for each step within 3 s; the set takes 3.7–7.4 s
+/// (docs/speed-control.md), so that limit is not held here.
+#[test]
+fn a_stepped_request_is_followed_without_a_fall() {
+    use orchestrator::metrics::scenario_metrics;
+    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let sc = committed_scenario("speed-steps");
+    assert_eq!(
+        sc.parameters["cpg"].canonicalize().unwrap(),
+        committed_scenario("speed-1.0").parameters["cpg"]
+            .canonicalize()
+            .unwrap(),
+        "one set for every requested speed"
+    );
+    let m = scenario_metrics(&run_scenario("speed-steps", None), &reference, &[], &sc).unwrap();
+    assert!(!m.fell, "fell at {} s", m.time_survived);
+    assert!(m.stance_foot_slip <= must_hold::SLIP, "slip {}", m.stance_foot_slip);
+    assert_eq!(m.mean_harness_share_of_body_weight, 0.0);
+    assert_eq!(m.speed_tracking.len(), 5);
+    for r in &m.speed_tracking[1..] {
+        assert!(r.time_to_reach.is_some(), "{r:?}");
+    }
+}

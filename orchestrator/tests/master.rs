@@ -102,6 +102,11 @@ fn gauss_seidel_and_jacobi_converge_at_first_order() {
 }
 
 fn gait_master(scheme: Scheme) -> Master {
+    scheduled_gait_master(scheme, &[])
+}
+
+/// The gait system at 1 ms from t = 0, its inputs following `schedules`.
+fn scheduled_gait_master(scheme: Scheme, schedules: &[orchestrator::scenario::Schedule]) -> Master {
     let ssd = SystemStructure::read(&root().join("system/SystemStructure.ssd")).unwrap();
     let system = System::load(&ssd, &fmu_dir()).unwrap();
     let config = MasterConfig {
@@ -111,7 +116,7 @@ fn gait_master(scheme: Scheme) -> Master {
         scheme,
         initial_inputs: InitialInputs::FromOutputs,
     };
-    Master::new(system, &[], &[], config).unwrap()
+    Master::new(system, &[], schedules, config).unwrap()
 }
 
 #[test]
@@ -471,4 +476,27 @@ fn every_committed_scenario_parses_and_runs_its_first_tenth_of_a_second() {
         .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
         assert!(s.completed, "{}: {:?}", file.display(), s.error);
     }
+}
+
+#[test]
+fn a_scheduled_input_starts_at_its_schedules_value() {
+    // θMLR = 5 from the start: the PF neurons, and so the excitations, are silent from the
+    // initial outputs on (the FMU initializes from the schedule's value, not its start value)
+    let master = |theta: f64| {
+        let sc = Scenario::parse(
+            &format!("name = 'x'\nduration = 1.0\n[[schedule]]\nvariable = 'cpg.mlr.theta'\nkind = 'piecewise-constant'\npoints = [[0.0, {theta:?}]]"),
+            Path::new("."),
+        )
+        .unwrap();
+        scheduled_gait_master(Scheme::GaussSeidel, &sc.schedules)
+    };
+    let pf = |m: &Master| {
+        let cpg = m.system.components.iter().position(|c| c.name == "cpg").unwrap();
+        let names = m.output_names(cpg);
+        let k = names.iter().position(|n| n == "cpg.r.hip1.flex.pf").unwrap();
+        m.outputs(cpg)[k]
+    };
+    let (walking, frozen) = (master(0.0), master(5.0));
+    assert!(pf(&walking) > 0.01, "{}", pf(&walking));
+    assert!(pf(&frozen) < 1e-3 * pf(&walking), "{}", pf(&frozen));
 }

@@ -520,3 +520,19 @@ fn the_attempted_recipes_still_define_their_searches() {
     let recipes = recipes_that_build("recipes/attempts");
     assert!(recipes.len() >= 7, "{} attempted recipes", recipes.len());
 }
+
+#[test]
+fn the_best_set_leaves_out_the_inputs_a_scenario_starts() {
+    // a speed scenario gives the requested speed, an input of cpg.fmu, in its `[set]`: the
+    // searched set holds parameters only, so that it serves any request
+    let sc = Scenario::parse(
+        "name = 'short'\nduration = 1.0\n[parameters]\ncpg = '../params/cpg/default.ssv'\n[set]\n'cpg.mlr.speed' = 1.3\n'cpg.hip1.w_m' = 0.25",
+        &root().join("scenarios"),
+    )
+    .unwrap();
+    let p = problem_for(sc, Some(vec!["cpg.knee.w_m".into()]), &[]).unwrap();
+    let set = best_parameter_set(&p, &[0.5], "cpg", "best");
+    let names: Vec<&str> = set.values.iter().map(|(n, _)| n.as_str()).collect();
+    assert!(!names.contains(&"mlr.speed"), "{names:?}");
+    assert!(names.contains(&"hip1.w_m") && names.contains(&"knee.w_m"));
+}

@@ -44,8 +44,16 @@ pub fn main_job() -> Result<()> {
     run(Command::new(&gait)
         .args(["compare", "out/normal", "out/freezing"])
         .current_dir(root()))?;
+    for scenario in EXTENSION_SCENARIOS {
+        run(Command::new(&gait)
+            .args(["run", scenario, "--force"])
+            .current_dir(root()))?;
+    }
     Ok(())
 }
+
+/// The extensions' scenarios the main job shows beside the seed's: speed from the drive.
+const EXTENSION_SCENARIOS: [&str; 1] = ["speed-steps"];
 
 /// The seed's experiments, with the full controller and with the seed's own: the main job runs
 /// them, and their signals are the checksums a refactoring must keep.

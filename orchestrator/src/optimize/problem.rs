@@ -155,6 +155,9 @@ pub struct Problem {
     pub components: Vec<String>,
     /// the scenario's settings (its parameter sets, then its values) under the searched ones
     pub base: Vec<Setting>,
+    /// the settings of `base` that are inputs' start values (a scenario's `[set]` of an input,
+    /// such as the requested speed): not part of a parameter set
+    pub base_inputs: Vec<(usize, String)>,
     /// what each dimension sets: (component, variable)
     pub targets: Vec<(usize, String)>,
     /// the base of each extra start (the scenario with one component's parameter set replaced,
@@ -399,6 +402,16 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
         Ok(other)
     };
     let base_settings = settings(&system, &scenario)?;
+    let base_inputs = base_settings
+        .iter()
+        .filter(|(c, n, _)| {
+            system.components[*c]
+                .fmu
+                .variable(n)
+                .is_ok_and(|v| v.causality == fmi2_model_description::Causality::Input)
+        })
+        .map(|(c, n, _)| (*c, n.clone()))
+        .collect();
     let mut extra_starts = Vec::new();
     for what in &starts {
         let other = match what {
@@ -461,6 +474,7 @@ pub fn problem(spec: ProblemSpec, setup: &Setup) -> Result<Problem, String> {
         emg_norms,
         components: system.components.iter().map(|c| c.name.clone()).collect(),
         base: base_settings,
+        base_inputs,
         targets,
         extra_starts,
         start_sets: start_sets.iter().map(|(c, f)| format!("{c}={}", f.display())).collect(),
@@ -509,9 +523,14 @@ impl Combine {
 /// on top of that component's base values.
 pub fn best_parameter_set(problem: &Problem, x: &[f64], component: &str, name: &str) -> ParameterSet {
     // the base holds a scenario's parameter sets, then its `[set]` values: a later value of a
-    // name replaces an earlier one, as when they are applied
+    // name replaces an earlier one, as when they are applied; an input's start value is the
+    // scenario's, not the set's
     let mut values: Vec<(String, f64)> = Vec::new();
-    let named = problem.base.iter().map(|(c, n, v)| (*c, n, *v)).chain(
+    let parameters = problem
+        .base
+        .iter()
+        .filter(|(c, n, _)| !problem.base_inputs.iter().any(|(ic, i)| ic == c && i == n));
+    let named = parameters.map(|(c, n, v)| (*c, n, *v)).chain(
         problem
             .targets
             .iter()
