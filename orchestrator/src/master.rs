@@ -11,7 +11,7 @@
 use crate::fmu::{FmuError, Instance, SavedState};
 use crate::scenario::{Schedule, Scheme};
 use crate::system::{Port, System};
-use fmi2_model_description::{BaseType, Causality};
+use fmi2_model_description::Causality;
 
 /// A failure during a run: when, and the FMU's own words.
 #[derive(Debug, Clone, PartialEq)]
@@ -215,30 +215,32 @@ impl Master {
         for (ci, comp) in system.components.iter().enumerate() {
             let mut inst = comp.fmu.instantiate(&comp.name).map_err(|e| fmu_error(t0, e))?;
             inst.setup_experiment(t0, config.stop).map_err(|e| fmu_error(t0, e))?;
-            for (c, name, value) in settings.iter().filter(|s| s.0 == ci) {
-                let _ = c;
+            // the settings, then each scheduled input at its schedule's value at the start: the
+            // FMU initializes from them
+            let mut starts = Vec::new();
+            for (_, name, value) in settings.iter().filter(|s| s.0 == ci) {
                 let v = comp.fmu.variable(name).map_err(|e| fmu_error(t0, e))?;
-                let vr = [v.value_reference];
-                let r = match v.base_type() {
-                    Some(BaseType::Real) => inst.set_real(&vr, &[*value]),
-                    Some(BaseType::Integer) => inst.set_integer(&vr, &[*value as i32]),
-                    Some(BaseType::Boolean) => inst.set_boolean(&vr, &[*value != 0.0]),
-                    _ => {
-                        return Err(err(format!(
-                            "{}.{name}: only Real, Integer and Boolean can be set",
-                            comp.name
-                        )))
-                    }
+                let Some(port) = Port::of(v) else {
+                    return Err(err(format!(
+                        "{}.{name}: only Real, Integer and Boolean can be set",
+                        comp.name
+                    )));
                 };
-                r.map_err(|e| fmu_error(t0, e))?;
+                starts.push((port, v.value_reference, *value));
             }
-            // a scheduled input starts at its schedule's value: the FMU initializes from it
-            for (_, vr, port, schedule) in resolved.iter().filter(|s| s.0 == ci) {
-                let (vr, x) = ([*vr], schedule.value(t0));
+            starts.extend(
+                resolved
+                    .iter()
+                    .filter(|s| s.0 == ci)
+                    .map(|(_, vr, port, schedule)| (*port, *vr, schedule.value(t0))),
+            );
+            for (port, vr, x) in starts {
+                // an Integer setting is integral already (`values::for_variable`); a schedule's
+                // value is rounded, as at every step
                 let r = match port {
-                    Port::Real => inst.set_real(&vr, &[x]),
-                    Port::Integer => inst.set_integer(&vr, &[x.round() as i32]),
-                    Port::Boolean => inst.set_boolean(&vr, &[x != 0.0]),
+                    Port::Real => inst.set_real(&[vr], &[x]),
+                    Port::Integer => inst.set_integer(&[vr], &[x.round() as i32]),
+                    Port::Boolean => inst.set_boolean(&[vr], &[x != 0.0]),
                 };
                 r.map_err(|e| fmu_error(t0, e))?;
             }

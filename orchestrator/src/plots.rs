@@ -767,18 +767,12 @@ pub fn compare(a: &Path, b: &Path, out: &Path, shade: &[(f64, f64)]) -> Result<P
 /// body's signals.
 pub fn plot_run(dir: &Path, reference: Option<&Path>, shade: &[(f64, f64)]) -> Result<Vec<PathBuf>, String> {
     register_font()?;
-    let s = Signals::read_run(dir)?;
-    let summary = std::fs::read_to_string(dir.join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
+    let summary = crate::signals::read_run_summary(dir);
+    let s = Signals::read_run_with(dir, &summary)?;
     // the cycles from the run's scoring window on
-    let from = summary
-        .as_ref()
-        .and_then(|v| v["metrics"]["window_start"].as_f64())
-        .unwrap_or(2.0);
-    let tracking: Vec<SpeedTracking> = summary
-        .and_then(|v| serde_json::from_value(v["metrics"]["speed_tracking"].clone()).ok())
-        .unwrap_or_default();
+    let from = summary["metrics"]["window_start"].as_f64().unwrap_or(2.0);
+    let tracking: Vec<SpeedTracking> =
+        serde_json::from_value(summary["metrics"]["speed_tracking"].clone()).unwrap_or_default();
     if s.time.len() < 2 {
         return Err(format!("{}: too few samples to plot", dir.display()));
     }

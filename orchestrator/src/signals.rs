@@ -5,6 +5,15 @@ use crate::signal_writer::SignalFormat;
 use std::collections::HashMap;
 use std::path::Path;
 
+/// A run folder's `summary.json` (`Null` when it has none or it does not parse: a run killed
+/// before writing it).
+pub fn read_run_summary(folder: &Path) -> serde_json::Value {
+    std::fs::read_to_string(folder.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or_default()
+}
+
 /// Points per gait cycle in every resampled cycle.
 pub const N: usize = 100;
 
@@ -82,10 +91,11 @@ impl Signals {
     /// A run folder's signals (the file its `summary.json` names, else `signals.csv` or
     /// `signals.arrows`, whichever it holds), with the body weight the summary records.
     pub fn read_run(folder: &Path) -> Result<Signals, String> {
-        let summary: serde_json::Value = std::fs::read_to_string(folder.join("summary.json"))
-            .ok()
-            .and_then(|t| serde_json::from_str(&t).ok())
-            .unwrap_or_default();
+        Self::read_run_with(folder, &read_run_summary(folder))
+    }
+
+    /// The same with the folder's summary already read ([`read_run_summary`]).
+    pub fn read_run_with(folder: &Path, summary: &serde_json::Value) -> Result<Signals, String> {
         let named = summary["signals"]
             .as_str()
             .map(|n| folder.join(n))

@@ -15,6 +15,11 @@ fn root() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
 }
 
+/// The human reference kinematics (Winter) the runs are judged against.
+fn reference_file() -> PathBuf {
+    root().join("data/gait/kinematics_winter_normal_cadence.csv")
+}
+
 fn committed_scenario(name: &str) -> Scenario {
     Scenario::read(&root().join(format!("scenarios/{name}.toml"))).unwrap()
 }
@@ -32,7 +37,7 @@ fn run_scenario(name: &str, duration: Option<f64>) -> Signals {
             &std::env::var_os("GAIT_FMU_DIR")
                 .map(PathBuf::from)
                 .unwrap_or_else(|| root().join("target/fmu")),
-            &root().join("data/gait/kinematics_winter_normal_cadence.csv"),
+            &reference_file(),
         ),
         out: out.clone(),
         force: true,
@@ -77,7 +82,7 @@ fn both_experiments_run_one_cpg_parameter_set() {
 /// draws) and S_kin 0.765 against 0.75.
 #[test]
 fn normal_walks_like_the_seed() {
-    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let reference = Reference::read(&reference_file()).unwrap();
     let emg = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
     let long = run_scenario("normal", Some(8.0));
     let to8 = metrics(&long, &reference, &emg, 2.0, &[]).unwrap();
@@ -124,7 +129,7 @@ fn normal_walks_like_the_seed() {
 /// searched value moved ±0.3 % (8 of 8 random draws), in the harness whose trolley brakes.
 #[test]
 fn freezing_stops_and_restarts_like_the_seed() {
-    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let reference = Reference::read(&reference_file()).unwrap();
     let s = run_scenario("freezing", None);
     // the harness may hold the silent body during the freeze (and 1 s after it)
     let m = metrics(&s, &reference, &[], 2.0, &[(3.0, 7.0)]).unwrap();
@@ -161,7 +166,7 @@ fn freezing_stops_and_restarts_like_the_seed() {
 #[test]
 fn each_requested_speed_is_walked_with_one_parameter_set() {
     use orchestrator::metrics::scenario_metrics;
-    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let reference = Reference::read(&reference_file()).unwrap();
     let speeds = ["0.8", "1.0", "1.3", "1.6"];
     let sets: Vec<PathBuf> = speeds
         .iter()
@@ -202,7 +207,7 @@ fn each_requested_speed_is_walked_with_one_parameter_set() {
 #[test]
 fn a_stepped_request_is_followed_without_a_fall() {
     use orchestrator::metrics::scenario_metrics;
-    let reference = Reference::read(&root().join("data/gait/kinematics_winter_normal_cadence.csv")).unwrap();
+    let reference = Reference::read(&reference_file()).unwrap();
     let sc = committed_scenario("speed-steps");
     assert_eq!(
         sc.parameters["cpg"].canonicalize().unwrap(),

@@ -18,6 +18,7 @@
 //! Equations, connections and defaults: `shared/design/cpg.md`, restated in the docs of each
 //! module. Use [`Network::new`] and [`Network::step`]; no FMI involved.
 
+mod lag;
 pub mod network;
 pub mod params;
 pub mod reflex;

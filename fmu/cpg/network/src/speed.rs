@@ -28,6 +28,7 @@
 //!
 //! With the layer off (the default) the network is the one without it, bit for bit.
 
+use crate::lag::first_order;
 use crate::params::ParamError;
 use crate::reflex::ReflexParams;
 use serde::{Deserialize, Serialize};
@@ -71,16 +72,6 @@ pub struct SpeedState {
     pub integral: f64,
 }
 
-/// One exact step of a first-order low-pass of time constant `tau` (0: the input) from `x`
-/// towards `input`.
-fn follow(x: f64, input: f64, tau: f64, dt: f64) -> f64 {
-    if tau <= 0.0 {
-        input
-    } else {
-        input + (x - input) * (-dt / tau).exp()
-    }
-}
-
 impl SpeedState {
     /// At the request `requested` and the pelvis speed `forward_speed`.
     pub fn new(requested: f64, forward_speed: f64) -> SpeedState {
@@ -94,8 +85,8 @@ impl SpeedState {
     /// After a step of `dt` s at the pelvis speed `forward_speed` and the request `requested`;
     /// `hold` in [0, 1] is the share of the step the integral pauses (the tonic block).
     pub fn step(self, p: &SpeedParams, requested: f64, forward_speed: f64, hold: f64, dt: f64) -> SpeedState {
-        let request = follow(self.request, requested, p.request_tau, dt);
-        let measured = follow(self.measured, forward_speed, p.tau, dt);
+        let request = first_order(self.request, requested, p.request_tau, dt);
+        let measured = first_order(self.measured, forward_speed, p.tau, dt);
         let e = request - measured;
         let integral = (self.integral + (1.0 - hold) * p.lean_ki * e * dt).clamp(-p.lean_max, p.lean_max);
         SpeedState {

@@ -95,11 +95,7 @@ pub fn target(reflex: &ReflexParams, mlr_theta: f64) -> f64 {
 
 /// The block b after a step of `dt` s from `b` towards `target` (= 1 − the gate).
 pub fn follow(p: &TonicParams, b: f64, target: f64, dt: f64) -> f64 {
-    if p.tau <= 0.0 {
-        target
-    } else {
-        target + (b - target) * (-dt / p.tau).exp()
-    }
+    crate::lag::first_order(b, target, p.tau, dt)
 }
 
 #[cfg(test)]

@@ -43,6 +43,17 @@ fn record(
         .collect()
 }
 
+/// Every output over `steps` steps of a network built at `inputs(0)`, step k taking `inputs(k)`.
+fn outputs_over(p: Params, steps: usize, inputs: impl Fn(usize) -> Inputs) -> Vec<Outputs> {
+    let mut net = Network::new(p, &inputs(0)).unwrap();
+    (0..steps)
+        .map(|k| {
+            net.step(&inputs(k), DT).unwrap();
+            *net.outputs()
+        })
+        .collect()
+}
+
 fn params_with(f: impl FnOnce(&mut Params)) -> Params {
     let mut p = Params::default();
     f(&mut p);
@@ -720,15 +731,7 @@ fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
         knee_angle: [0.3; 2],
         ..right_foot_load(0.6)
     };
-    let run = |p: Params, theta: &dyn Fn(usize) -> f64| {
-        let mut net = Network::new(p, &walking(theta(0))).unwrap();
-        (0..3000)
-            .map(|k| {
-                net.step(&walking(theta(k)), DT).unwrap();
-                *net.outputs()
-            })
-            .collect::<Vec<_>>()
-    };
+    let run = |p: Params, theta: &dyn Fn(usize) -> f64| outputs_over(p, 3000, |k| walking(theta(k)));
     // walking (θ = 0): the layer changes nothing, bit for bit
     assert_eq!(run(p, &|_| 0.0), run(tonic, &|_| 0.0));
     // frozen from step 1000 to 2000: the seed's layer goes silent, the tonic one holds the soleus
@@ -773,15 +776,7 @@ fn the_speed_layer_changes_nothing_at_its_reference_and_pushes_off_harder_for_a_
         i.mlr_speed = requested;
         i
     };
-    let run = |p: Params, requested: f64| {
-        let mut net = Network::new(p, &inputs(requested)).unwrap();
-        (0..100)
-            .map(|_| {
-                net.step(&inputs(requested), DT).unwrap();
-                *net.outputs()
-            })
-            .collect::<Vec<_>>()
-    };
+    let run = |p: Params, requested: f64| outputs_over(p, 100, |_| inputs(requested));
     // requested = the reference = the speed walked: the set's own reflexes, bit for bit
     assert_eq!(run(p, 1.2), run(layer, 1.2));
     // off, the request reaches nothing
