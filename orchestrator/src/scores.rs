@@ -25,6 +25,18 @@ pub mod must_hold {
     pub const STOP: f64 = 2.0;
     /// freezing: mean speed over the run's last 3 s after the restart (m/s), at least
     pub const RESTART_SPEED: f64 = 0.7;
+
+    /// Issue 23's freeze that stands (`freezing`, the default harness with a free trolley).
+    pub mod standing {
+        /// below 0.1 m/s this long after the command (s), at most
+        pub const STOP: f64 = 1.5;
+        /// the harness' mean share of the body weight over 4-7 s, at most
+        pub const HARNESS: f64 = 0.15;
+        /// how far any heel or toe marker moves over 4-7 s (m), at most
+        pub const FEET: f64 = 0.02;
+        /// mean speed over 9-12 s (m/s), at least
+        pub const RESTART_SPEED: f64 = 0.8;
+    }
 }
 
 /// A smooth one-sided limit: 1 on the allowed side of `limit`, then 1/(1 + (distance/`scale`)²).
@@ -159,22 +171,54 @@ pub const STANDING_STOP: Hinge = Hinge::at_most(1.4, 0.5);
 pub const STANDING_HARNESS: Hinge = Hinge::at_most(0.12, 0.05);
 pub const STANDING_FEET: Hinge = Hinge::at_most(0.015, 0.05);
 pub const STANDING_RESTART: Hinge = Hinge::at_least(0.85, 0.2);
+/// A body must stand on its muscles at a moderate effort, not stiffened against its joint stops
+/// by every muscle at once: the mean excitation of the 16 CPG outputs over the window (the
+/// stopping steps included), and the run's mean joint-limit torque (N·m). Without them the first
+/// search for a freeze that stands found one with the hip flexors and the soleus saturated, the
+/// knees locked on their stops (109 N·m), that no other harness let stand.
+pub const STANDING_EFFORT: Hinge = Hinge::at_most(0.3, 0.15);
+pub const STANDING_LIMITS: Hinge = Hinge::at_most(10.0, 20.0);
 
 /// A freeze that stands on its own feet (issue 23) as a score in [0, 1], staged: a run that
-/// falls scores 0.1·(t_survived/T)³ alone (the checks of a body on the floor say nothing), one
-/// that does not 0.1 + 0.9 × the product of, per window, h(t_stop; 1.4 s, 0.5 s) · h(harness share; 0.12, 0.05) ·
+/// falls before its last freeze window ends scores 0.1·(t_survived/T)³ alone (the checks of a
+/// body on the floor say nothing); one that stands through it 0.1 + 0.9·W·(1/4 + 3/4·R), W the
+/// product of, per window, h(t_stop; 1.4 s, 0.5 s) · h(harness share; 0.12, 0.05) ·
 /// h(feet motion; 1.5 cm, 5 cm) over the standing part of the window
-/// ([`crate::metrics::STANDING_AFTER`] on), times the restart h(−v̄; −0.85 m/s, 0.2 m/s), v̄ the
-/// mean speed over the run's last 3 s. A window without the harness or feet signals scores 0.
-pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64) -> f64 {
-    if m.fell {
+/// ([`crate::metrics::STANDING_AFTER`] on), with `effort` also · h(mean excitation over the
+/// window; 0.3, 0.15) per window and h(τ̄; 10 N·m, 20 N·m) of the run's mean joint-limit torque
+/// τ̄; R the restart h(−v̄; −0.85 m/s, 0.2 m/s), v̄ the mean speed over the run's last 3 s, and 0
+/// after a fall. A freeze that stands is worth a
+/// quarter even when the restart fails: with the whole score behind the restart, a body that
+/// stepped on through the freeze and kept walking outscored one that stopped, stood and fell
+/// at the restart, and a search stayed with the first (`docs/standing-freeze.md`). A window
+/// without the harness or feet signals scores 0.
+pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool) -> f64 {
+    let last_window_end = m.freezes.last().map_or(f64::INFINITY, |f| f.window.1);
+    if m.fell && m.time_survived < last_window_end {
         return 0.1 * alive;
     }
     let window = |f: &FreezeMetrics, t_stop: f64| match (f.standing_harness_share, f.standing_feet_motion) {
-        (Some(h), Some(feet)) => STANDING_STOP.of(t_stop) * STANDING_HARNESS.of(h) * STANDING_FEET.of(feet),
+        (Some(h), Some(feet)) => {
+            STANDING_STOP.of(t_stop)
+                * STANDING_HARNESS.of(h)
+                * STANDING_FEET.of(feet)
+                * if effort {
+                    STANDING_EFFORT.of(f.mean_excitation_in_window)
+                } else {
+                    1.0
+                }
+        }
         _ => 0.0,
     };
-    freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| 0.1 + 0.9 * windows * restart)
+    freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| {
+        let restart = if m.fell { 0.0 } else { restart };
+        let limits = if effort {
+            STANDING_LIMITS.of(m.mean_limit_torque)
+        } else {
+            1.0
+        };
+        0.1 + 0.9 * windows * limits * (0.25 + 0.75 * restart)
+    })
 }
 
 /// The product over a run's freeze windows of `window(its metrics, t_stop)`, and `restart` of the
@@ -293,6 +337,9 @@ pub enum Objective {
     /// a freeze that stands (issue 23, with the tonic postural layer) by its must-holds alone
     /// ([`standing_freeze_must_hold`]); a walk as under `checks`
     StandingFreeze,
+    /// the same, the posture also by its effort and joint-limit torque
+    /// ([`STANDING_EFFORT`], [`STANDING_LIMITS`])
+    StandingFreezeEffort,
     /// the requested walking speeds reached (issue 23, with the speed layer) by their
     /// must-holds alone ([`speed_tracking_must_hold`])
     SpeedTracking,
@@ -440,6 +487,7 @@ impl Score {
             | Objective::Checks
             | Objective::Physiological
             | Objective::StandingFreeze
+            | Objective::StandingFreezeEffort
             | Objective::SpeedTracking
             | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
@@ -472,8 +520,13 @@ impl Score {
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, survive)
         } else if freezing && objective == Objective::StandingFreeze {
-            standing_freeze_must_hold(m, alive)
-        } else if matches!(objective, Objective::Checks | Objective::StandingFreeze) {
+            standing_freeze_must_hold(m, alive, false)
+        } else if freezing && objective == Objective::StandingFreezeEffort {
+            standing_freeze_must_hold(m, alive, true)
+        } else if matches!(
+            objective,
+            Objective::Checks | Objective::StandingFreeze | Objective::StandingFreezeEffort
+        ) {
             walk_must_hold(m, survive, steps)
         } else if objective == Objective::SpeedTracking {
             speed_tracking_must_hold(m, alive)

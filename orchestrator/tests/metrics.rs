@@ -449,10 +449,29 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
         ..GaitMetrics::default()
     };
     let of = |m: &GaitMetrics| Score::under(Objective::StandingFreeze, m, 12.0).total;
-    // every check held with its margin, however loud the muscles that hold the posture
+    // every check held with its margin
     assert_eq!(of(&frozen(1.2, standing.clone())), 1.0);
-    // each check one scale past its margin halves the part above the 0.1 a survivor gets
+    // with effort, a posture stiffened by every muscle at once, or leaning on the joint stops,
+    // is worth half; without, the same
+    let with_effort = |m: &GaitMetrics| Score::under(Objective::StandingFreezeEffort, m, 12.0).total;
+    assert_eq!(with_effort(&frozen(1.2, standing.clone())), 1.0);
+    let stiff = FreezeMetrics {
+        mean_excitation_in_window: 0.45,
+        ..standing.clone()
+    };
     let half = 0.1 + 0.9 * 0.5;
+    assert!(
+        (with_effort(&frozen(1.2, stiff.clone())) - half).abs() < 1e-12,
+        "co-contracting"
+    );
+    assert_eq!(of(&frozen(1.2, stiff)), 1.0);
+    let propped = GaitMetrics {
+        mean_limit_torque: 30.0,
+        ..frozen(1.2, standing.clone())
+    };
+    assert!((with_effort(&propped) - half).abs() < 1e-12, "on the joint stops");
+    assert_eq!(of(&propped), 1.0);
+    // each check one scale past its margin halves the part above the 0.1 a survivor gets
     assert!((of(&frozen(1.9, standing.clone())) - half).abs() < 1e-12, "slow stop");
     let hanging = FreezeMetrics {
         standing_harness_share: Some(0.17),
@@ -471,14 +490,31 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
         final_speed: 0.65,
         ..standing.clone()
     };
-    assert!((of(&frozen(1.2, stuck)) - half).abs() < 1e-12, "no restart");
-    // a fall scores by the time it came alone: at 6 s of 12, 0.1 · (1/2)³
+    // the restart is three quarters of the part above 0.1: half a restart leaves 5/8 of it
+    assert!(
+        (of(&frozen(1.2, stuck)) - (0.1 + 0.9 * 0.625)).abs() < 1e-12,
+        "no restart"
+    );
+    // a fall in the window scores by the time it came alone: at 6 s of 12, 0.1 · (1/2)³
     let fell = GaitMetrics {
         fell: true,
         time_survived: 6.0,
         ..frozen(1.2, standing.clone())
     };
     assert!((of(&fell) - 0.0125).abs() < 1e-12);
+    // a fall at the restart keeps the stand's quarter, and beats stepping on through the freeze
+    let fell_at_restart = GaitMetrics {
+        fell: true,
+        time_survived: 8.0,
+        ..frozen(1.2, standing.clone())
+    };
+    assert!((of(&fell_at_restart) - (0.1 + 0.9 * 0.25)).abs() < 1e-12);
+    let stepping_on = FreezeMetrics {
+        time_to_stop: None,
+        standing_feet_motion: Some(3.8),
+        ..standing.clone()
+    };
+    assert!(of(&frozen(4.0, stepping_on)) < of(&fell_at_restart));
     // a window without the harness or feet signals holds nothing
     let blind = FreezeMetrics {
         standing_feet_motion: None,
@@ -489,6 +525,10 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
     assert_eq!(
         Objective::from_str("standing-freeze", false),
         Ok(Objective::StandingFreeze)
+    );
+    assert_eq!(
+        Objective::from_str("standing-freeze-effort", false),
+        Ok(Objective::StandingFreezeEffort)
     );
 }
 

@@ -41,7 +41,8 @@ fn unpack(ssp: &Path, into: &Path) {
 #[test]
 fn the_packed_freezing_scenario_alone_runs_exactly_as_the_scenario() {
     let dir = tempfile::tempdir().unwrap();
-    let mut sc = Scenario::read(&root().join("scenarios/freezing.toml")).unwrap();
+    // the seed's silent freeze, whose excitations show the command at once
+    let mut sc = Scenario::read(&root().join("scenarios/freezing-seed.toml")).unwrap();
     sc.duration = 3.5; // through the freeze command at 3 s
     let setup = Setup::given(&root().join("system/SystemStructure.ssd"), &fmu_dir(), &reference());
     let ssp = dir.path().join("freezing.ssp");

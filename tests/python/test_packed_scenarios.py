@@ -73,7 +73,9 @@ def libcosim_pelvis(ssp, times):
     return np.array(out)
 
 
-@pytest.mark.parametrize("scenario", ["normal", "freezing"])
+# `freezing-seed`, not `freezing`: the freeze that stands restarts only marginally, and under
+# libcosim's own master it stops and stands but falls after stepping off (docs/standing-freeze.md)
+@pytest.mark.parametrize("scenario", ["normal", "freezing-seed"])
 def test_a_packed_scenario_runs_unchanged_in_libcosim(scenario, tmp_path):
     ssp = pack(scenario, tmp_path)
     if scenario == "normal":

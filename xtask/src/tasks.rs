@@ -41,23 +41,30 @@ pub fn main_job() -> Result<()> {
             .args(["run", scenario, "--force"])
             .current_dir(root()))?;
     }
-    run(Command::new(&gait)
-        .args(["compare", "out/normal", "out/freezing"])
-        .current_dir(root()))?;
     for scenario in EXTENSION_SCENARIOS {
         run(Command::new(&gait)
             .args(["run", scenario, "--force"])
             .current_dir(root()))?;
     }
+    run(Command::new(&gait)
+        .args(["compare", "out/normal", "out/freezing"])
+        .current_dir(root()))?;
     Ok(())
 }
 
-/// The extensions' scenarios the main job shows beside the seed's: speed from the drive.
-const EXTENSION_SCENARIOS: [&str; 1] = ["speed-steps"];
+/// The extensions' scenarios the main job shows beside the seed's: the freeze that stands on
+/// its own feet, speed from the drive.
+const EXTENSION_SCENARIOS: [&str; 2] = ["freezing", "speed-steps"];
 
 /// The seed's experiments, with the full controller and with the seed's own: the main job runs
 /// them, and their signals are the checksums a refactoring must keep.
-const SEED_SCENARIOS: [&str; 5] = ["normal", "freezing", "seed-normal", "seed-standing", "seed-freezing"];
+const SEED_SCENARIOS: [&str; 5] = [
+    "normal",
+    "freezing-seed",
+    "seed-normal",
+    "seed-standing",
+    "seed-freezing",
+];
 
 /// Where the signals' checksums are recorded (`sha256  scenario` per line).
 const CHECKSUMS: &str = "docs/signal-checksums.txt";

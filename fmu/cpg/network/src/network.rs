@@ -235,8 +235,9 @@ pub struct Network {
     last_step: f64,
     /// Reflex inputs of the latest steps, newest first.
     history: VecDeque<Sample>,
-    /// The tonic layer's block b ([`crate::tonic`]).
+    /// The tonic layer's block b and its stance lock ([`crate::tonic`]).
     block: f64,
+    locked: bool,
     /// The speed layer's measured speed and integral ([`crate::speed`]).
     speed: SpeedState,
     outputs: Outputs,
@@ -291,6 +292,7 @@ impl Network {
             last_step: 0.0,
             history: VecDeque::from([Sample::of(inputs)]),
             block: tonic::target(&params.reflex, inputs.mlr_theta),
+            locked: false,
             speed: SpeedState::new(inputs.mlr_speed, inputs.forward_speed),
             outputs: Outputs::default(),
         };
@@ -357,6 +359,14 @@ impl Network {
         }
         self.time += dt;
         self.block = tonic::follow(&p.tonic, self.block, tonic::target(&p.reflex, inputs.mlr_theta), dt);
+        let was_locked = self.locked;
+        self.locked = p.tonic.enabled && tonic::lock(&p.tonic, self.locked, self.block, inputs.forward_speed);
+        if was_locked && !self.locked && p.tonic.lead_front {
+            // the restart's first swing is the front leg's: it counts as the trailing stance
+            let front = if inputs.ankle_x[0] >= inputs.ankle_x[1] { 0 } else { 1 };
+            self.legs[front].since = self.time - 1.0;
+            self.legs[1 - front].since = self.time;
+        }
         if p.speed.enabled {
             self.speed = self
                 .speed
@@ -365,7 +375,7 @@ impl Network {
         for side in 0..2 {
             let load = self.load[side][0] + self.load[side][1];
             let other = self.legs[1 - side];
-            let touchdown = self.legs[side].update(&p.stance, load, self.time, other.stance);
+            let touchdown = self.legs[side].update(&p.stance, load, self.time, other.stance, self.locked);
             // a touchdown just after the other leg's (both feet loaded at once) is the second of
             // the pair: half a period on, with `reset.contra`
             let second = p.stance.reset_contra && other.stance && self.time - other.since < p.stance.dwell;
@@ -434,7 +444,10 @@ impl Network {
                 load: loads[side],
                 other_load: loads[other],
                 stance: stance[side],
-                trailing: stance[side] && stance[other] && self.legs[side].since < self.legs[other].since,
+                trailing: stance[side]
+                    && stance[other]
+                    && self.legs[side].since < self.legs[other].since
+                    && !self.locked,
                 stumble: self.legs[side].stumble,
             };
             out[side] = reflex::leg_drive(p, &signals);
@@ -442,11 +455,27 @@ impl Network {
         out
     }
 
-    /// Tonic drive of both legs, after the block b.
+    /// The posture's weight: the block b; with the stance lock on, only once it holds (until
+    /// then the reflexes in full make the stopping steps), and at least 1/2 while it holds
+    /// (the gait initiation after the block has fallen, [`tonic::lock`]).
+    fn posture(&self) -> f64 {
+        let t = &self.params.tonic;
+        if t.lock_speed <= 0.0 {
+            self.block
+        } else if self.locked {
+            self.block.max(0.5)
+        } else {
+            0.0
+        }
+    }
+
+    /// Tonic drive of both legs, after the posture's weight.
     fn tonic_drive(&self) -> [[[f64; 2]; 4]; 2] {
         let p = &self.params;
         let [hip, knee, ankle] = [0, 1, 2].map(|k| self.delayed(p.reflex.delay[k]));
-        let b = self.block;
+        let b = self.posture();
+        // the gait initiation: as the block falls, the centre of mass is led forward
+        let tp = tonic::initiation(&p.tonic, self.block);
         [0, 1].map(|side| {
             let signals = PosturalSignals {
                 com_offset: ankle.com_x - 0.5 * (ankle.ankle_x[0] + ankle.ankle_x[1]),
@@ -456,7 +485,7 @@ impl Network {
                 lean: -hip.trunk_pitch,
                 lean_rate: -hip.trunk_pitch_speed,
             };
-            tonic::leg_drive(&p.tonic, &signals).map(|h| h.map(|t| b * t))
+            tonic::leg_drive(&tp, &signals).map(|h| h.map(|t| b * t))
         })
     }
 
@@ -469,16 +498,21 @@ impl Network {
             // `tonic.tau`, so that the step under way can catch the body) down to the share
             // `tonic.reflex` they keep while blocked; else they are gated at once
             let g = if p.tonic.enabled {
-                1.0 - self.block * (1.0 - p.tonic.reflex)
+                1.0 - self.posture() * (1.0 - p.tonic.reflex)
             } else {
                 reflex::gate(&p.reflex, inputs.mlr_theta)
             };
             // the speed layer moves the reflexes' speed levers towards the requested speed
-            let legs = if p.speed.enabled {
-                self.reflex_drive(&speed::modulate(&p.speed, &p.reflex, &self.speed))
+            let mut reflex = if p.speed.enabled {
+                speed::modulate(&p.speed, &p.reflex, &self.speed)
             } else {
-                self.reflex_drive(&p.reflex)
+                p.reflex
             };
+            // the tonic layer's stopping step
+            if p.tonic.enabled {
+                reflex = tonic::modulate(&p.tonic, &reflex, self.block);
+            }
+            let legs = self.reflex_drive(&reflex);
             (
                 legs.map(|l| l.group.map(|h| h.map(|r| g * r))),
                 legs.map(|l| g * l.bfsh),
@@ -539,8 +573,10 @@ impl Network {
                     o.mn[side][c][x] = mn;
                     o.ia[side][c][x] = ia[c][x];
                     let own = cp.w_m * mn + reflex[c][x];
-                    // BFSH gets none of the tonic drive: it would flex the knee the vasti hold
-                    let e = p.gain[c][x] * tonic.map_or(own, |t| own + t[side][c][x]);
+                    // the tonic drive is a pathway of its own, not scaled by the walk's group
+                    // gains (a group silent in the walk, as the soleus, still holds the posture);
+                    // BFSH gets none of it: it would flex the knee the vasti hold
+                    let e = p.gain[c][x] * own + tonic.map_or(0.0, |t| t[side][c][x]);
                     o.excitation[side][c][x] = e.clamp(0.0, 1.0);
                     if (c, x) == (KNEE, FLEX) {
                         // BFSH is no gastrocnemius: it takes only the share bfsh_gas of the

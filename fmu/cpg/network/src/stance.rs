@@ -91,8 +91,18 @@ impl LegPhase {
     }
 
     /// Update at time `t` with the leg's filtered load and whether the other leg is in stance;
-    /// true at a touchdown.
-    pub fn update(&mut self, p: &StanceParams, load: f64, t: f64, other_stance: bool) -> bool {
+    /// true at a touchdown. While `locked` ([`crate::tonic::lock`]) a stance leg does not lift
+    /// off and a swing leg counts as standing at once (its swing reflexes end, so that it comes
+    /// down beside the other), without a touchdown.
+    pub fn update(&mut self, p: &StanceParams, load: f64, t: f64, other_stance: bool, locked: bool) -> bool {
+        if locked {
+            self.stumble = false;
+            if !self.stance {
+                self.stance = true;
+                self.since = t;
+            }
+            return false;
+        }
         let min = if self.stance { p.dwell } else { p.dwell.max(p.swing_min) };
         let early = t - self.since < min;
         self.stumble = early && !self.stance && load > p.load_on;
@@ -121,17 +131,17 @@ mod tests {
         let p = StanceParams::default();
         let mut leg = LegPhase::initial(&p, 0.0);
         assert!(!leg.stance);
-        assert!(leg.update(&p, 0.5, 1.0, true), "touchdown");
+        assert!(leg.update(&p, 0.5, 1.0, true, false), "touchdown");
         // a bounce within the dwell time does not lift the leg off
-        assert!(!leg.update(&p, 0.0, 1.1, true));
+        assert!(!leg.update(&p, 0.0, 1.1, true, false));
         assert!(leg.stance);
         // between the thresholds nothing changes
-        assert!(!leg.update(&p, 0.07, 1.2, true));
+        assert!(!leg.update(&p, 0.07, 1.2, true, false));
         assert!(leg.stance);
-        assert!(!leg.update(&p, 0.0, 1.2, true));
+        assert!(!leg.update(&p, 0.0, 1.2, true, false));
         assert!(!leg.stance, "lift-off");
-        assert!(!leg.update(&p, 0.5, 1.3, true), "dwell after lift-off");
-        assert!(leg.update(&p, 0.5, 1.36, true));
+        assert!(!leg.update(&p, 0.5, 1.3, true, false), "dwell after lift-off");
+        assert!(leg.update(&p, 0.5, 1.36, true, false));
     }
 
     #[test]
@@ -141,21 +151,40 @@ mod tests {
             ..StanceParams::default()
         };
         let mut leg = LegPhase::initial(&p, 0.5);
-        assert!(!leg.update(&p, 0.0, 1.0, true), "lift-off");
+        assert!(!leg.update(&p, 0.0, 1.0, true, false), "lift-off");
         assert!(!leg.stance && !leg.stumble);
         // past the dwell time but before swing_min: the toes catch the ground
-        assert!(!leg.update(&p, 0.5, 1.2, true));
+        assert!(!leg.update(&p, 0.5, 1.2, true, false));
         assert!(!leg.stance && leg.stumble);
-        assert!(!leg.update(&p, 0.0, 1.25, true));
+        assert!(!leg.update(&p, 0.0, 1.25, true, false));
         assert!(!leg.stumble, "clear of the ground again");
         // once swing_min has passed, a load is the touchdown
-        assert!(leg.update(&p, 0.5, 1.31, true));
+        assert!(leg.update(&p, 0.5, 1.31, true, false));
         assert!(leg.stance && !leg.stumble);
         // without swing_min the same load at 0.2 s is a touchdown
         let p = StanceParams::default();
         let mut leg = LegPhase::initial(&p, 0.5);
-        leg.update(&p, 0.0, 1.0, true);
-        assert!(leg.update(&p, 0.5, 1.2, true));
+        leg.update(&p, 0.0, 1.0, true, false);
+        assert!(leg.update(&p, 0.5, 1.2, true, false));
+    }
+
+    #[test]
+    fn a_locked_leg_stands_whatever_its_load() {
+        let p = StanceParams::default();
+        let mut leg = LegPhase::initial(&p, 0.5);
+        // unloaded and past the dwell: locked, it does not lift off
+        assert!(!leg.update(&p, 0.0, 1.0, true, true));
+        assert!(leg.stance);
+        // a swing leg in the air is brought into stance, without a touchdown
+        leg.update(&p, 0.0, 1.1, true, false);
+        assert!(!leg.stance);
+        assert!(!leg.update(&p, 0.0, 1.2, true, true), "no touchdown (no phase reset)");
+        assert!(leg.stance && leg.since == 1.2);
+        // released, an unloaded leg lifts off again once its dwell has passed
+        assert!(!leg.update(&p, 0.0, 1.21, true, false));
+        assert!(leg.stance, "dwell");
+        leg.update(&p, 0.0, 1.4, true, false);
+        assert!(!leg.stance);
     }
 
     #[test]
@@ -167,13 +196,13 @@ mod tests {
             };
             let mut leg = LegPhase::initial(&p, 0.5);
             // unloaded while the other leg swings: it stays in stance under the rule
-            leg.update(&p, 0.0, 1.0, false);
+            leg.update(&p, 0.0, 1.0, false, false);
             assert_eq!(leg.stance, keep_one);
             // and lifts off as soon as the other stands
-            leg.update(&p, 0.0, 1.001, true);
+            leg.update(&p, 0.0, 1.001, true, false);
             assert!(!leg.stance);
             // touchdowns are not held back
-            assert!(leg.update(&p, 0.5, 1.2, false));
+            assert!(leg.update(&p, 0.5, 1.2, false, false));
         }
     }
 }

@@ -25,7 +25,35 @@
 //! so that the step under way at the freeze can still catch the moving body, down to the share
 //! k_r (`tonic.reflex`) they keep while blocked, and take over again at the restart. The CPG's
 //! PF neurons see θMLR·(1 − r·(1 − b)): the share r (`tonic.rhythm_lag`) of the block comes as
-//! the posture rises, the rest at once (r = 0: as in the seed).
+//! the posture rises, the rest at once (r = 0: as in the seed). T is added to the excitation
+//! after the walk's group gains (`gain.*`), as a pathway of its own: a group the walk keeps
+//! silent still holds the posture.
+//!
+//! Momentum stops no body by posture alone: at 1.1–1.3 m/s ½v² is more than vaulting over a
+//! stiff leg costs. Two rules let the step under way at the command stop it, as a human stops
+//! by placing the last step ahead of the centre of mass' capture point (Hof, Gazendam &
+//! Sinke 2005, "The condition for dynamic stability", J Biomech 38, and the stopping steps of
+//! Jian, Winter et al. 1993, "Trajectory of the body COG and COP during initiation and
+//! termination of gait", Gait Posture 1):
+//! - the stopping steps: the swing-leg placement's speed gain c_v of the reflex layer rises by
+//!   b·c_s (`tonic.stop_gain`), so that a faster body steps further ahead; the stance reflexes'
+//!   trunk-lean reference moves back by b·λ_s (`tonic.stop_lean`), so that the stance hips
+//!   brake, and the push-off (SOL and GAS force feedback) falls to 1 − b·k_p of itself
+//!   (`tonic.stop_push`), as in the last steps of a stop (Jian et al. 1993);
+//! - the stance lock: once the block is up (b ≥ 1/2) and the body slower than v_l
+//!   (`tonic.lock_speed`), both legs count as standing: no stance leg lifts off, a swing leg
+//!   loses its swing reflexes and comes down beside the other, and none counts as trailing (no
+//!   swing initiation), so that both feet stay planted; it lets go as the block falls below 1/2
+//!   at the restart. With the lock on, the posture (T and the reflexes' handover down to k_r)
+//!   comes only once the lock holds: until then the reflexes in full make the stopping steps.
+//!
+//! Gait initiation from the stand is the anticipatory postural adjustment of Crenna & Frigo 1991
+//! ("A motor programme for the initiation of forward-oriented movements in humans", J Physiol
+//! 437) and Jian et al. 1993: the soleus falls silent and tibialis anterior pulls the body
+//! forward over the feet before the first swing. As the block falls at the restart, the ankle
+//! strategy's reference moves ahead by (1 − b)·d_go (`tonic.go_lead`), and with v_go > 0
+//! (`tonic.go_speed`) the lock, and with it the posture at a weight of at least 1/2, holds until
+//! the body moves forward faster than v_go; then the walk's reflexes take the first step.
 //!
 //! With the layer off (the default) the network is the one without it, bit for bit.
 
@@ -57,6 +85,24 @@ pub struct TonicParams {
     pub hip_ref: f64,
     /// Tonic level S_T per `[cpg][half]`.
     pub level: [[f64; 2]; 4],
+    /// The stopping step: c_s (rad per m/s), added to the swing-leg placement's speed gain as
+    /// b·c_s, so that the step under way at the command lands further ahead of a moving body.
+    pub stop_gain: f64,
+    /// The stopping steps' braking: the trunk-lean reference of the stance reflexes moved back
+    /// by b·λ_s (rad), and the push-off (SOL and GAS force feedback) scaled by 1 − b·k_p.
+    pub stop_lean: f64,
+    pub stop_push: f64,
+    /// The stance lock: v_l (m/s, 0 = off). Once the block is up (b ≥ 1/2) and the body slower
+    /// than v_l, both legs count as standing and none as trailing, until the block falls below 1/2.
+    pub lock_speed: f64,
+    /// At the lock's release the front leg (the ankle further ahead) takes the first swing:
+    /// it counts as the trailing stance leg. Else the leg whose stance began first does.
+    pub lead_front: bool,
+    /// Gait initiation: the ankle strategy's reference moves ahead by (1 − b)·d_go (m) as the
+    /// block falls, and a lock holds past the block's fall until the body is faster than v_go
+    /// (m/s; 0 = the lock lets go with the block).
+    pub go_lead: f64,
+    pub go_speed: f64,
 }
 
 /// What the layer reads of one leg (each at its joint's delay) and of the body.
@@ -86,6 +132,41 @@ pub fn leg_drive(p: &TonicParams, s: &PosturalSignals) -> [[f64; 2]; 4] {
     t[HIP2][EXT] += pos(trunk);
     t[HIP1][FLEX] += pos(-trunk);
     t
+}
+
+/// The reflex values while the block is `b`: the stopping steps (module docs).
+pub fn modulate(p: &TonicParams, reflex: &ReflexParams, b: f64) -> ReflexParams {
+    let push = 1.0 - b * p.stop_push;
+    ReflexParams {
+        swing_speed_gain: reflex.swing_speed_gain + b * p.stop_gain,
+        trunk_ref: reflex.trunk_ref - b * p.stop_lean,
+        sol_force: reflex.sol_force * push,
+        gas_force: reflex.gas_force * push,
+        ..*reflex
+    }
+}
+
+/// Whether the stance lock holds after a step: it latches on once the block is up and the body
+/// slower than `lock_speed`, and lets go when the block falls below 1/2 and the body is faster
+/// than `go_speed`.
+pub fn lock(p: &TonicParams, locked: bool, b: f64, forward_speed: f64) -> bool {
+    if p.lock_speed <= 0.0 {
+        return false;
+    }
+    if b >= 0.5 {
+        locked || forward_speed < p.lock_speed
+    } else {
+        locked && p.go_speed > 0.0 && forward_speed <= p.go_speed
+    }
+}
+
+/// The layer's values during the gait initiation at block `b`: the ankle strategy's reference
+/// moved ahead by (1 − b)·`go_lead`.
+pub fn initiation(p: &TonicParams, b: f64) -> TonicParams {
+    TonicParams {
+        ankle_ref: p.ankle_ref + (1.0 - b) * p.go_lead,
+        ..*p
+    }
 }
 
 /// What the block b follows: 1 − the reflex layer's descending gate at this θMLR.
@@ -129,7 +210,82 @@ mod tests {
             hip_kd: 0.3,
             hip_ref: 0.05,
             level: [[0.0; 2]; 4],
+            stop_gain: 0.0,
+            stop_lean: 0.0,
+            stop_push: 0.0,
+            lock_speed: 0.0,
+            lead_front: false,
+            go_lead: 0.0,
+            go_speed: 0.0,
         }
+    }
+
+    #[test]
+    fn the_stopping_steps_place_further_ahead_lean_back_and_push_less_with_the_block() {
+        let p = TonicParams {
+            stop_gain: 0.2,
+            stop_lean: 0.1,
+            stop_push: 0.8,
+            ..gains()
+        };
+        let r = ReflexParams::default();
+        assert_eq!(modulate(&p, &r, 0.0), r);
+        let m = modulate(&p, &r, 0.5);
+        assert!((m.swing_speed_gain - (r.swing_speed_gain + 0.1)).abs() < 1e-15);
+        assert!((m.trunk_ref - (r.trunk_ref - 0.05)).abs() < 1e-15);
+        assert!((m.sol_force - 0.6 * r.sol_force).abs() < 1e-15);
+        assert!((m.gas_force - 0.6 * r.gas_force).abs() < 1e-15);
+        let back = ReflexParams {
+            swing_speed_gain: r.swing_speed_gain,
+            trunk_ref: r.trunk_ref,
+            sol_force: r.sol_force,
+            gas_force: r.gas_force,
+            ..m
+        };
+        assert_eq!(back, r, "nothing else moves");
+    }
+
+    #[test]
+    fn the_stance_lock_latches_when_blocked_and_slow_and_lets_go_with_the_block() {
+        let p = TonicParams {
+            lock_speed: 0.3,
+            ..gains()
+        };
+        assert!(!lock(&p, false, 0.4, 0.0), "block not yet up");
+        assert!(!lock(&p, false, 1.0, 0.5), "still too fast");
+        assert!(lock(&p, false, 1.0, 0.2));
+        assert!(lock(&p, true, 1.0, 0.5), "latched: a rock forward does not release it");
+        assert!(!lock(&p, true, 0.49, 0.0), "the block falls: released");
+        assert!(!lock(&gains(), false, 1.0, -1.0), "off at lock_speed 0");
+        // with a go speed, the lock outlasts the block until the body moves off
+        let p = TonicParams { go_speed: 0.2, ..p };
+        assert!(lock(&p, true, 0.1, 0.1), "initiating");
+        assert!(!lock(&p, true, 0.1, 0.25), "off it goes");
+        assert!(
+            !lock(&p, false, 0.1, 0.0),
+            "an unlocked body is not locked by the block's fall"
+        );
+    }
+
+    #[test]
+    fn the_gait_initiation_leads_the_centre_of_mass_forward_as_the_block_falls() {
+        let p = TonicParams {
+            go_lead: 0.1,
+            ..gains()
+        };
+        assert_eq!(initiation(&p, 1.0), p, "frozen: no lead");
+        let go = initiation(&p, 0.25);
+        assert!((go.ankle_ref - (p.ankle_ref + 0.075)).abs() < 1e-15);
+        // the centre of mass at the old reference now lags the new one: TA pulls it forward
+        let t = leg_drive(
+            &go,
+            &PosturalSignals {
+                com_offset: p.ankle_ref,
+                ..upright()
+            },
+        );
+        assert!((t[ANKLE][FLEX] - 2.0 * 0.075).abs() < 1e-12);
+        assert_eq!(t[ANKLE][EXT], 0.0);
     }
 
     #[test]

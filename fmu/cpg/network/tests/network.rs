@@ -759,6 +759,87 @@ fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
 }
 
 #[test]
+fn the_stance_lock_stands_both_legs_while_frozen_and_slow_and_holds_until_the_body_moves_off() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.gate_theta = 1.0;
+    p.tonic = TonicParams {
+        enabled: true,
+        lock_speed: 0.3,
+        level: [[0.0; 2], [0.0; 2], [0.0; 2], [0.0, 0.3]],
+        ..p.tonic
+    };
+    // the walk keeps the soleus silent (gain 0): the tonic drive is a pathway of its own
+    p.gain[ANKLE][EXT] = 0.0;
+    let freeze = |k: usize| if (100..1000).contains(&k) { 5.0 } else { 0.0 };
+    let inputs = |speed: f64| {
+        move |k: usize| Inputs {
+            mlr_theta: freeze(k),
+            forward_speed: speed,
+            ..right_foot_load(0.6)
+        }
+    };
+    let stance = |o: &Outputs| o.stance;
+    // moving at 0.5 m/s the lock never comes: the left foot, unloaded, swings throughout
+    let moving = outputs_over(p, 1200, inputs(0.5));
+    assert!(moving.iter().all(|o| stance(o) == [1.0, 0.0]));
+    assert_eq!(
+        moving[900].excitation[LEFT][ANKLE][EXT], 0.0,
+        "no posture before the lock"
+    );
+    // slow: frozen, both legs stand, the silent soleus holds the posture; the lock lets go with
+    // the block, and the unloaded leg swings again
+    let slow = outputs_over(p, 1200, inputs(0.1));
+    assert_eq!(stance(&slow[50]), [1.0, 0.0]);
+    assert_eq!(stance(&slow[101]), [1.0, 1.0]);
+    assert_eq!(stance(&slow[999]), [1.0, 1.0]);
+    assert!((slow[900].excitation[LEFT][ANKLE][EXT] - 0.3).abs() < 1e-12);
+    assert_eq!(stance(&slow[1199]), [1.0, 0.0]);
+    // with a go speed the lock outlasts the freeze until the body moves off
+    let mut go = p;
+    go.tonic.go_speed = 0.2;
+    let standing = outputs_over(go, 1200, inputs(0.1));
+    assert_eq!(stance(&standing[1199]), [1.0, 1.0]);
+    assert!(
+        standing[1199].excitation[LEFT][ANKLE][EXT] >= 0.15,
+        "the posture at half weight at least"
+    );
+    let off = outputs_over(go, 1200, |k| Inputs {
+        forward_speed: if k < 1000 { 0.1 } else { 0.25 },
+        ..inputs(0.1)(k)
+    });
+    assert_eq!(stance(&off[1199]), [1.0, 0.0]);
+}
+
+#[test]
+fn with_lead_front_the_front_leg_takes_the_first_swing_at_the_locks_release() {
+    let mut p = Params::default();
+    p.reflex.enabled = true;
+    p.reflex.gate_theta = 1.0;
+    p.reflex.swing_init = 0.2;
+    p.tonic = TonicParams {
+        enabled: true,
+        lock_speed: 0.3,
+        ..p.tonic
+    };
+    // both feet loaded, the left 30 cm ahead; frozen over steps 100-499, still
+    let inputs = |k: usize| Inputs {
+        mlr_theta: if (100..500).contains(&k) { 5.0 } else { 0.0 },
+        ankle_x: [0.0, 0.3],
+        ..feet_load(0.6, 0.6)
+    };
+    let swing_init = |p: Params| {
+        let o = outputs_over(p, 700, inputs);
+        o[699].reflex[LEFT][HIP1][FLEX] - o[699].reflex[RIGHT][HIP1][FLEX]
+    };
+    // without the rule neither leg's stance began first: none is trailing
+    assert_eq!(swing_init(p), 0.0);
+    let mut front = p;
+    front.tonic.lead_front = true;
+    assert!((swing_init(front) - 0.2).abs() < 1e-12, "{}", swing_init(front));
+}
+
+#[test]
 fn the_speed_layer_changes_nothing_at_its_reference_and_pushes_off_harder_for_a_faster_request() {
     let p = reflexes_alone();
     let mut layer = p;
