@@ -197,26 +197,20 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool) -> f
     if m.fell && m.time_survived < last_window_end {
         return 0.1 * alive;
     }
+    // the effort hinges, or 1 without them
+    let effort_of = |h: Hinge, x: f64| if effort { h.of(x) } else { 1.0 };
     let window = |f: &FreezeMetrics, t_stop: f64| match (f.standing_harness_share, f.standing_feet_motion) {
         (Some(h), Some(feet)) => {
             STANDING_STOP.of(t_stop)
                 * STANDING_HARNESS.of(h)
                 * STANDING_FEET.of(feet)
-                * if effort {
-                    STANDING_EFFORT.of(f.mean_excitation_in_window)
-                } else {
-                    1.0
-                }
+                * effort_of(STANDING_EFFORT, f.mean_excitation_in_window)
         }
         _ => 0.0,
     };
     freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| {
         let restart = if m.fell { 0.0 } else { restart };
-        let limits = if effort {
-            STANDING_LIMITS.of(m.mean_limit_torque)
-        } else {
-            1.0
-        };
+        let limits = effort_of(STANDING_LIMITS, m.mean_limit_torque);
         0.1 + 0.9 * windows * limits * (0.25 + 0.75 * restart)
     })
 }

@@ -362,9 +362,10 @@ impl Network {
         let was_locked = self.locked;
         self.locked = p.tonic.enabled && tonic::lock(&p.tonic, self.locked, self.block, inputs.forward_speed);
         if was_locked && !self.locked && p.tonic.lead_front {
-            // the restart's first swing is the front leg's: it counts as the trailing stance
+            // the restart's first swing is the front leg's: it counts as the trailing stance,
+            // one that began long ago (as a leg's first phase does, `LegPhase::initial`)
             let front = if inputs.ankle_x[0] >= inputs.ankle_x[1] { 0 } else { 1 };
-            self.legs[front].since = self.time - 1.0;
+            self.legs[front].since = f64::NEG_INFINITY;
             self.legs[1 - front].since = self.time;
         }
         if p.speed.enabled {

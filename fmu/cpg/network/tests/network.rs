@@ -712,11 +712,17 @@ fn reflex_drive_reaches_the_excitation_with_its_delay_and_gate() {
     assert_eq!(net.outputs().excitation[RIGHT][ANKLE][EXT], 0.0);
 }
 
-#[test]
-fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
+/// The reflex layer on, gated off fully at θMLR = 1: the tonic layer's tests freeze with it.
+fn reflexes_gated_at_one() -> Params {
     let mut p = Params::default();
     p.reflex.enabled = true;
     p.reflex.gate_theta = 1.0;
+    p
+}
+
+#[test]
+fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
+    let p = reflexes_gated_at_one();
     let mut tonic = p;
     tonic.tonic = TonicParams {
         enabled: true,
@@ -760,9 +766,7 @@ fn the_tonic_layer_holds_the_posture_only_while_the_rhythm_is_blocked() {
 
 #[test]
 fn the_stance_lock_stands_both_legs_while_frozen_and_slow_and_holds_until_the_body_moves_off() {
-    let mut p = Params::default();
-    p.reflex.enabled = true;
-    p.reflex.gate_theta = 1.0;
+    let mut p = reflexes_gated_at_one();
     p.tonic = TonicParams {
         enabled: true,
         lock_speed: 0.3,
@@ -813,9 +817,7 @@ fn the_stance_lock_stands_both_legs_while_frozen_and_slow_and_holds_until_the_bo
 
 #[test]
 fn with_lead_front_the_front_leg_takes_the_first_swing_at_the_locks_release() {
-    let mut p = Params::default();
-    p.reflex.enabled = true;
-    p.reflex.gate_theta = 1.0;
+    let mut p = reflexes_gated_at_one();
     p.reflex.swing_init = 0.2;
     p.tonic = TonicParams {
         enabled: true,
