@@ -232,8 +232,11 @@ impl<'a> Episode<'a> {
         let names: Vec<String> = (0..master.system.components.len())
             .flat_map(|c| master.output_names(c))
             .collect();
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-        let mut time = Vec::new();
+        // every row of the scoring window, reserved at once: growing 444 columns by doubling
+        // copied each of them a dozen times and held up to twice the memory
+        let rows = scenario.steps() + 1;
+        let mut columns: Vec<Vec<f64>> = (0..names.len()).map(|_| Vec::with_capacity(rows)).collect();
+        let mut time = Vec::with_capacity(rows);
         let record = |m: &Master, columns: &mut Vec<Vec<f64>>, time: &mut Vec<f64>| {
             time.push(m.time());
             let mut k = 0;

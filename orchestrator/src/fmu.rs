@@ -190,16 +190,12 @@ fn file_uri(path: &Path) -> String {
 impl Fmu {
     /// Load `path` (an .fmu): extracted once per content into the cache ([`crate::fmu_cache`]),
     /// its linux64 binary loaded.
-    pub fn load(path: &Path) -> Result<Fmu, FmuError> {
-        let name = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let shown = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| load_error(&shown, format!("cannot open the FMU: {e}")))?;
+    /// The archive's extracted folder in the cache, by its content (made if missing).
+    fn extract(path: &Path, name: &str, shown: &str) -> Result<std::path::PathBuf, FmuError> {
+        let bytes = std::fs::read(path).map_err(|e| load_error(shown, format!("cannot open the FMU: {e}")))?;
         let mut archive = zip::ZipArchive::new(std::io::Cursor::new(&bytes[..]))
-            .map_err(|e| load_error(&shown, format!("not a zip archive: {e}")))?;
-        let dir = crate::fmu_cache::extracted(&bytes, &name, |into| {
+            .map_err(|e| load_error(shown, format!("not a zip archive: {e}")))?;
+        crate::fmu_cache::extracted(&bytes, name, |into| {
             // name the folder: a full disk shows here as a bare "i/o error"
             archive.extract(into).map_err(|e| {
                 let cause = match &e {
@@ -209,7 +205,23 @@ impl Fmu {
                 format!("cannot extract into {}: {cause}", into.display())
             })
         })
-        .map_err(|e| load_error(&shown, e))?;
+        .map_err(|e| load_error(shown, e))
+    }
+
+    pub fn load(path: &Path) -> Result<Fmu, FmuError> {
+        let name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let shown = path.display().to_string();
+        let dir = match crate::fmu_cache::known(path) {
+            Some(dir) => dir,
+            None => {
+                let dir = Self::extract(path, &name, &shown)?;
+                crate::fmu_cache::remember(path, &dir);
+                dir
+            }
+        };
         let md_file = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_file)
             .map_err(|e| load_error(&shown, format!("cannot read {}: {e}", md_file.display())))?;

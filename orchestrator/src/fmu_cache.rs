@@ -3,7 +3,8 @@
 //! 6 s run). The cache is `$GAIT_FMU_CACHE`, else `$XDG_CACHE_HOME/gait/fmu`, else
 //! `~/.cache/gait/fmu`. An entry is extracted into a private folder and renamed into place whole,
 //! so a reader never sees a half (two processes racing both extract; the first rename wins).
-//! Entries unused for [`KEEP_DAYS`] are removed when another is added.
+//! Entries unused for [`KEEP_DAYS`] are removed when another is added. An archive file seen
+//! before is found by its stamp (length, mtime, inode; [`known`]) without being read again.
 
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
@@ -74,6 +75,69 @@ pub fn extracted_in(
     Ok(entry)
 }
 
+/// Where the stamps of archives seen before are kept (one small file per archive path).
+const STAMPS: &str = ".stamps";
+
+/// What identifies an archive's content without reading it: its length, modification time (ns)
+/// and inode, as build tools take a file's mtime for its content.
+fn stamp_of(archive: &Path) -> Option<String> {
+    use std::os::unix::fs::MetadataExt;
+    let m = std::fs::metadata(archive).ok()?;
+    Some(format!("{} {} {} {}", m.len(), m.mtime(), m.mtime_nsec(), m.ino()))
+}
+
+/// The stamp file of an archive path in `cache`.
+fn stamp_file(cache: &Path, archive: &Path) -> Option<PathBuf> {
+    let path = std::fs::canonicalize(archive).ok()?;
+    let key: String = Sha256::digest(path.as_os_str().as_encoded_bytes())
+        .iter()
+        .take(8)
+        .map(|b| format!("{b:02x}"))
+        .collect();
+    Some(cache.join(STAMPS).join(key))
+}
+
+/// The extracted folder of the archive file `archive`, without reading it, when the archive
+/// is unchanged since [`remember_in`] noted it (same length, mtime and inode): hashing 14.5 MB
+/// of body.fmu on every start cost about as much as the rest of the start-up.
+pub fn known_in(cache: &Path, archive: &Path) -> Option<PathBuf> {
+    let noted = std::fs::read_to_string(stamp_file(cache, archive)?).ok()?;
+    let (stamp, entry) = noted.trim_end().rsplit_once(' ')?;
+    if stamp != stamp_of(archive)? || entry.contains('/') {
+        return None;
+    }
+    let entry = cache.join(entry);
+    entry.join(COMPLETE).is_file().then(|| {
+        touch(&entry.join(COMPLETE));
+        entry
+    })
+}
+
+/// Note that the archive file `archive`, as it is now, is extracted in `entry` (a folder of
+/// `cache`). Best effort: without the note the next start hashes the archive again.
+pub fn remember_in(cache: &Path, archive: &Path, entry: &Path) {
+    let (Some(file), Some(stamp), Some(name)) = (
+        stamp_file(cache, archive),
+        stamp_of(archive),
+        entry.file_name().and_then(|n| n.to_str()),
+    ) else {
+        return;
+    };
+    if std::fs::create_dir_all(cache.join(STAMPS)).is_ok() {
+        crate::files::write_atomically_unsynced(&file, format!("{stamp} {name}\n").as_bytes()).ok();
+    }
+}
+
+/// [`known_in`] in the cache folder.
+pub fn known(archive: &Path) -> Option<PathBuf> {
+    known_in(&folder(), archive)
+}
+
+/// [`remember_in`] in the cache folder.
+pub fn remember(archive: &Path, entry: &Path) {
+    remember_in(&folder(), archive, entry)
+}
+
 fn touch(file: &Path) {
     if let Ok(f) = std::fs::File::options().append(true).open(file) {
         f.set_modified(SystemTime::now()).ok();
@@ -86,7 +150,7 @@ fn prune(cache: &Path, keep: &Path) {
     let Ok(entries) = std::fs::read_dir(cache) else { return };
     for e in entries.flatten() {
         let path = e.path();
-        if path == keep || !path.is_dir() {
+        if path == keep || !path.is_dir() || e.file_name() == STAMPS {
             continue;
         }
         let stamp = path.join(COMPLETE);
@@ -127,5 +191,31 @@ mod tests {
             .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
             .collect();
         assert_eq!(names.len(), 2, "{names:?}");
+    }
+
+    #[test]
+    fn an_unchanged_archive_is_found_without_reading_it_and_a_changed_one_is_not() {
+        let dir = tempfile::tempdir().unwrap();
+        let cache = dir.path().join("cache");
+        let archive = dir.path().join("m.fmu");
+        std::fs::write(&archive, b"one").unwrap();
+        assert_eq!(known_in(&cache, &archive), None, "nothing noted yet");
+        let entry = extracted_in(&cache, b"one", "m", |into| {
+            std::fs::write(into.join("x"), "x").map_err(|e| e.to_string())
+        })
+        .unwrap();
+        remember_in(&cache, &archive, &entry);
+        assert_eq!(known_in(&cache, &archive), Some(entry.clone()));
+        // new content of the same length: the mtime (or the inode) differs
+        std::thread::sleep(Duration::from_millis(20));
+        std::fs::write(&archive, b"two").unwrap();
+        assert_eq!(known_in(&cache, &archive), None);
+        // an entry that is gone is not found either
+        remember_in(&cache, &archive, &entry);
+        std::fs::remove_dir_all(&entry).unwrap();
+        assert_eq!(known_in(&cache, &archive), None);
+        // the stamps survive pruning
+        prune(&cache, &cache.join("none"));
+        assert!(cache.join(STAMPS).is_dir());
     }
 }

@@ -141,13 +141,17 @@ impl Outputs {
     }
 }
 
-/// Buffers for one call per type, reused every step.
+/// Buffers for one call per type, reused every step: the values written (refilled each call),
+/// and those read (their own, so that they keep their length).
 #[derive(Debug, Default)]
 struct Scratch {
     writes: ByType,
     real: Vec<f64>,
     integer: Vec<i32>,
     boolean: Vec<bool>,
+    read_real: Vec<f64>,
+    read_integer: Vec<i32>,
+    read_boolean: Vec<bool>,
 }
 
 pub struct Master {
@@ -169,6 +173,15 @@ pub struct Master {
     scratch: Scratch,
     /// wall time inside each component's FMI calls (set, step, get), for the benchmark
     fmu_seconds: Vec<f64>,
+}
+
+/// The first `n` entries of a read buffer the components share, grown when too short and never
+/// shrunk: resizing it to each component's length in turn zeroed it on every step.
+fn grown<T: Copy>(buffer: &mut Vec<T>, n: usize, zero: T) -> &mut [T] {
+    if buffer.len() < n {
+        buffer.resize(n, zero);
+    }
+    &mut buffer[..n]
 }
 
 fn fmu_error(t: f64, e: FmuError) -> RunError {
@@ -343,23 +356,23 @@ impl Master {
         let s = &mut self.scratch;
         let fail = |e| fmu_error(t, e);
         if !reads.real.vrs.is_empty() {
-            s.real.resize(reads.real.vrs.len(), 0.0);
-            inst.get_real(&reads.real.vrs, &mut s.real).map_err(fail)?;
-            for (&p, &x) in reads.real.positions.iter().zip(&s.real) {
+            let got = grown(&mut s.read_real, reads.real.vrs.len(), 0.0);
+            inst.get_real(&reads.real.vrs, got).map_err(fail)?;
+            for (&p, &x) in reads.real.positions.iter().zip(&*got) {
                 out[p] = x;
             }
         }
         if !reads.integer.vrs.is_empty() {
-            s.integer.resize(reads.integer.vrs.len(), 0);
-            inst.get_integer(&reads.integer.vrs, &mut s.integer).map_err(fail)?;
-            for (&p, &x) in reads.integer.positions.iter().zip(&s.integer) {
+            let got = grown(&mut s.read_integer, reads.integer.vrs.len(), 0);
+            inst.get_integer(&reads.integer.vrs, got).map_err(fail)?;
+            for (&p, &x) in reads.integer.positions.iter().zip(&*got) {
                 out[p] = x as f64;
             }
         }
         if !reads.boolean.vrs.is_empty() {
-            s.boolean.resize(reads.boolean.vrs.len(), false);
-            inst.get_boolean(&reads.boolean.vrs, &mut s.boolean).map_err(fail)?;
-            for (&p, &x) in reads.boolean.positions.iter().zip(&s.boolean) {
+            let got = grown(&mut s.read_boolean, reads.boolean.vrs.len(), false);
+            inst.get_boolean(&reads.boolean.vrs, got).map_err(fail)?;
+            for (&p, &x) in reads.boolean.positions.iter().zip(&*got) {
                 out[p] = x as u8 as f64;
             }
         }

@@ -35,11 +35,14 @@ pub fn mot(s: &Signals, name: &str) -> Option<String> {
     .unwrap();
     let header: Vec<&str> = std::iter::once("time").chain(COORDINATES.iter().map(|c| c.0)).collect();
     writeln!(out, "{}", header.join("\t")).unwrap();
+    // numbers as in signals.csv: ryu's shortest form that reads back to the same value
+    let mut number = ryu::Buffer::new();
     for i in 0..n {
-        write!(out, "{}", s.time[i]).unwrap();
+        out.push_str(number.format(s.time[i]));
         for (c, (_, _, angle)) in cols.iter().zip(&COORDINATES) {
             let v = if *angle { c[i] * deg } else { c[i] };
-            write!(out, "\t{v}").unwrap();
+            out.push('\t');
+            out.push_str(number.format(v));
         }
         out.push('\n');
     }

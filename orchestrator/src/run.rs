@@ -181,7 +181,7 @@ impl<'a, P: FnMut(u64, u64)> RecordingSink<'a, P> {
             "did not finish: the run was still going at t = {} s (a killed process leaves this)",
             master.time()
         ));
-        self.summary.write(self.out)
+        self.summary.write_provisional(self.out)
     }
 }
 
@@ -287,10 +287,18 @@ pub fn run(scenario: &Scenario, opts: &RunOptions, progress: impl FnMut(u64, u64
 }
 
 impl Summary {
-    /// `summary.json` in `out`, replaced atomically.
+    /// `summary.json` in `out`, replaced atomically and synced to disk.
     pub fn write(&self, out: &Path) -> Result<(), String> {
+        self.replace(out, crate::files::write_atomically)
+    }
+
+    /// As [`Summary::write`], unsynced: a running run's summary, which the next one supersedes.
+    fn write_provisional(&self, out: &Path) -> Result<(), String> {
+        self.replace(out, crate::files::write_atomically_unsynced)
+    }
+
+    fn replace(&self, out: &Path, write: fn(&Path, &[u8]) -> std::io::Result<()>) -> Result<(), String> {
         let json = serde_json::to_string_pretty(self).expect("summary serializes");
-        crate::files::write_atomically(&out.join("summary.json"), json.as_bytes())
-            .map_err(|e| format!("writing the summary: {e}"))
+        write(&out.join("summary.json"), json.as_bytes()).map_err(|e| format!("writing the summary: {e}"))
     }
 }

@@ -191,6 +191,12 @@ public:
             integ->setReturnEveryInternalStep(false);
         }
         system.realize(state, Stage::Acceleration);
+        // the planar joint and the pins have q̇ = u: the operator loop relies on it
+        Vector probe(NQ), probeDot;
+        for (int i = 0; i < NQ; ++i) probe[i] = 1.5 + i;
+        matter.multiplyByN(state, false, probe, probeDot);
+        for (int i = 0; i < NQ; ++i)
+            if (probeDot[i] != probe[i]) throw std::logic_error("the body's mobilizers must have q̇ = u");
     }
 
     // what the force element refers to comes first, so it outlives the system
@@ -210,7 +216,8 @@ public:
     double net[NQ] = {0};
     bool netFresh = false;
     // storage the loop reuses from step to step
-    Vector scratchU, scratchQdot, scratchApplied, scratchResidual, noUdot;
+    Vector scratchU, scratchQdot, scratchApplied, scratchResidual, zeroUdot;
+    Vector_<SpatialVec> scratchGravity;
     std::vector<double> scratchZ, scratchRate, scratchSlope;
     State state;  // the current state while `fresh`, else the integrator holds it
     bool fresh = true;
@@ -231,8 +238,9 @@ public:
     // Simbody's SemiExplicitEulerIntegrator needs 0.1 ms steps and spends more in its stepping
     // machinery than in the dynamics; this is the scheme of MuJoCo's "implicitfast".
     //
-    // Per step Simbody realizes positions and velocities only, the force model is called
-    // directly, and Simbody's inverse-dynamics operator gives the net generalized force
+    // Per step Simbody realizes the tree's position and velocity kinematics only (not the
+    // stages), the force model is called directly, q̇ = u (checked at construction), and
+    // Simbody's inverse-dynamics operator gives the net generalized force
     // f − c(q, u) = −residual(u̇ = 0) with gravity as its body forces: the articulated-body
     // inertias and the forward dynamics of a realization to accelerations are never needed,
     // since M comes from the force model's kinematics. Method 7 keeps that realization
@@ -289,9 +297,15 @@ public:
             double un[NQ], dq[NQ];
             copyOut(s.getU(), 0, NQ, un);
             for (int i = 0; i < NQ; ++i) un[i] += b[i];
-            copyIn(un, NQ, u, 0);
-            matter.multiplyByN(s, false, u, qdot);
-            copyOut(qdot, 0, NQ, dq);
+            if (realizedLoop) {
+                copyIn(un, NQ, u, 0);
+                matter.multiplyByN(s, false, u, qdot);
+                copyOut(qdot, 0, NQ, dq);
+            } else {
+                // q̇ = N(q)·u with N = I (checked when the system is built); multiplyByN needs
+                // the Position stage, which the operator loop no longer realizes
+                std::copy(un, un + NQ, dq);
+            }
             for (int i = 0; i < NQ; ++i) dq[i] *= h;
             const std::vector<double>& Ru = custom->rateSpeed;
             const std::vector<double>& Rq = custom->ratePosition;
@@ -325,17 +339,46 @@ public:
     }
 
     // The force model at `s` and Simbody's net generalized force f − c(q, u) into `net`.
+    // Simbody realizes the tree's position and velocity kinematics only, what its
+    // inverse-dynamics operator reads, not the Time, Position and Velocity stages of every
+    // subsystem: the stage machinery (and its cache lookups' dynamic casts) cost as much as the
+    // kinematics. Force::Gravity needs the Position stage, so its body forces come from
+    // `gravityForces`, the same arithmetic on the same kinematics.
     void evaluateNet(State& s) {
-        system.realize(s, Stage::Velocity);
+        matter.realizePositionKinematics(s);
+        matter.realizeVelocityKinematics(s);
         double gen[NQ];
         custom->evaluate(s, gen);
         Vector& applied = scratchApplied;
         applied.resize(NQ);
         copyIn(gen, NQ, applied, 0);
-        matter.calcResidualForceIgnoringConstraints(s, applied, gravity.getBodyForces(s), noUdot, scratchResidual);
+        // a zero-length u̇ makes the operator allocate zeros on every call
+        if (zeroUdot.size() != NQ) {
+            zeroUdot.resize(NQ);
+            zeroUdot = 0;
+        }
+        matter.calcResidualForceIgnoringConstraints(s, applied, gravityForces(s), zeroUdot, scratchResidual);
         copyOut(scratchResidual, 0, NQ, net);
         for (double& x : net) x = -x;
         netFresh = true;
+    }
+
+    // Force::Gravity's body forces (Simbody 3.7's GravityImpl::ensureForceCacheValid, term for
+    // term, so the results are the same bits) from the position kinematics alone: m·g at each
+    // body's mass centre, as a spatial force at the body origin in Ground.
+    const Vector_<SpatialVec>& gravityForces(const State& s) {
+        const Vec3 g = gravity.getMagnitude(s) * gravity.getDownDirection(s);
+        const int nb = matter.getNumBodies();
+        scratchGravity.resize(nb);
+        scratchGravity[0] = SpatialVec(Vec3(0), Vec3(0));  // Ground
+        for (MobilizedBodyIndex mbx(1); mbx < nb; ++mbx) {
+            const MobilizedBody& mobod = matter.getMobilizedBody(mbx);
+            const MassProperties& mprops = mobod.getBodyMassProperties(s);
+            const Vec3 p_CB_G = mobod.getBodyTransform(s).R() * mprops.getMassCenter();
+            const Vec3 F_CB_G = mprops.getMass() * g;
+            scratchGravity[mbx] = SpatialVec(p_CB_G % F_CB_G, F_CB_G);
+        }
+        return scratchGravity;
     }
 };
 

@@ -1,6 +1,6 @@
 //! The cxx bridge between the Rust FMU and the Simbody system (`src/body_system.cpp`).
 
-use body_model::body::{BodyModel, Linearization};
+use body_model::body::{BodyModel, Linearization, NMUSCLES};
 use body_model::kinematics::NQ;
 use std::sync::Arc;
 
@@ -208,20 +208,19 @@ impl ForceModel {
         match (lin_out, linearization.as_ref()) {
             (Some([damping, slope, speed, position]), Some(lin)) => {
                 copy_rows(&lin.damping, damping);
-                copy_rows(&lin.rate_speed, speed);
-                copy_rows(&lin.rate_position, position);
+                // an activation's rows of ∂ż/∂u and ∂ż/∂q are zero (the step skips them): only
+                // the other states' rows are copied and checked
+                let rows = NMUSCLES.min(lin.rate_speed.len());
+                copy_rows(&lin.rate_speed[rows..], &mut speed[rows * NQ..]);
+                copy_rows(&lin.rate_position[rows..], &mut position[rows * NQ..]);
                 slope.copy_from_slice(&lin.rate_slope);
                 // the activation rates and slopes depend on the excitations: a reused evaluation
                 // had others (a fresh one computed them with these)
                 if reuse {
                     BodyModel::activation_rates_and_slopes(excitation, z, zdot, slope);
                 }
-                if !damping
-                    .iter()
-                    .chain(&*slope)
-                    .chain(&*speed)
-                    .chain(&*position)
-                    .all(|x| x.is_finite())
+                let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
+                if !(finite(damping) && finite(slope) && finite(&speed[rows * NQ..]) && finite(&position[rows * NQ..]))
                 {
                     return false;
                 }

@@ -212,8 +212,8 @@ impl Simulation {
 
     /// Write every output for the state `s` (the one the system holds now).
     fn write_outputs(&self, s: &SavedBody, v: &mut Values) {
-        let q: [f64; NQ] = s.q.clone().try_into().expect("9 coordinates");
-        let u: [f64; NQ] = s.u.clone().try_into().expect("9 speeds");
+        let q: [f64; NQ] = s.q.as_slice().try_into().expect("9 coordinates");
+        let u: [f64; NQ] = s.u.as_slice().try_into().expect("9 speeds");
         let rep = {
             let last = self.last.lock().unwrap_or_else(|e| e.into_inner());
             // bit-equal state: the recorded muscle results are exactly what a report computes

@@ -288,12 +288,7 @@ pub(crate) unsafe fn get_typed<M: Model, T>(
     with::<M>(c, call, |i| {
         let vrs = slice(call, "vr", vr, n)?;
         let out = slice_mut(call, "value", out, n)?;
-        let mut tmp = vec![0.0; n];
-        i.get(call, ty, vrs, &mut tmp)?;
-        for (o, x) in out.iter_mut().zip(tmp) {
-            *o = convert(x);
-        }
-        Ok(())
+        i.get_into(call, ty, vrs, out, convert)
     })
 }
 
@@ -308,8 +303,8 @@ pub(crate) unsafe fn set_typed<M: Model, T: Copy>(
 ) -> Fmi2Status {
     with::<M>(c, call, |i| {
         let vrs = slice(call, "vr", vr, n)?;
-        let vals: Vec<f64> = slice(call, "value", values, n)?.iter().map(|&x| convert(x)).collect();
-        i.set(call, ty, vrs, &vals)
+        let values = slice(call, "value", values, n)?;
+        i.set_from(call, ty, vrs, values, convert)
     })
 }
 

@@ -110,13 +110,14 @@ impl<M: Model> Instance<M> {
 
     /// A function's name in the standard the importer uses: `fmi2DoStep` or `fmi3DoStep` (FMI
     /// 3.0 sets the experiment up on entering initialization, and spells FMUState).
-    fn n(&self, fmi2: &'static str) -> String {
+    /// Borrowed in FMI 2.0: `fmi2DoStep` asks for its name on every step.
+    fn n(&self, fmi2: &'static str) -> std::borrow::Cow<'static, str> {
         if !self.fmi3 {
-            return fmi2.to_string();
+            return fmi2.into();
         }
         match fmi2 {
             "fmi2SetupExperiment" => "fmi3EnterInitializationMode".into(),
-            other => other.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState"),
+            other => other.replacen("fmi2", "fmi3", 1).replace("FMUstate", "FMUState").into(),
         }
     }
 
@@ -218,48 +219,74 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The variable of `vr`, if it has type `ty`. Inline, with the message built out of line:
+    /// an importer looks up hundreds of references on every step.
+    #[inline]
     fn lookup(&self, call: &str, vr: u32, ty: BaseType) -> CallResult<&'static Variable> {
-        let Some(v) = M::info().variable(vr) else {
-            return error(format!(
+        match M::info().variable(vr) {
+            Some(v) if v.base_type == ty => Ok(v),
+            found => Self::refused_lookup(call, vr, ty, found),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refused_lookup(
+        call: &str,
+        vr: u32,
+        ty: BaseType,
+        found: Option<&'static Variable>,
+    ) -> CallResult<&'static Variable> {
+        match found {
+            None => error(format!(
                 "{call}: unknown value reference {vr} (this FMU has 0..{})",
                 M::info().variables.len()
-            ));
-        };
-        if v.base_type != ty {
-            return error(format!(
+            )),
+            Some(v) => error(format!(
                 "{call}: variable {:?} (value reference {vr}) is {}, not {}",
                 v.name,
                 v.base_type.name(),
                 ty.name()
-            ));
+            )),
         }
-        Ok(v)
     }
 
     /// Read values of type `ty`; Booleans and Integers come back as exact f64.
     pub fn get(&mut self, call: &str, ty: BaseType, vrs: &[u32], out: &mut [f64]) -> CallResult {
+        self.get_into(call, ty, vrs, out, |x| x)
+    }
+
+    /// Read values of type `ty` into `out`, each converted from its stored f64. Every reference
+    /// is checked before any value is written. Allocation-free: an importer reads hundreds of
+    /// outputs every step, and a per-call vector cost more than the reads.
+    pub fn get_into<T>(
+        &mut self,
+        call: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        out: &mut [T],
+        convert: impl Fn(f64) -> T,
+    ) -> CallResult {
         use Mode::*;
         self.require(call, &[InitializationMode, StepComplete, StepFailed, Terminated, Error])?;
-        let vars: Vec<&Variable> = vrs
-            .iter()
-            .map(|&vr| self.lookup(call, vr, ty))
-            .collect::<CallResult<_>>()?;
-        if self.mode == InitializationMode
-            && vars.iter().any(|v| {
-                matches!(
-                    v.causality,
-                    Causality::Output | Causality::Local | Causality::CalculatedParameter
-                )
-            })
-        {
+        let mut computed = false;
+        for &vr in vrs {
+            let v = self.lookup(call, vr, ty)?;
+            computed |= matches!(
+                v.causality,
+                Causality::Output | Causality::Local | Causality::CalculatedParameter
+            );
+        }
+        if self.mode == InitializationMode && computed {
             self.initialize_model()?;
         }
-        for (o, v) in out.iter_mut().zip(&vars) {
-            *o = self.values.get(v.vr);
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            *o = convert(self.values.get(vr));
         }
         Ok(())
     }
 
+    #[inline]
     fn check_settable(&self, call: &str, v: &Variable) -> CallResult {
         let ok = match (v.causality, v.variability) {
             (_, Variability::Constant) => false,
@@ -271,8 +298,15 @@ impl<M: Model> Instance<M> {
             _ => false,
         };
         if ok {
-            return Ok(());
+            Ok(())
+        } else {
+            self.refused_setting(call, v)
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refused_setting(&self, call: &str, v: &Variable) -> CallResult {
         let why = match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Fixed) => {
                 format!(
@@ -288,45 +322,71 @@ impl<M: Model> Instance<M> {
         ))
     }
 
+    /// A finite Real within its range passes inline; anything else goes through
+    /// [`Variable::refuses`].
+    #[inline]
     fn check_value(call: &str, v: &Variable, x: f64) -> CallResult {
-        if let Some(why) = v.refuses(x) {
-            return error(format!("{call}: value {x} for {:?} {why}", v.name));
+        if v.base_type == BaseType::Real && x.is_finite() && x >= v.min && x <= v.max {
+            return Ok(());
         }
-        Ok(())
+        Self::refused_value(call, v, x)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refused_value(call: &str, v: &Variable, x: f64) -> CallResult {
+        match v.refuses(x) {
+            Some(why) => error(format!("{call}: value {x} for {:?} {why}", v.name)),
+            None => Ok(()),
+        }
     }
 
     /// Set values of type `ty`; all are checked before any is applied.
     pub fn set(&mut self, call: &str, ty: BaseType, vrs: &[u32], values: &[f64]) -> CallResult {
+        self.set_from(call, ty, vrs, values, |x| x)
+    }
+
+    /// Set values of type `ty`, each converted to f64; all are checked before any is applied.
+    /// Allocation-free unless a tunable parameter is among them (its old value is kept until the
+    /// model's cross-rules accept the new one).
+    pub fn set_from<T: Copy>(
+        &mut self,
+        call: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        values: &[T],
+        convert: impl Fn(T) -> f64,
+    ) -> CallResult {
         use Mode::*;
         self.require(call, &[Instantiated, InitializationMode, StepComplete])?;
-        let mut vars = Vec::with_capacity(vrs.len());
+        let mut parameter = false;
         for (&vr, &x) in vrs.iter().zip(values) {
             let v = self.lookup(call, vr, ty)?;
             self.check_settable(call, v)?;
-            Self::check_value(call, v, x)?;
-            vars.push(v);
+            Self::check_value(call, v, convert(x))?;
+            parameter |= v.causality == Causality::Parameter;
         }
-        let tunable = self.mode == StepComplete && vars.iter().any(|v| v.causality == Causality::Parameter);
+        let tunable = self.mode == StepComplete && parameter;
         let before: Vec<f64> = if tunable {
-            vars.iter().map(|v| self.values.get(v.vr)).collect()
+            vrs.iter().map(|&vr| self.values.get(vr)).collect()
         } else {
             Vec::new()
         };
-        for (v, &x) in vars.iter().zip(values) {
-            self.values.set(v.vr, x);
+        for (&vr, &x) in vrs.iter().zip(values) {
+            self.values.set(vr, convert(x));
         }
         // a tunable parameter takes effect at the next step: its cross-rules are checked now (in
         // initialization mode a set may pass through invalid combinations on the way, and
         // fmi2ExitInitializationMode checks them all)
         if tunable {
             if let Err(why) = M::check(&self.values) {
-                for (v, x) in vars.iter().zip(before) {
-                    self.values.set(v.vr, x);
+                for (&vr, x) in vrs.iter().zip(before) {
+                    self.values.set(vr, x);
                 }
                 return error(format!("{call}: refused, nothing changed: {why}"));
             }
         }
-        if !vars.is_empty() && self.mode == InitializationMode {
+        if !vrs.is_empty() && self.mode == InitializationMode {
             self.init_dirty = true;
         }
         Ok(())

@@ -757,18 +757,16 @@ impl BodyModel {
     }
 
     /// Each muscle's metabolic energy rate (W) in the state `rep` reports, at `excitation`.
-    pub fn metabolic_rates(&self, model: MetabolicModel, excitation: &[f64], rep: &Report) -> Vec<f64> {
-        (0..NMUSCLES)
-            .map(|m| {
-                let s = self.muscles[m].metabolic_instant(
-                    excitation[m],
-                    rep.activation[m],
-                    &rep.muscles[m],
-                    self.params.muscles,
-                );
-                crate::metabolics::rate(model, &self.energetics[m], &s)
-            })
-            .collect()
+    pub fn metabolic_rates(&self, model: MetabolicModel, excitation: &[f64], rep: &Report) -> [f64; NMUSCLES] {
+        std::array::from_fn(|m| {
+            let s = self.muscles[m].metabolic_instant(
+                excitation[m],
+                rep.activation[m],
+                &rep.muscles[m],
+                self.params.muscles,
+            );
+            crate::metabolics::rate(model, &self.energetics[m], &s)
+        })
     }
 
     /// The mass matrix at q (the same segments Simbody is built from).

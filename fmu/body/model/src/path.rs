@@ -591,7 +591,12 @@ impl PathModel {
 
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
-        self.evaluate_with(m, pose, q, &self.knee_maps(q))
+        // only the map of the knee the path runs below (the fit evaluates paths one at a time)
+        let mut maps = [None, None];
+        if let (Some(side), Some(w)) = (self.paths[m].below_knee, &self.walker) {
+            maps[side] = Some(w.map(side, q[hip(side) + 1]));
+        }
+        self.evaluate_with(m, pose, q, &maps)
     }
 
     /// [`PathModel::evaluate`] with the knee maps of [`PathModel::knee_maps`] at this `q`.

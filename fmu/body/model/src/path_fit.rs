@@ -157,10 +157,11 @@ impl FittedPaths {
     /// half (every muscle of Rajagopal's model) reuses its fit on the left coordinates.
     pub fn fit(paths: &PathModel) -> Result<FittedPaths, String> {
         let n = paths.paths.len();
-        let mut functions: Vec<PathFunction> = Vec::with_capacity(n);
-        for m in 0..n {
-            let mirrored = (m >= n / 2 && n.is_multiple_of(2) && mirrors(paths, m - n / 2, m)).then(|| {
-                let mut f = functions[m - n / 2].clone();
+        let first = if n.is_multiple_of(2) { n / 2 } else { n };
+        let mut functions = fit_in_parallel(paths, first)?;
+        for m in first..n {
+            let mirrored = mirrors(paths, m - first, m).then(|| {
+                let mut f = functions[m - first].clone();
                 for c in &mut f.coords {
                     *c += hip(1) - hip(0);
                 }
@@ -222,6 +223,30 @@ fn fingerprint(paths: &PathModel) -> Vec<u64> {
         }
     }
     key
+}
+
+/// The fits of muscles 0..n, spread over the machine's cores (muscle m on thread m mod k): each
+/// fit is independent of the others, so the result (and the first refusal, by muscle) does not
+/// depend on the threads. The fit is most of a body.fmu's start-up.
+fn fit_in_parallel(paths: &PathModel, n: usize) -> Result<Vec<PathFunction>, String> {
+    let k = std::thread::available_parallelism()
+        .map_or(1, |c| c.get())
+        .clamp(1, n.max(1));
+    let mut fits: Vec<(usize, Result<PathFunction, String>)> = std::thread::scope(|scope| {
+        let threads: Vec<_> = (0..k)
+            .map(|t| scope.spawn(move || (t..n).step_by(k).map(|m| (m, fit_one(paths, m))).collect::<Vec<_>>()))
+            .collect();
+        threads
+            .into_iter()
+            .flat_map(|thread| {
+                thread
+                    .join()
+                    .unwrap_or_else(|_| vec![(0, Err("a muscle path's fit panicked".to_string()))])
+            })
+            .collect()
+    });
+    fits.sort_by_key(|(m, _)| *m);
+    fits.into_iter().map(|(_, f)| f).collect()
 }
 
 fn fit_one(paths: &PathModel, m: usize) -> Result<PathFunction, String> {
