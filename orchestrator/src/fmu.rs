@@ -214,14 +214,7 @@ impl Fmu {
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
         let shown = path.display().to_string();
-        let dir = match crate::fmu_cache::known(path) {
-            Some(dir) => dir,
-            None => {
-                let dir = Self::extract(path, &name, &shown)?;
-                crate::fmu_cache::remember(path, &dir);
-                dir
-            }
-        };
+        let dir = crate::fmu_cache::by_stamp(path, || Self::extract(path, &name, &shown))?;
         let md_file = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_file)
             .map_err(|e| load_error(&shown, format!("cannot read {}: {e}", md_file.display())))?;

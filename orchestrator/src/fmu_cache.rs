@@ -4,7 +4,7 @@
 //! `~/.cache/gait/fmu`. An entry is extracted into a private folder and renamed into place whole,
 //! so a reader never sees a half (two processes racing both extract; the first rename wins).
 //! Entries unused for [`KEEP_DAYS`] are removed when another is added. An archive file seen
-//! before is found by its stamp (length, mtime, inode; [`known`]) without being read again.
+//! before is found by its stamp (length, mtime, inode; [`by_stamp`]) without being read again.
 
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
@@ -46,7 +46,7 @@ pub fn extracted_in(
     name: &str,
     extract: impl FnOnce(&Path) -> Result<(), String>,
 ) -> Result<PathBuf, String> {
-    let hash: String = Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect();
+    let hash = hex(&Sha256::digest(bytes));
     let entry = cache.join(format!("{name}-{}", &hash[..16]));
     if entry.join(COMPLETE).is_file() {
         touch(&entry.join(COMPLETE));
@@ -75,6 +75,10 @@ pub fn extracted_in(
     Ok(entry)
 }
 
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
 /// Where the stamps of archives seen before are kept (one small file per archive path).
 const STAMPS: &str = ".stamps";
 
@@ -89,53 +93,49 @@ fn stamp_of(archive: &Path) -> Option<String> {
 /// The stamp file of an archive path in `cache`.
 fn stamp_file(cache: &Path, archive: &Path) -> Option<PathBuf> {
     let path = std::fs::canonicalize(archive).ok()?;
-    let key: String = Sha256::digest(path.as_os_str().as_encoded_bytes())
-        .iter()
-        .take(8)
-        .map(|b| format!("{b:02x}"))
-        .collect();
+    let key = hex(&Sha256::digest(path.as_os_str().as_encoded_bytes())[..8]);
     Some(cache.join(STAMPS).join(key))
 }
 
-/// The extracted folder of the archive file `archive`, without reading it, when the archive
-/// is unchanged since [`remember_in`] noted it (same length, mtime and inode): hashing 14.5 MB
-/// of body.fmu on every start cost about as much as the rest of the start-up.
-pub fn known_in(cache: &Path, archive: &Path) -> Option<PathBuf> {
-    let noted = std::fs::read_to_string(stamp_file(cache, archive)?).ok()?;
-    let (stamp, entry) = noted.trim_end().rsplit_once(' ')?;
-    if stamp != stamp_of(archive)? || entry.contains('/') {
-        return None;
+/// The extracted folder of the archive file `archive`: found by its stamp, without reading it,
+/// when it is unchanged since it was last extracted here (same length, mtime and inode; hashing
+/// 14.5 MB of body.fmu on every start cost about as much as the rest of the start-up), else
+/// made by `extract` (which reads, hashes and extracts it, [`extracted`]) and noted.
+pub fn by_stamp<E>(archive: &Path, extract: impl FnOnce() -> Result<PathBuf, E>) -> Result<PathBuf, E> {
+    by_stamp_in(&folder(), archive, extract)
+}
+
+/// As [`by_stamp`], in the cache folder `cache`.
+pub fn by_stamp_in<E>(
+    cache: &Path,
+    archive: &Path,
+    extract: impl FnOnce() -> Result<PathBuf, E>,
+) -> Result<PathBuf, E> {
+    let file = stamp_file(cache, archive);
+    // taken before the archive is read: one changed while it is read is not noted as this content
+    let stamp = stamp_of(archive);
+    if let (Some(file), Some(stamp)) = (&file, &stamp) {
+        if let Some(entry) = noted(cache, file, stamp) {
+            touch(&entry.join(COMPLETE));
+            return Ok(entry);
+        }
     }
-    let entry = cache.join(entry);
-    entry.join(COMPLETE).is_file().then(|| {
-        touch(&entry.join(COMPLETE));
-        entry
-    })
-}
-
-/// Note that the archive file `archive`, as it is now, is extracted in `entry` (a folder of
-/// `cache`). Best effort: without the note the next start hashes the archive again.
-pub fn remember_in(cache: &Path, archive: &Path, entry: &Path) {
-    let (Some(file), Some(stamp), Some(name)) = (
-        stamp_file(cache, archive),
-        stamp_of(archive),
-        entry.file_name().and_then(|n| n.to_str()),
-    ) else {
-        return;
-    };
-    if std::fs::create_dir_all(cache.join(STAMPS)).is_ok() {
-        crate::files::write_atomically_unsynced(&file, format!("{stamp} {name}\n").as_bytes()).ok();
+    let entry = extract()?;
+    // best effort: without the note the next start hashes the archive again
+    if let (Some(file), Some(stamp), Some(name)) = (file, stamp, entry.file_name().and_then(|n| n.to_str())) {
+        if std::fs::create_dir_all(cache.join(STAMPS)).is_ok() {
+            crate::files::write_atomically_unsynced(&file, format!("{stamp} {name}\n").as_bytes()).ok();
+        }
     }
+    Ok(entry)
 }
 
-/// [`known_in`] in the cache folder.
-pub fn known(archive: &Path) -> Option<PathBuf> {
-    known_in(&folder(), archive)
-}
-
-/// [`remember_in`] in the cache folder.
-pub fn remember(archive: &Path, entry: &Path) {
-    remember_in(&folder(), archive, entry)
+/// The whole entry the stamp file `file` names for `stamp`, if any.
+fn noted(cache: &Path, file: &Path, stamp: &str) -> Option<PathBuf> {
+    let text = std::fs::read_to_string(file).ok()?;
+    let (was, name) = text.trim_end().rsplit_once(' ')?;
+    let entry = cache.join(name);
+    (was == stamp && !name.contains('/') && entry.join(COMPLETE).is_file()).then_some(entry)
 }
 
 fn touch(file: &Path) {
@@ -198,22 +198,34 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let cache = dir.path().join("cache");
         let archive = dir.path().join("m.fmu");
+        let made = std::cell::Cell::new(0);
+        let extract = |content: &[u8]| {
+            made.set(made.get() + 1);
+            extracted_in(&cache, content, "m", |into| {
+                std::fs::write(into.join("x"), "x").map_err(|e| e.to_string())
+            })
+        };
         std::fs::write(&archive, b"one").unwrap();
-        assert_eq!(known_in(&cache, &archive), None, "nothing noted yet");
-        let entry = extracted_in(&cache, b"one", "m", |into| {
-            std::fs::write(into.join("x"), "x").map_err(|e| e.to_string())
-        })
-        .unwrap();
-        remember_in(&cache, &archive, &entry);
-        assert_eq!(known_in(&cache, &archive), Some(entry.clone()));
+        let entry = by_stamp_in(&cache, &archive, || extract(b"one")).unwrap();
+        assert_eq!(made.get(), 1, "nothing noted yet: extracted");
+        let again = by_stamp_in(&cache, &archive, || -> Result<PathBuf, String> { panic!("read again") }).unwrap();
+        assert_eq!(again, entry);
         // new content of the same length: the mtime (or the inode) differs
         std::thread::sleep(Duration::from_millis(20));
         std::fs::write(&archive, b"two").unwrap();
-        assert_eq!(known_in(&cache, &archive), None);
+        let other = by_stamp_in(&cache, &archive, || extract(b"two")).unwrap();
+        assert_eq!(made.get(), 2);
+        assert_ne!(other, entry);
         // an entry that is gone is not found either
-        remember_in(&cache, &archive, &entry);
-        std::fs::remove_dir_all(&entry).unwrap();
-        assert_eq!(known_in(&cache, &archive), None);
+        std::fs::remove_dir_all(&other).unwrap();
+        assert_eq!(by_stamp_in(&cache, &archive, || extract(b"two")).unwrap(), other);
+        assert_eq!(made.get(), 3);
+        // a failed extraction is the caller's error, and notes nothing
+        std::fs::write(&archive, b"three").unwrap();
+        let e = by_stamp_in(&cache, &archive, || Err::<PathBuf, _>("broken")).unwrap_err();
+        assert_eq!(e, "broken");
+        by_stamp_in(&cache, &archive, || extract(b"three")).unwrap();
+        assert_eq!(made.get(), 4);
         // the stamps survive pruning
         prune(&cache, &cache.join("none"));
         assert!(cache.join(STAMPS).is_dir());

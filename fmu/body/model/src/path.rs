@@ -586,15 +586,20 @@ impl PathModel {
     /// The Walker knee maps of both sides at `q` (none on the pin alone): shared by all the
     /// paths of one evaluation.
     pub fn knee_maps(&self, q: &[f64; NQ]) -> [Option<KneeMap>; 2] {
-        [0, 1].map(|side| self.walker.as_ref().map(|w| w.map(side, q[hip(side) + 1])))
+        [0, 1].map(|side| self.knee_map(side, q))
+    }
+
+    /// One side's knee map at `q` (None without the Walker knee).
+    fn knee_map(&self, side: usize, q: &[f64; NQ]) -> Option<KneeMap> {
+        self.walker.as_ref().map(|w| w.map(side, q[hip(side) + 1]))
     }
 
     /// Length and gradient of muscle `m`'s path at `q`.
     pub fn evaluate(&self, m: usize, pose: &Pose, q: &[f64; NQ]) -> PathState {
         // only the map of the knee the path runs below (the fit evaluates paths one at a time)
         let mut maps = [None, None];
-        if let (Some(side), Some(w)) = (self.paths[m].below_knee, &self.walker) {
-            maps[side] = Some(w.map(side, q[hip(side) + 1]));
+        if let Some(side) = self.paths[m].below_knee {
+            maps[side] = self.knee_map(side, q);
         }
         self.evaluate_with(m, pose, q, &maps)
     }
