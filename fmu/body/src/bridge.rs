@@ -26,6 +26,9 @@ pub mod ffi {
 
     extern "Rust" {
         type ForceModel;
+        /// The generalized forces and state rates; with the linearization (non-empty
+        /// `damping`, for the linearly implicit step), the activations' rates and slopes are
+        /// left at 0 for the step to compute with its own excitations (`activation`).
         fn compute(
             self: &ForceModel,
             q: &[f64],
@@ -192,8 +195,12 @@ impl ForceModel {
             g.fill(0.0);
             self.full_evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             // reuse the last linearization's storage
+            // the step computes the activation rates and slopes itself (`activation`)
             let mut lin = if wanted {
-                Some(linearization.take().unwrap_or_default())
+                Some(linearization.take().unwrap_or_else(|| Linearization {
+                    activations_by_caller: true,
+                    ..Linearization::default()
+                }))
             } else {
                 None
             };
@@ -214,10 +221,11 @@ impl ForceModel {
                 copy_rows(&lin.rate_speed[rows..], &mut speed[rows * NQ..]);
                 copy_rows(&lin.rate_position[rows..], &mut position[rows * NQ..]);
                 slope.copy_from_slice(&lin.rate_slope);
-                // the activation rates and slopes depend on the excitations: a reused evaluation
-                // had others (a fresh one computed them with these)
+                // the activations' rates and slopes are left to the step (`activation`), which
+                // has the excitations of the step it begins: here they are 0
                 if reuse {
-                    BodyModel::activation_rates_and_slopes(excitation, z, zdot, slope);
+                    let n = NMUSCLES.min(zdot.len());
+                    zdot[..n].fill(0.0);
                 }
                 let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
                 if !(finite(damping) && finite(slope) && finite(&speed[rows * NQ..]) && finite(&position[rows * NQ..]))

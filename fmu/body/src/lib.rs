@@ -119,10 +119,12 @@ struct Simulation {
     /// the values a step writes its outputs into before they replace the instance's (kept
     /// between steps for its storage)
     scratch: Option<Values>,
+    /// the states before and after a step (kept between steps for their storage)
+    step_states: (SavedBody, SavedBody),
 }
 
 /// The FMU state of the simulation.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 struct SavedBody {
     time: f64,
     /// the integrator's next step size
@@ -193,21 +195,65 @@ impl Simulation {
             last,
             push,
             scratch: None,
+            step_states: Default::default(),
         })
     }
 
     fn state(&self) -> SavedBody {
-        let nz = self.model.nz();
-        let (mut q, mut u, mut z) = (vec![0.0; NQ], vec![0.0; NQ], vec![0.0; nz]);
-        self.system.get_state(&mut q, &mut u, &mut z);
-        SavedBody {
-            time: self.system.time(),
-            step: self.system.predicted_step(),
-            steps: self.steps,
-            q,
-            u,
-            z,
+        let mut s = SavedBody::default();
+        self.state_into(&mut s);
+        s
+    }
+
+    /// [`Simulation::state`] into `s`, reusing its storage.
+    fn state_into(&self, s: &mut SavedBody) {
+        s.q.resize(NQ, 0.0);
+        s.u.resize(NQ, 0.0);
+        s.z.resize(self.model.nz(), 0.0);
+        self.system.get_state(&mut s.q, &mut s.u, &mut s.z);
+        s.time = self.system.time();
+        s.step = self.system.predicted_step();
+        s.steps = self.steps;
+    }
+
+    /// One communication step of length `h` from the state the system holds, into `before`
+    /// and `after` (storage the caller keeps).
+    fn step(&mut self, h: f64, values: &mut Values, before: &mut SavedBody, after: &mut SavedBody) -> StepOutcome {
+        self.state_into(before);
+        let excitation = tables::MUSCLE_EXCITATION.map(|r| values.get(r));
+        *self.push.lock().unwrap_or_else(|e| e.into_inner()) =
+            [values.get(vr::PELVIS_PUSH_X), values.get(vr::PELVIS_PUSH_Y)];
+        let t_end = before.time + h;
+        match self.system.pin_mut().advance(t_end, &excitation) {
+            Ok(n) => self.steps += n,
+            Err(e) => {
+                // leave the state where the step began
+                let _ = self
+                    .system
+                    .pin_mut()
+                    .set_state(before.time, &before.q, &before.u, &before.z, before.step);
+                return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
+            }
         }
+        self.state_into(after);
+        let mut next = self.scratch.take().unwrap_or_else(|| values.clone());
+        next.clone_from(values);
+        self.write_outputs(after, &mut next);
+        let finite = after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite()) && next.all_finite();
+        if !finite {
+            let _ = self
+                .system
+                .pin_mut()
+                .set_state(before.time, &before.q, &before.u, &before.z, before.step);
+            self.steps = before.steps;
+            self.scratch = Some(next);
+            return StepOutcome::Discard(format!(
+                "the state or an output became non-finite in the step from t = {}",
+                before.time
+            ));
+        }
+        self.scratch = Some(std::mem::replace(values, next));
+        StepOutcome::Ok
     }
 
     /// Write every output for the state `s` (the one the system holds now).
@@ -401,42 +447,10 @@ impl Model for BodyFmu {
         let Some(sim) = self.sim.as_mut() else {
             return StepOutcome::Error("the body was not initialized".into());
         };
-        let before = sim.state();
-        let excitation = tables::MUSCLE_EXCITATION.map(|r| values.get(r));
-        *sim.push.lock().unwrap_or_else(|e| e.into_inner()) =
-            [values.get(vr::PELVIS_PUSH_X), values.get(vr::PELVIS_PUSH_Y)];
-        let t_end = before.time + h;
-        match sim.system.pin_mut().advance(t_end, &excitation) {
-            Ok(n) => sim.steps += n,
-            Err(e) => {
-                // leave the state where the step began
-                let _ = sim
-                    .system
-                    .pin_mut()
-                    .set_state(before.time, &before.q, &before.u, &before.z, before.step);
-                return StepOutcome::Discard(format!("integration from t = {} failed: {e}", before.time));
-            }
-        }
-        let after = sim.state();
-        let mut next = sim.scratch.take().unwrap_or_else(|| values.clone());
-        next.clone_from(values);
-        sim.write_outputs(&after, &mut next);
-        let finite = after.q.iter().chain(&after.u).chain(&after.z).all(|x| x.is_finite())
-            && MODEL.variables.iter().all(|v| next.get(v.vr).is_finite());
-        if !finite {
-            let _ = sim
-                .system
-                .pin_mut()
-                .set_state(before.time, &before.q, &before.u, &before.z, before.step);
-            sim.steps = before.steps;
-            sim.scratch = Some(next);
-            return StepOutcome::Discard(format!(
-                "the state or an output became non-finite in the step from t = {}",
-                before.time
-            ));
-        }
-        sim.scratch = Some(std::mem::replace(values, next));
-        StepOutcome::Ok
+        let (mut before, mut after) = std::mem::take(&mut sim.step_states);
+        let outcome = sim.step(h, values, &mut before, &mut after);
+        sim.step_states = (before, after);
+        outcome
     }
 
     fn save(&self) -> Vec<u8> {

@@ -95,6 +95,12 @@ impl Values {
         &self.values
     }
 
+    /// Whether every value is finite (checked without branching per value: a model may check
+    /// all its values after every step).
+    pub fn all_finite(&self) -> bool {
+        self.values.iter().fold(true, |ok, x| ok & x.is_finite())
+    }
+
     /// Value of a variable. Panics on a reference outside the table, which generated constants
     /// cannot produce.
     #[inline]

@@ -182,6 +182,11 @@ pub struct Linearization {
     /// ∂ż_i/∂q: a fiber follows its MTU length; an implicit fiber step without this term lags
     /// behind the joints' motion.
     pub rate_position: Vec<[f64; NQ]>,
+    /// Set by a caller that computes the activation rates and their slopes itself
+    /// ([`BodyModel::activation_rates_and_slopes`]): the linearly implicit step does, with the
+    /// excitations of the step it begins, so those of an evaluation at a step's end were never
+    /// used (44 `tanh` per step). Their entries of ż and of `rate_slope` are then left at 0.
+    pub activations_by_caller: bool,
 }
 
 impl Linearization {
@@ -234,11 +239,12 @@ fn joint_moments(force: f64, gradient: &[f64; NQ]) -> [f64; 6] {
 }
 
 /// Everything worth reporting at one state.
-#[derive(Debug, Clone, PartialEq, Default)]
+/// Fixed-size, so that the FMU's report of every step allocates nothing.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Report {
-    pub activation: Vec<f64>,
-    pub muscles: Vec<MuscleState>,
-    pub mtu_length: Vec<f64>,
+    pub activation: [f64; NMUSCLES],
+    pub muscles: [MuscleState; NMUSCLES],
+    pub mtu_length: [f64; NMUSCLES],
     /// Per side: (fx, fy) of heel, toe 1, toe 2.
     pub spheres: [[[f64; 2]; 3]; 2],
     /// Per side: forward velocity of the contact (lowest) point of heel, toe 1, toe 2 while it
@@ -251,8 +257,26 @@ pub struct Report {
     pub muscle_moment: [f64; 6],
     pub com: [f64; 2],
     pub com_velocity: [f64; 2],
-    /// head, then per side hip, knee, ankle, heel, toe: (x, y, vx).
-    pub markers: Vec<(&'static str, [f64; 3])>,
+    /// head, then per side hip, knee, ankle, heel, toe ([`MARKERS`]): (x, y, vx).
+    pub markers: [(&'static str, [f64; 3]); MARKERS.len()],
+}
+
+impl Default for Report {
+    fn default() -> Self {
+        Report {
+            activation: [0.0; NMUSCLES],
+            muscles: [MuscleState::default(); NMUSCLES],
+            mtu_length: [0.0; NMUSCLES],
+            spheres: Default::default(),
+            contact_vx: Default::default(),
+            harness_force: 0.0,
+            limit_torque: [0.0; 6],
+            muscle_moment: [0.0; 6],
+            com: [0.0; 2],
+            com_velocity: [0.0; 2],
+            markers: MARKERS.map(|name| (name, [0.0; 3])),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -266,6 +290,8 @@ pub struct BodyModel {
     pub energetics: Vec<Energetics>,
     /// For each muscle, the index of its fiber-length state among the compliant ones.
     fiber_state: Vec<Option<usize>>,
+    /// how many muscles have a fiber-length state (the bristle states follow theirs)
+    fiber_states: usize,
     pub params: BodyParams,
     /// Sphere centres in the foot frame per side, and radii.
     spheres: [[[f64; 3]; 3]; 2],
@@ -326,7 +352,7 @@ impl BodyModel {
             })
             .collect();
         let mut n = 0;
-        let fiber_state = muscles
+        let fiber_state: Vec<Option<usize>> = muscles
             .iter()
             .map(|m| {
                 (!m.rigid).then(|| {
@@ -354,6 +380,7 @@ impl BodyModel {
             fitted,
             muscles,
             energetics,
+            fiber_states: fiber_state.iter().flatten().count(),
             fiber_state,
             params,
             spheres,
@@ -367,7 +394,7 @@ impl BodyModel {
     }
 
     fn bristle_start(&self) -> usize {
-        NMUSCLES + self.fiber_state.iter().flatten().count()
+        NMUSCLES + self.fiber_states
     }
 
     fn has_bristles(&self) -> bool {
@@ -443,7 +470,11 @@ impl BodyModel {
         match lin.as_deref_mut() {
             Some(l) => {
                 l.reset(zdot.len());
-                Self::activation_rates_and_slopes(excitation, z, zdot, &mut l.rate_slope);
+                if l.activations_by_caller {
+                    zdot[..NMUSCLES].fill(0.0);
+                } else {
+                    Self::activation_rates_and_slopes(excitation, z, zdot, &mut l.rate_slope);
+                }
             }
             None => Self::activation_rates(excitation, z, zdot),
         }
@@ -482,7 +513,7 @@ impl BodyModel {
                     match self.fiber_state[m] {
                         // rigid tendon: the force-velocity slope damps the path's coordinates
                         None => {
-                            let faster = self.muscles[m].rigid_state(a, path.length, speed + FD_SPEED);
+                            let faster = self.muscles[m].rigid_state_at_speed(a, path.length, speed + FD_SPEED, &s);
                             let slope = ((faster.force - s.force) / FD_SPEED).max(0.0);
                             l.add_damping(&path.gradient, -slope);
                         }
@@ -648,21 +679,20 @@ impl BodyModel {
     /// [`BodyModel::dynamics_recorded`] at exactly this state.
     pub fn report_with(&self, q: &[f64; NQ], u: &[f64; NQ], z: &[f64], recorded: Option<&[RecordedMuscle]>) -> Report {
         let pose = self.pose(q);
-        let mut rep = Report {
-            activation: z[..NMUSCLES].to_vec(),
-            ..Report::default()
-        };
-        if let Some(r) = recorded.filter(|r| r.len() == NMUSCLES && self.params.muscles) {
-            rep.muscles = r.iter().map(|m| m.state).collect();
-            rep.mtu_length = r.iter().map(|m| m.length).collect();
-            for m in r {
-                for (total, one) in rep.muscle_moment.iter_mut().zip(m.joint_moment) {
-                    *total += one;
+        let mut rep = Report::default();
+        rep.activation.copy_from_slice(&z[..NMUSCLES]);
+        let recorded = recorded.filter(|r| r.len() == NMUSCLES && self.params.muscles);
+        if let Some(r) = recorded {
+            for (m, one) in r.iter().enumerate() {
+                rep.muscles[m] = one.state;
+                rep.mtu_length[m] = one.length;
+                for (total, moment) in rep.muscle_moment.iter_mut().zip(one.joint_moment) {
+                    *total += moment;
                 }
             }
         }
         for m in 0..NMUSCLES {
-            if rep.muscles.len() == NMUSCLES {
+            if recorded.is_some() {
                 break;
             }
             let path = self.path(m, &pose, q, None);
@@ -678,8 +708,8 @@ impl BodyModel {
             for (total, one) in rep.muscle_moment.iter_mut().zip(joint_moments(s.force, &path.gradient)) {
                 *total += one;
             }
-            rep.muscles.push(s);
-            rep.mtu_length.push(path.length);
+            rep.muscles[m] = s;
+            rep.mtu_length[m] = path.length;
         }
         let mut scratch = [0.0; NQ];
         self.external(&pose, q, u, z, &mut scratch, None, Some(&mut rep), None);
@@ -693,15 +723,15 @@ impl BodyModel {
                 rep.com_velocity[c] += s.mass * j.iter().zip(u).map(|(jc, ui)| jc[c] * ui).sum::<f64>() / total;
             }
         }
-        let marker = |name: &'static str, seg: usize, local: [f64; 2]| {
+        let marker = |seg: usize, local: [f64; 2]| {
             let p = pose.point(seg, local);
             let j = pose.jacobian(seg, p);
             let vx: f64 = j.iter().zip(u).map(|(jc, ui)| jc[0] * ui).sum();
-            (name, [p[0], p[1], vx])
+            [p[0], p[1], vx]
         };
-        rep.markers.push(marker(MARKERS[0], PELVIS, HEAD_IN_PELVIS));
+        rep.markers[0].1 = marker(PELVIS, HEAD_IN_PELVIS);
         for side in 0..2 {
-            let names = &MARKERS[1 + 5 * side..6 + 5 * side];
+            let at_marker = &mut rep.markers[1 + 5 * side..6 + 5 * side];
             let g = &self.paths.geometry;
             let kf = g.knee_in_femur[side];
             let at = g.ankle_in_tibia[side];
@@ -710,11 +740,11 @@ impl BodyModel {
                 0.5 * (self.spheres[side][1][0] + self.spheres[side][2][0]),
                 self.spheres[side][1][1],
             ];
-            rep.markers.push(marker(names[0], thigh(side), [0.0, 0.0]));
-            rep.markers.push(marker(names[1], thigh(side), [kf[0], kf[1]]));
-            rep.markers.push(marker(names[2], shank(side), [at[0], at[1]]));
-            rep.markers.push(marker(names[3], foot(side), [heel[0], heel[1]]));
-            rep.markers.push(marker(names[4], foot(side), toe));
+            at_marker[0].1 = marker(thigh(side), [0.0, 0.0]);
+            at_marker[1].1 = marker(thigh(side), [kf[0], kf[1]]);
+            at_marker[2].1 = marker(shank(side), [at[0], at[1]]);
+            at_marker[3].1 = marker(foot(side), [heel[0], heel[1]]);
+            at_marker[4].1 = marker(foot(side), toe);
         }
         rep
     }

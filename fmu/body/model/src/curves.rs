@@ -34,14 +34,20 @@ const D4: f64 = 0.8825327733249912;
 
 /// Force–velocity multiplier fV(ṽ); fV(0) = 1, fV(−1) = 0.
 pub fn force_velocity(v: f64) -> f64 {
-    let x = D2 * v + D3;
-    D1 * (x + (x * x + 1.0).sqrt()).ln() + D4
+    force_velocity_and_slope(v).0
 }
 
 /// d fV / d ṽ.
 pub fn force_velocity_slope(v: f64) -> f64 {
+    force_velocity_and_slope(v).1
+}
+
+/// fV(ṽ) and d fV / d ṽ from one square root (a Newton step on the fiber velocity needs both).
+#[inline]
+pub fn force_velocity_and_slope(v: f64) -> (f64, f64) {
     let x = D2 * v + D3;
-    D1 * D2 / (x * x + 1.0).sqrt()
+    let root = (x * x + 1.0).sqrt();
+    (D1 * (x + root).ln() + D4, D1 * D2 / root)
 }
 
 /// The inverse of [`force_velocity`].
@@ -54,8 +60,34 @@ const MIN_FIBER: f64 = 0.2;
 
 /// Passive force–length multiplier, zero at l̃ = 0.2 and 1 at l̃ = 1 + e0.
 pub fn passive_force_length(l: f64, e0: f64) -> f64 {
-    let offset = (K_PE * (MIN_FIBER - 1.0) / e0).exp();
-    (((K_PE * (l - 1.0) / e0).exp() - offset) / (K_PE.exp() - offset)).max(0.0)
+    PassiveForceLength::new(e0).at(l)
+}
+
+/// The passive force–length curve of one strain e0, its two constant exponentials computed
+/// once (they were two of a compliant muscle's seven per evaluation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassiveForceLength {
+    /// the strain at which the passive force is Fmax
+    pub strain: f64,
+    offset: f64,
+    span: f64,
+}
+
+impl PassiveForceLength {
+    pub fn new(strain: f64) -> Self {
+        let offset = (K_PE * (MIN_FIBER - 1.0) / strain).exp();
+        PassiveForceLength {
+            strain,
+            offset,
+            span: K_PE.exp() - offset,
+        }
+    }
+
+    /// The multiplier at normalized fiber length `l`.
+    #[inline]
+    pub fn at(&self, l: f64) -> f64 {
+        (((K_PE * (l - 1.0) / self.strain).exp() - self.offset) / self.span).max(0.0)
+    }
 }
 
 const K_T: f64 = 35.0;

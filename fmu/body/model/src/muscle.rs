@@ -21,7 +21,7 @@ pub struct Muscle {
     pub thickness: f64,
     pub damping: f64,
     pub rigid: bool,
-    pub passive_strain: f64,
+    pub passive_curve: PassiveForceLength,
     /// Scale of the passive fiber force (1 = Rajagopal's muscles with De Groote's curve).
     pub passive_scale: f64,
 }
@@ -69,14 +69,14 @@ impl Muscle {
             thickness: d.optimal_fiber_length * d.pennation.sin(),
             damping: d.damping,
             rigid: d.rigid_tendon || all_rigid,
-            passive_strain: d.passive_strain,
+            passive_curve: PassiveForceLength::new(d.passive_strain),
             passive_scale: 1.0,
         }
     }
 
     /// The passive fiber force multiplier at normalized length `l`.
     fn passive(&self, l: f64) -> f64 {
-        self.passive_scale * passive_force_length(l, self.passive_strain)
+        self.passive_scale * self.passive_curve.at(l)
     }
 
     fn cos_pennation(&self, fiber_length: f64) -> f64 {
@@ -92,8 +92,12 @@ impl Muscle {
     /// [`Muscle::fiber_multiplier`] a·fL·fV + fP + β·ṽ, with its fL and fP.
     fn fiber_terms(&self, a: f64, l: f64, v: f64) -> (f64, f64, f64) {
         let (force_length, passive) = (active_force_length(l), self.passive(l));
-        let f = a * force_length * force_velocity(v.clamp(-1.0, 1.0)) + passive + self.damping * v;
-        (f, force_length, passive)
+        (self.fiber_force(a, force_length, passive, v), force_length, passive)
+    }
+
+    /// a·fL·fV(ṽ) + fP + β·ṽ from fL and fP.
+    fn fiber_force(&self, a: f64, force_length: f64, passive: f64, v: f64) -> f64 {
+        a * force_length * force_velocity(v.clamp(-1.0, 1.0)) + passive + self.damping * v
     }
 
     /// What the metabolic rates need of this muscle in `state` at activation `a` and
@@ -126,11 +130,26 @@ impl Muscle {
 
     /// Rigid tendon: state from the MTU length and lengthening speed.
     pub fn rigid_state(&self, a: f64, mtu_length: f64, mtu_speed: f64) -> MuscleState {
+        self.rigid_state_with(a, mtu_length, mtu_speed, None)
+    }
+
+    /// [`Muscle::rigid_state`] at another MTU speed than `like`'s at the same length and
+    /// activation: its force-length and passive multipliers are reused (the linearization's
+    /// force-velocity slope needs a second state).
+    pub fn rigid_state_at_speed(&self, a: f64, mtu_length: f64, mtu_speed: f64, like: &MuscleState) -> MuscleState {
+        self.rigid_state_with(a, mtu_length, mtu_speed, Some((like.force_length, like.passive)))
+    }
+
+    fn rigid_state_with(&self, a: f64, mtu_length: f64, mtu_speed: f64, curves: Option<(f64, f64)>) -> MuscleState {
         let x = (mtu_length - self.slack_length).max(1e-4 * self.optimal_length);
         let lf = (x * x + self.thickness * self.thickness).sqrt();
         let v = x * mtu_speed / lf / self.optimal_length; // l_opt/s
         let cos = x / lf;
-        let (f, force_length, passive) = self.fiber_terms(a, lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
+        let (l, vn) = (lf / self.optimal_length, v / MAX_CONTRACTION_VELOCITY);
+        let (f, force_length, passive) = match curves {
+            Some((force_length, passive)) => (self.fiber_force(a, force_length, passive, vn), force_length, passive),
+            None => self.fiber_terms(a, l, vn),
+        };
         MuscleState {
             force: (self.max_force * f * cos).max(0.0),
             fiber_length: lf,
@@ -171,10 +190,10 @@ impl Muscle {
             ..
         } = terms;
         // g(ṽ) = fl·fV(ṽ) + β·ṽ − target is increasing: bracketed Newton on [−1, 1]
-        let g = |v: f64| fl * force_velocity(v) + self.damping * v - target;
-        let v = if g(-1.0) >= 0.0 {
+        let g = |fv: f64, v: f64| fl * fv + self.damping * v - target;
+        let v = if g(force_velocity(-1.0), -1.0) >= 0.0 {
             -1.0
-        } else if g(1.0) <= 0.0 {
+        } else if g(force_velocity(1.0), 1.0) <= 0.0 {
             1.0
         } else {
             // start from the undamped solution fV⁻¹(target/fl): Newton then needs 2–3 steps
@@ -186,7 +205,8 @@ impl Muscle {
             };
             let (mut lo, mut hi, mut v) = (-1.0, 1.0, start);
             for _ in 0..60 {
-                let gv = g(v);
+                let (fv, slope) = force_velocity_and_slope(v);
+                let gv = g(fv, v);
                 if gv.abs() < 1e-13 {
                     break;
                 }
@@ -195,7 +215,7 @@ impl Muscle {
                 } else {
                     lo = v;
                 }
-                let next = v - gv / (fl * force_velocity_slope(v) + self.damping);
+                let next = v - gv / (fl * slope + self.damping);
                 v = if next > lo && next < hi { next } else { 0.5 * (lo + hi) };
             }
             v
@@ -248,7 +268,8 @@ impl Muscle {
         if v.abs() >= 1.0 {
             return (0.0, 0.0);
         }
-        let r = |e: Equilibrium| e.fl * force_velocity(v) + self.damping * v - e.target;
+        let fv = force_velocity(v);
+        let r = |e: Equilibrium| e.fl * fv + self.damping * v - e.target;
         let dl = 1e-7;
         let r_l = (r(self.equilibrium_terms(a, mtu_length, norm_fiber_length + dl)) - r(here)) / dl;
         // only the tendon term depends on the MTU length: ∂f̃T/∂l̃T = kT·(f̃T + 0.25) where it
@@ -321,9 +342,20 @@ mod tests {
     fn isometric_active_fiber_force_at_optimal_length_is_fmax() {
         let d = ModelData::load();
         for m in d.muscles.iter().map(|m| Muscle::new(m, false)) {
-            let active =
-                m.max_force * (m.fiber_multiplier(1.0, 1.0, 0.0) - passive_force_length(1.0, m.passive_strain));
+            let active = m.max_force * (m.fiber_multiplier(1.0, 1.0, 0.0) - m.passive_curve.at(1.0));
             assert!((active / m.max_force - 1.0).abs() < 0.01, "{}: {active}", m.name);
+        }
+    }
+
+    #[test]
+    fn a_rigid_state_at_another_speed_is_the_one_computed_afresh() {
+        let d = ModelData::load();
+        for m in d.muscles.iter().map(|m| Muscle::new(m, true)) {
+            let length = m.slack_length + m.optimal_length * 1.05;
+            let like = m.rigid_state(0.4, length, -0.2);
+            for speed in [-0.5, 0.0, 0.3] {
+                assert_eq!(m.rigid_state_at_speed(0.4, length, speed, &like), m.rigid_state(0.4, length, speed));
+            }
         }
     }
 

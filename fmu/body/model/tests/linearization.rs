@@ -117,3 +117,36 @@ fn damping_and_rate_slopes_equal_central_differences() {
         );
     }
 }
+
+/// A caller that computes the activation rates itself (the linearly implicit step) gets the same
+/// forces, fiber and bristle rates and linearization, with the activations' rates and slopes at
+/// 0; `activation_rates_and_slopes` then gives exactly what the full evaluation did.
+#[test]
+fn activations_left_to_the_caller_change_nothing_else() {
+    let model = BodyModel::new(BodyParams::default()).unwrap();
+    let (q, u, z) = stance(&model);
+    let e: Vec<f64> = (0..NMUSCLES).map(|m| 0.1 + 0.03 * m as f64 % 0.8).collect();
+    let (mut gen, mut zdot) = ([0.0; NQ], vec![0.0; z.len()]);
+    let mut full = Linearization::default();
+    model.dynamics_recorded(&q, &u, &z, &e, &mut gen, &mut zdot, None, Some(&mut full));
+    let (mut gen_left, mut zdot_left) = ([0.0; NQ], vec![1.0; z.len()]);
+    let mut left = Linearization {
+        activations_by_caller: true,
+        ..Linearization::default()
+    };
+    model.dynamics_recorded(&q, &u, &z, &e, &mut gen_left, &mut zdot_left, None, Some(&mut left));
+    assert_eq!(gen_left, gen);
+    assert_eq!(zdot_left[NMUSCLES..], zdot[NMUSCLES..]);
+    assert!(zdot_left[..NMUSCLES].iter().all(|&r| r == 0.0));
+    assert!(left.rate_slope[..NMUSCLES].iter().all(|&s| s == 0.0));
+    assert_eq!(left.rate_slope[NMUSCLES..], full.rate_slope[NMUSCLES..]);
+    assert_eq!(
+        (left.damping, &left.rate_speed, &left.rate_position),
+        (full.damping, &full.rate_speed, &full.rate_position)
+    );
+    let (mut rate, mut slope) = (vec![0.0; NMUSCLES], vec![0.0; NMUSCLES]);
+    BodyModel::activation_rates_and_slopes(&e, &z, &mut rate, &mut slope);
+    assert_eq!(rate, zdot[..NMUSCLES]);
+    assert_eq!(slope, full.rate_slope[..NMUSCLES]);
+    assert!(rate.iter().any(|&r| r != 0.0), "the excitations differ from the activations");
+}
