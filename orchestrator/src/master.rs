@@ -75,6 +75,19 @@ impl Typed {
         self.vrs.clear();
         self.positions.clear();
     }
+
+    /// The runs of consecutive positions, as (index, position, length): the values read go to
+    /// their places one slice per run (an FMU's outputs are a few such runs).
+    fn position_runs(&self) -> Vec<(usize, usize, usize)> {
+        let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+        for (i, &p) in self.positions.iter().enumerate() {
+            match runs.last_mut() {
+                Some((_, at, len)) if *at + *len == p => *len += 1,
+                _ => runs.push((i, p, 1)),
+            }
+        }
+        runs
+    }
 }
 
 /// Variables of one component grouped by how FMI 2.0 reads and writes them.
@@ -116,6 +129,8 @@ struct Outputs {
     vrs: Vec<u32>,
     reads: ByType,
     direct: bool,
+    /// [`Typed::position_runs`] of the Reals
+    real_runs: Vec<(usize, usize, usize)>,
 }
 
 impl Outputs {
@@ -135,6 +150,7 @@ impl Outputs {
         Outputs {
             names,
             vrs,
+            real_runs: reads.real.position_runs(),
             reads,
             direct,
         }
@@ -358,8 +374,8 @@ impl Master {
         if !reads.real.vrs.is_empty() {
             let got = grown(&mut s.read_real, reads.real.vrs.len(), 0.0);
             inst.get_real(&reads.real.vrs, got).map_err(fail)?;
-            for (&p, &x) in reads.real.positions.iter().zip(&*got) {
-                out[p] = x;
+            for &(from, to, len) in &table.real_runs {
+                out[to..to + len].copy_from_slice(&got[from..from + len]);
             }
         }
         if !reads.integer.vrs.is_empty() {
@@ -498,5 +514,20 @@ impl Master {
             self.read_outputs(c)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Typed;
+
+    #[test]
+    fn positions_group_into_runs_of_consecutive_places() {
+        let mut t = Typed::default();
+        for (vr, p) in [(7, 0), (8, 1), (9, 2), (3, 4), (4, 5), (1, 3), (0, 9)] {
+            t.push(vr, p);
+        }
+        assert_eq!(t.position_runs(), vec![(0, 0, 3), (3, 4, 2), (5, 3, 1), (6, 9, 1)]);
+        assert!(Typed::default().position_runs().is_empty());
     }
 }

@@ -81,7 +81,23 @@ pub struct Instance<M: Model> {
     init_dirty: bool,
     /// the importer calls the FMI 3.0 functions: messages name those
     fmi3: bool,
+    /// For each value reference, the last one of the run of consecutive references of its type
+    /// that it is in: a read of consecutive references (a master reads all outputs every step)
+    /// checks one reference per run instead of each.
+    same_type_until: Vec<u32>,
     model: M,
+}
+
+/// [`Instance::same_type_until`] of a model's variables (indexed by value reference).
+fn same_type_runs(variables: &[Variable]) -> Vec<u32> {
+    let mut until = vec![0; variables.len()];
+    for i in (0..variables.len()).rev() {
+        let continues = variables
+            .get(i + 1)
+            .is_some_and(|next| next.base_type == variables[i].base_type);
+        until[i] = if continues { until[i + 1] } else { i as u32 };
+    }
+    until
 }
 
 impl<M: Model> Instance<M> {
@@ -99,6 +115,7 @@ impl<M: Model> Instance<M> {
             start,
             fmi3: false,
             init_dirty: true,
+            same_type_until: same_type_runs(M::info().variables),
             model,
         })
     }
@@ -269,15 +286,25 @@ impl<M: Model> Instance<M> {
     ) -> CallResult {
         use Mode::*;
         self.require(call, &[InitializationMode, StepComplete, StepFailed, Terminated, Error])?;
-        let mut computed = false;
-        for &vr in vrs {
-            let v = self.lookup(call, vr, ty)?;
-            computed |= matches!(
-                v.causality,
-                Causality::Output | Causality::Local | Causality::CalculatedParameter
-            );
+        let mut i = 0;
+        while i < vrs.len() {
+            self.lookup(call, vrs[i], ty)?;
+            // the references after it that continue its run of one type are as valid as it is
+            let until = self.same_type_until[vrs[i] as usize];
+            i += 1;
+            while i < vrs.len() && vrs[i] == vrs[i - 1] + 1 && vrs[i] <= until {
+                i += 1;
+            }
         }
-        if self.mode == InitializationMode && computed {
+        let computed = || {
+            vrs.iter().any(|&vr| {
+                matches!(
+                    M::info().variables[vr as usize].causality,
+                    Causality::Output | Causality::Local | Causality::CalculatedParameter
+                )
+            })
+        };
+        if self.mode == InitializationMode && computed() {
             self.initialize_model()?;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {

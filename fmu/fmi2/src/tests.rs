@@ -193,6 +193,50 @@ fn bad_values_are_refused_and_change_nothing() {
     assert_eq!(i.mode(), Mode::StepComplete);
 }
 
+/// A read of consecutive references is checked per run of one type: each reference that leaves
+/// the run (another type, past the end, not the next one) is refused as a lone one would be, and
+/// nothing is written.
+#[test]
+fn consecutive_reads_are_checked_to_their_last_reference() {
+    let mut i = initialized();
+    i.set("set", BaseType::Real, &[vr::U, vr::G], &[2.0, 3.0]).unwrap();
+    let mut out = [0.0; 4];
+    i.get("fmi2GetReal", BaseType::Real, &[vr::U, vr::K, vr::G, vr::Y], &mut out)
+        .unwrap();
+    assert_eq!(out, [2.0, 1.0, 3.0, 1.0]);
+    for (vrs, needle) in [
+        (
+            vec![vr::G, vr::Y, vr::FLAG],
+            "\"flag\" (value reference 4) is Boolean, not Real",
+        ),
+        (vec![vr::Y, vr::FLAG + 1], "unknown value reference 5"),
+        (vec![vr::U, vr::K, 99], "unknown value reference 99"),
+        (vec![vr::K, vr::FLAG, vr::G], "is Boolean, not Real"),
+    ] {
+        let mut out = [-1.0; 3];
+        let e = i
+            .get("fmi2GetReal", BaseType::Real, &vrs, &mut out[..vrs.len()])
+            .unwrap_err();
+        assert!(e.message.contains(needle), "{vrs:?}: {}", e.message);
+        assert!(out.iter().all(|&x| x == -1.0), "{vrs:?} wrote {out:?}");
+    }
+    let mut flag = [false];
+    i.get_into("fmi2GetBoolean", BaseType::Boolean, &[vr::FLAG], &mut flag, |x| {
+        x != 0.0
+    })
+    .unwrap();
+    let e = i
+        .get_into(
+            "fmi2GetBoolean",
+            BaseType::Boolean,
+            &[vr::FLAG, vr::FLAG + 1],
+            &mut [false; 2],
+            |x| x != 0.0,
+        )
+        .unwrap_err();
+    assert!(e.message.contains("unknown value reference 5"), "{}", e.message);
+}
+
 #[test]
 fn step_size_and_time_are_checked() {
     let mut i = initialized();

@@ -354,7 +354,10 @@ mod tests {
             let length = m.slack_length + m.optimal_length * 1.05;
             let like = m.rigid_state(0.4, length, -0.2);
             for speed in [-0.5, 0.0, 0.3] {
-                assert_eq!(m.rigid_state_at_speed(0.4, length, speed, &like), m.rigid_state(0.4, length, speed));
+                assert_eq!(
+                    m.rigid_state_at_speed(0.4, length, speed, &like),
+                    m.rigid_state(0.4, length, speed)
+                );
             }
         }
     }

@@ -148,5 +148,8 @@ fn activations_left_to_the_caller_change_nothing_else() {
     BodyModel::activation_rates_and_slopes(&e, &z, &mut rate, &mut slope);
     assert_eq!(rate, zdot[..NMUSCLES]);
     assert_eq!(slope, full.rate_slope[..NMUSCLES]);
-    assert!(rate.iter().any(|&r| r != 0.0), "the excitations differ from the activations");
+    assert!(
+        rate.iter().any(|&r| r != 0.0),
+        "the excitations differ from the activations"
+    );
 }
