@@ -79,12 +79,9 @@ impl Sample {
     /// (1 − w)·self + w·other.
     fn lerp(&self, other: &Sample, w: f64) -> Sample {
         let f = |a: f64, b: f64| a + w * (b - a);
-        let half = |a: &PerHalf, b: &PerHalf| {
-            let mut o = *a;
-            for (x, y) in o.iter_mut().flatten().flatten().zip(b.iter().flatten().flatten()) {
-                *x = f(*x, *y);
-            }
-            o
+        // indexed, not through nested `flatten`s, which the compiler left as iterator calls
+        let half = |a: &PerHalf, b: &PerHalf| -> PerHalf {
+            std::array::from_fn(|s| std::array::from_fn(|c| std::array::from_fn(|x| f(a[s][c][x], b[s][c][x]))))
         };
         Sample {
             force: half(&self.force, &other.force),
