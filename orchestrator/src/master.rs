@@ -71,11 +71,6 @@ impl Typed {
         self.positions.push(position);
     }
 
-    fn clear(&mut self) {
-        self.vrs.clear();
-        self.positions.clear();
-    }
-
     /// The runs of consecutive positions, as (index, position, length): the values read go to
     /// their places one slice per run (an FMU's outputs are a few such runs).
     fn position_runs(&self) -> Vec<(usize, usize, usize)> {
@@ -112,12 +107,6 @@ impl ByType {
         self.integer.vrs.is_empty()
             && self.boolean.vrs.is_empty()
             && self.real.positions.iter().enumerate().all(|(i, &p)| i == p)
-    }
-
-    fn clear(&mut self) {
-        self.real.clear();
-        self.integer.clear();
-        self.boolean.clear();
     }
 }
 
@@ -161,7 +150,6 @@ impl Outputs {
 /// and those read (their own, so that they keep their length).
 #[derive(Debug, Default)]
 struct Scratch {
-    writes: ByType,
     real: Vec<f64>,
     integer: Vec<i32>,
     boolean: Vec<bool>,
@@ -186,6 +174,9 @@ pub struct Master {
     /// per component: (link, input vr, type)
     inputs: Vec<Vec<(usize, u32, Port)>>,
     schedules: Vec<(usize, u32, Port, Schedule)>,
+    /// per component, the value references its inputs are written to, by type, in the order
+    /// `set_inputs` computes their values (fixed with the inputs and schedules)
+    writes: Vec<ByType>,
     scratch: Scratch,
     /// wall time inside each component's FMI calls (set, step, get), for the benchmark
     fmu_seconds: Vec<f64>,
@@ -295,6 +286,15 @@ impl Master {
         }
         let outputs = output_table.iter().map(|o| vec![0.0; o.vrs.len()]).collect();
         let n_links = system.links.len();
+        let mut writes = vec![ByType::default(); instances.len()];
+        for (c, component) in inputs.iter().enumerate() {
+            for &(_, vr, port) in component {
+                writes[c].typed(port).vrs.push(vr);
+            }
+        }
+        for &(c, vr, port, _) in &resolved {
+            writes[c].typed(port).vrs.push(vr);
+        }
         let mut m = Master {
             system,
             instances,
@@ -306,6 +306,7 @@ impl Master {
             links: vec![0.0; n_links],
             inputs,
             schedules: resolved,
+            writes,
             scratch: Scratch::default(),
             fmu_seconds: Vec::new(),
         };
@@ -405,39 +406,34 @@ impl Master {
 
     fn set_inputs(&mut self, c: usize, t: f64) -> Result<(), RunError> {
         let s = &mut self.scratch;
-        s.writes.clear();
         s.real.clear();
         s.integer.clear();
         s.boolean.clear();
-        // a value per input, in the order of its type's list (Integers and Booleans travel as
-        // exact f64; a schedule's value is rounded for an Integer input)
-        let mut put = |port: Port, vr: u32, x: f64| {
-            let typed = s.writes.typed(port);
-            typed.vrs.push(vr);
-            match port {
-                Port::Real => s.real.push(x),
-                Port::Integer => s.integer.push(x.round() as i32),
-                Port::Boolean => s.boolean.push(x != 0.0),
-            }
+        // a value per input, in the order of its type's list in `writes` (Integers and Booleans
+        // travel as exact f64; a schedule's value is rounded for an Integer input)
+        let mut put = |port: Port, x: f64| match port {
+            Port::Real => s.real.push(x),
+            Port::Integer => s.integer.push(x.round() as i32),
+            Port::Boolean => s.boolean.push(x != 0.0),
         };
-        for &(link, vr, port) in &self.inputs[c] {
-            put(port, vr, self.links[link]);
+        for &(link, _, port) in &self.inputs[c] {
+            put(port, self.links[link]);
         }
-        for (sc, vr, port, schedule) in &self.schedules {
+        for (sc, _, port, schedule) in &self.schedules {
             if *sc == c {
-                put(*port, *vr, schedule.value(t));
+                put(*port, schedule.value(t));
             }
         }
-        let inst = &mut self.instances[c];
+        let (inst, writes) = (&mut self.instances[c], &self.writes[c]);
         let fail = |e| fmu_error(t, e);
         if !s.real.is_empty() {
-            inst.set_real(&s.writes.real.vrs, &s.real).map_err(fail)?;
+            inst.set_real(&writes.real.vrs, &s.real).map_err(fail)?;
         }
         if !s.integer.is_empty() {
-            inst.set_integer(&s.writes.integer.vrs, &s.integer).map_err(fail)?;
+            inst.set_integer(&writes.integer.vrs, &s.integer).map_err(fail)?;
         }
         if !s.boolean.is_empty() {
-            inst.set_boolean(&s.writes.boolean.vrs, &s.boolean).map_err(fail)?;
+            inst.set_boolean(&writes.boolean.vrs, &s.boolean).map_err(fail)?;
         }
         Ok(())
     }
