@@ -101,13 +101,6 @@ impl ByType {
             Port::Boolean => &mut self.boolean,
         }
     }
-
-    /// Only Reals, in the order of the values: one `fmi2GetReal` straight into them.
-    fn reals_in_order(&self) -> bool {
-        self.integer.vrs.is_empty()
-            && self.boolean.vrs.is_empty()
-            && self.real.positions.iter().enumerate().all(|(i, &p)| i == p)
-    }
 }
 
 /// One component's recorded outputs: every output a [`Port`] can carry, in the order of its
@@ -117,8 +110,7 @@ struct Outputs {
     names: Vec<String>,
     vrs: Vec<u32>,
     reads: ByType,
-    direct: bool,
-    /// [`Typed::position_runs`] of the Reals
+    /// [`Typed::position_runs`] of the Reals (one from 0 to 0: read straight into place)
     real_runs: Vec<(usize, usize, usize)>,
 }
 
@@ -135,13 +127,11 @@ impl Outputs {
             names.push(format!("{}.{}", component.name, v.name));
             vrs.push(v.value_reference);
         }
-        let direct = reads.reals_in_order();
         Outputs {
             names,
             vrs,
             real_runs: reads.real.position_runs(),
             reads,
-            direct,
         }
     }
 }
@@ -171,8 +161,8 @@ pub struct Master {
     link_source: Vec<usize>,
     /// latest value carried by each link
     links: Vec<f64>,
-    /// per component: (link, input vr, type)
-    inputs: Vec<Vec<(usize, u32, Port)>>,
+    /// per component: (link, type) of each connected input, in the order of `writes`
+    inputs: Vec<Vec<(usize, Port)>>,
     schedules: Vec<(usize, u32, Port, Schedule)>,
     /// per component, the value references its inputs are written to, by type, in the order
     /// `set_inputs` computes their values (fixed with the inputs and schedules)
@@ -281,17 +271,13 @@ impl Master {
             })
             .collect();
         let mut inputs = vec![Vec::new(); system.components.len()];
+        let mut writes = vec![ByType::default(); system.components.len()];
         for (i, l) in system.links.iter().enumerate() {
-            inputs[l.to].push((i, l.to_vr, l.ty));
+            inputs[l.to].push((i, l.ty));
+            writes[l.to].typed(l.ty).vrs.push(l.to_vr);
         }
         let outputs = output_table.iter().map(|o| vec![0.0; o.vrs.len()]).collect();
         let n_links = system.links.len();
-        let mut writes = vec![ByType::default(); instances.len()];
-        for (c, component) in inputs.iter().enumerate() {
-            for &(_, vr, port) in component {
-                writes[c].typed(port).vrs.push(vr);
-            }
-        }
         for &(c, vr, port, _) in &resolved {
             writes[c].typed(port).vrs.push(vr);
         }
@@ -367,12 +353,12 @@ impl Master {
         let (table, out) = (&self.output_table[c], &mut self.outputs[c]);
         let inst = &mut self.instances[c];
         let reads = &table.reads;
-        if table.direct {
-            return inst.get_real(&reads.real.vrs, out).map_err(|e| fmu_error(t, e));
-        }
         let s = &mut self.scratch;
         let fail = |e| fmu_error(t, e);
-        if !reads.real.vrs.is_empty() {
+        if let [(0, 0, n)] = table.real_runs[..] {
+            // the Reals come first, in order: one `fmi2GetReal` straight into place
+            inst.get_real(&reads.real.vrs, &mut out[..n]).map_err(fail)?;
+        } else if !reads.real.vrs.is_empty() {
             let got = grown(&mut s.read_real, reads.real.vrs.len(), 0.0);
             inst.get_real(&reads.real.vrs, got).map_err(fail)?;
             for &(from, to, len) in &table.real_runs {
@@ -416,7 +402,7 @@ impl Master {
             Port::Integer => s.integer.push(x.round() as i32),
             Port::Boolean => s.boolean.push(x != 0.0),
         };
-        for &(link, _, port) in &self.inputs[c] {
+        for &(link, port) in &self.inputs[c] {
             put(port, self.links[link]);
         }
         for (sc, _, port, schedule) in &self.schedules {

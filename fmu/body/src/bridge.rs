@@ -194,8 +194,8 @@ impl ForceModel {
         } else {
             g.fill(0.0);
             self.full_evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            // reuse the last linearization's storage
-            // the step computes the activation rates and slopes itself (`activation`)
+            // reuse the last linearization's storage; the step computes the activation rates
+            // and slopes itself (`activation`)
             let mut lin = if wanted {
                 Some(linearization.take().unwrap_or_else(|| Linearization {
                     activations_by_caller: true,
