@@ -92,6 +92,8 @@ pub struct EmgMatch {
     /// rate on its "off" bins, "on" meaning activation ≥ 25 % of the in-cycle peak and ≥
     /// [`EMG_ON_FLOOR`]: a silent or an always-on muscle scores 0.5
     pub balanced: f64,
+    /// share of the mean cycle with activation above 1/2 (issue 22: at most 40 % for any group)
+    pub above_half: f64,
 }
 
 /// Activation below this counts as off in [`EmgMatch::balanced`], whatever the muscle's peak: a
@@ -115,6 +117,8 @@ pub const EMG_GROUPS: [(&str, &[&str]); 7] = [
 pub struct GroupTiming {
     pub group: String,
     pub balanced: f64,
+    /// the mean over its muscles of [`EmgMatch::above_half`]
+    pub above_half: f64,
 }
 
 /// The groups of [`EMG_GROUPS`] from the per-muscle matches (a group without a match is left out).
@@ -122,14 +126,15 @@ pub fn group_timing(matches: &[EmgMatch]) -> Vec<GroupTiming> {
     EMG_GROUPS
         .iter()
         .filter_map(|(group, muscles)| {
-            let of: Vec<f64> = matches
+            let of: Vec<&EmgMatch> = matches
                 .iter()
                 .filter(|e| muscles.iter().any(|m| e.muscle == format!("{m}_r")))
-                .map(|e| e.balanced)
                 .collect();
+            let mean_of = |f: fn(&EmgMatch) -> f64| of.iter().map(|e| f(e)).sum::<f64>() / of.len() as f64;
             (!of.is_empty()).then(|| GroupTiming {
                 group: group.to_string(),
-                balanced: of.iter().sum::<f64>() / of.len() as f64,
+                balanced: mean_of(|e| e.balanced),
+                above_half: mean_of(|e| e.above_half),
             })
         })
         .collect()
@@ -230,6 +235,7 @@ fn emg_timing(s: &Signals, strikes: &[f64], norms: &[(String, String)]) -> Vec<E
             normative_on: on.clone(),
             agreement: agree as f64 / N as f64,
             balanced: balanced_agreement(&cycle, &norm),
+            above_half: cycle.iter().filter(|x| **x > 0.5).count() as f64 / N as f64,
         });
     }
     out

@@ -1,7 +1,7 @@
 //! The scores a run is judged by: the staged gait score S and the searches' objectives (the
 //! must-hold checks as smooth scores), each limit a named constant here.
 
-use crate::metrics::{FreezeMetrics, GaitMetrics};
+use crate::metrics::{FreezeMetrics, GaitMetrics, GroupTiming};
 use serde::Serialize;
 
 /// The checks of the seed's two experiments (`shared/design/objective.md`), as the acceptance
@@ -105,6 +105,10 @@ pub const EFFORT_ACTIVATION_CUBED: f64 = 500.0;
 /// ... the ground force: its peak (body weights; humans 1.1–1.3, a heel-strike transient below
 /// 1.5) ...
 pub const PHYSIOLOGICAL_GRF_PEAK: Hinge = Hinge::at_most(1.5, 0.5);
+/// ... each muscle group's balanced agreement with Perry (issue 22: ≥ 0.7) and its share of the
+/// cycle above 1/2 activation (issue 22: ≤ 40 %) ...
+pub const PHYSIOLOGICAL_TIMING: Hinge = Hinge::at_least(0.7, 0.1);
+pub const PHYSIOLOGICAL_SATURATION: Hinge = Hinge::at_most(0.4, 0.1);
 /// ... and the gait's phases: stance and double support in % of the cycle (humans 60–62 and 20–25).
 pub const PHYSIOLOGICAL_STANCE: Hinge = Hinge::at_least(57.0, 3.0);
 pub const PHYSIOLOGICAL_DOUBLE_SUPPORT: Hinge = Hinge::at_least(14.0, 5.0);
@@ -124,19 +128,15 @@ pub const SEED_LIMIT_TORQUE_SCALE: f64 = 150.0;
 ///
 /// S = h(harness share; 0.35, 0.05) · g_limits · (0.1·a + 0.4·g_travel + 0.5·g_walk)
 ///
-/// - g_travel = clamp(x/(0.8 m/s · T), 0, 1) · (0.2 + 0.8·g_run), x the pelvis's forward travel
-///   until the fall (or the end), g_run = min(1, n/(0.75 Hz · T)) (× 0.3 unless they alternate),
-///   n the fewer heel strikes of the two legs from the start: travel counts as far as it is
-///   stepped, so diving a metre forward earns 0.03 and standing still 0.1, a 3-s walk ≈ 0.15;
+/// - g_travel = [`stepped_travel`]: travel counts as far as it is stepped, so diving a metre
+///   forward earns 0.03 and standing still 0.1, a 3-s walk ≈ 0.15;
 /// - g_walk = (1 without a fall, else 0) · h(−v̄; −0.85, 0.1) · h(v̄; 1.25, 0.1) · g_steps · g_r,
 ///   the gait score's g_steps over the window, g_r the mean of h(−r; −0.85, 0.3) over the hips and
 ///   knees of both legs (the paper compares hip and knee angles alone);
 /// - g_limits = 1/(1 + (τ̄/150 N·m)²).
 pub fn seed(m: &GaitMetrics, run_duration: f64, steps: f64) -> f64 {
     let a = (m.time_survived / run_duration).clamp(0.0, 1.0);
-    let alternating = if m.run_alternating { 1.0 } else { 0.3 };
-    let run_steps = (m.run_heel_strikes as f64 / (STRIDE_RATE * run_duration)).min(1.0) * alternating;
-    let travel = (m.progress / (FULL_SPEED * run_duration)).clamp(0.0, 1.0) * (0.2 + 0.8 * run_steps);
+    let travel = stepped_travel(m, run_duration);
     let v = m.mean_forward_speed;
     let joint_r = if m.joints.len() == 6 {
         [0, 1, 3, 4]
@@ -154,6 +154,16 @@ pub fn seed(m: &GaitMetrics, run_duration: f64, steps: f64) -> f64 {
     };
     let limits = 1.0 / (1.0 + (m.mean_limit_torque / SEED_LIMIT_TORQUE_SCALE).powi(2));
     SEED_HARNESS.of(m.mean_harness_share_of_body_weight) * limits * (0.1 * a + 0.4 * travel + 0.5 * walk)
+}
+
+/// g_travel of [`seed`]: the pelvis's forward travel until the fall (or the end) over
+/// 0.8 m/s · T, clamped to [0, 1], times 0.2 + 0.8·g_run (g_run = min(1, n/(0.75 Hz · T)), × 0.3
+/// unless the legs alternate; n the fewer heel strikes of the two legs from the start). Standing
+/// still earns 0 and diving forward little: it is how far the body walked.
+pub fn stepped_travel(m: &GaitMetrics, run_duration: f64) -> f64 {
+    let alternating = if m.run_alternating { 1.0 } else { 0.3 };
+    let run_steps = (m.run_heel_strikes as f64 / (STRIDE_RATE * run_duration)).min(1.0) * alternating;
+    (m.progress / (FULL_SPEED * run_duration)).clamp(0.0, 1.0) * (0.2 + 0.8 * run_steps)
 }
 
 /// [`freeze_must_hold`]: the freezing checks, each with a margin (a set found at the limit
@@ -301,10 +311,12 @@ pub struct Score {
     #[serde(skip)]
     pub must_hold: f64,
     /// [`Objective::Physiological`]'s factors (1 under the other objectives): g_effort, g_grf
-    /// (shape and peak), g_timing (Perry) and g_phases (stance and double support)
+    /// (shape and peak), g_timing (Perry), g_saturation (no group above 1/2 for long) and
+    /// g_phases (stance and double support)
     pub effort: f64,
     pub ground_force: f64,
     pub timing: f64,
+    pub saturation: f64,
     pub phases: f64,
 }
 
@@ -326,7 +338,9 @@ pub enum Objective {
     /// when a candidate passes every check with a margin (a search for one set that does both)
     Checks,
     /// a human-like walk at low effort ([`physiological`]): the gait score's stages, its
-    /// quality S_kin times effort, ground-force shape, muscle timing and gait phases, at 1.1–1.4 m/s
+    /// quality S_kin times effort, ground-force shape, muscle timing and gait phases, at
+    /// 1.1–1.4 m/s; a candidate that does not walk the run ranks by how far it walked
+    /// ([`stepped_travel`]), not by how long it stood
     Physiological,
     /// a freeze that stands (issue 23, with the tonic postural layer) by its must-holds alone
     /// ([`standing_freeze_must_hold`]); a walk as under `checks`
@@ -351,14 +365,21 @@ pub enum Objective {
 /// - g_grf = max(0.05, r_grf) · h(peak; 1.5 BW, 0.5 BW), r_grf the correlation of the right
 ///   foot's mean vertical ground force with Winter's over the cycle: two humps and a dip, no
 ///   heel-strike spike;
-/// - g_timing = the mean balanced agreement with Perry over the seven groups of
-///   [`crate::metrics::EMG_GROUPS`] (a silent or always-on muscle 0.5, so it never zeroes a
-///   candidate that has not learnt timing yet);
+/// - g_timing = the geometric mean over the seven groups of [`crate::metrics::EMG_GROUPS`] of
+///   h(−b; −0.7, 0.1), b a group's balanced agreement with Perry (a silent or always-on muscle
+///   0.5 gives 0.2, so it never zeroes a candidate that has not learnt timing yet; issue 22
+///   wants b ≥ 0.7 for each group, and the mean of b let one group's 0.5 be bought by the
+///   others);
+/// - g_saturation = the geometric mean over the same groups of h(s; 0.4, 0.1), s the share of
+///   a group's mean cycle with activation above 1/2 (issue 22: at most 40 %). Effort alone did
+///   not stop it: a fresh Geyer & Herr search under g_effort found a walk with the tibialis
+///   anterior above 1/2 through the whole cycle (its cost of transport's factor was 0.09
+///   either way);
 /// - g_phases = h(−stance; −57 %, 3 %) · h(−double support; −14 %, 5 %).
 ///
 /// The required speed: h(−v̄; −1.1, 0.1) · h(v̄; 1.4, 0.1) multiplies the whole, as the
 /// excursion limit (8 cm) and slip limit of [`Objective::Similarity`] do.
-pub fn physiological(m: &GaitMetrics) -> (f64, f64, f64, f64) {
+pub fn physiological(m: &GaitMetrics) -> (f64, f64, f64, f64, f64) {
     let effort = match (m.cost_of_transport, m.mean_activation_cubed) {
         (Some(cot), _) => 1.0 / (1.0 + (cot / EFFORT_COST_OF_TRANSPORT).powi(2)),
         (None, Some(cubed)) => 1.0 / (1.0 + (cubed / EFFORT_ACTIVATION_CUBED).powi(2)),
@@ -368,14 +389,19 @@ pub fn physiological(m: &GaitMetrics) -> (f64, f64, f64, f64) {
         (Some(r), Some(v)) => r.max(0.05) * PHYSIOLOGICAL_GRF_PEAK.of(v.peak),
         _ => 0.05,
     };
-    let timing = if m.emg_groups.is_empty() {
-        0.5
-    } else {
-        m.emg_balanced_agreement
+    let over_groups = |g: &dyn Fn(&GroupTiming) -> f64, none: f64| {
+        if m.emg_groups.is_empty() {
+            none
+        } else {
+            let logs: f64 = m.emg_groups.iter().map(|x| g(x).ln()).sum();
+            (logs / m.emg_groups.len() as f64).exp()
+        }
     };
+    let timing = over_groups(&|x| PHYSIOLOGICAL_TIMING.of(x.balanced), PHYSIOLOGICAL_TIMING.of(0.5));
+    let saturation = over_groups(&|x| PHYSIOLOGICAL_SATURATION.of(x.above_half), 1.0);
     let phases = PHYSIOLOGICAL_STANCE.of(m.stance_percent.unwrap_or(0.0))
         * PHYSIOLOGICAL_DOUBLE_SUPPORT.of(m.double_support_percent.unwrap_or(0.0));
-    (effort, ground_force, timing, phases)
+    (effort, ground_force, timing, saturation, phases)
 }
 
 /// The normal gait's must-holds as a score in [0, 1] (see [`Objective::Checks`]): the product
@@ -496,12 +522,12 @@ impl Score {
         } else {
             1.0
         };
-        let (effort, ground_force, timing, phases) = if objective == Objective::Physiological {
+        let (effort, ground_force, timing, saturation, phases) = if objective == Objective::Physiological {
             physiological(m)
         } else {
-            (1.0, 1.0, 1.0, 1.0)
+            (1.0, 1.0, 1.0, 1.0, 1.0)
         };
-        let quality = m.similarity * effort * ground_force * timing * phases;
+        let quality = m.similarity * effort * ground_force * timing * saturation * phases;
         let stepping = survive * speed * steps;
         let moving = 0.1 + 0.45 * speed * (1.0 + steps);
         let limits = 1.0 / (1.0 + (m.mean_limit_torque / LIMIT_TORQUE_SCALE).powi(2));
@@ -527,7 +553,14 @@ impl Score {
         } else if objective == Objective::Seed {
             seed(m, run_duration, steps) * stop
         } else {
-            must_hold * stop * limits * (0.1 * alive * moving + 0.2 * stepping + 0.7 * stepping * slip * quality)
+            // a fresh start falls at first: under `physiological` the first stage ranks it by
+            // how far it walked, so that standing still (a dead end for a walk) ranks lowest
+            let first = if objective == Objective::Physiological {
+                stepped_travel(m, run_duration)
+            } else {
+                alive * moving
+            };
+            must_hold * stop * limits * (0.1 * first + 0.2 * stepping + 0.7 * stepping * slip * quality)
         };
         Score {
             total,
@@ -542,6 +575,7 @@ impl Score {
             effort,
             ground_force,
             timing,
+            saturation,
             phases,
         }
     }

@@ -262,3 +262,32 @@ fn a_stepped_request_is_followed_without_a_fall() {
         assert!(r.time_to_reach.is_some(), "{r:?}");
     }
 }
+
+/// The fresh reflex walk of issue 22 (`geyer-herr`: Geyer & Herr's controller, no CPG drive,
+/// from the moving mid-stride pose): 10 s without a fall at issue 22's 1.1–1.4 m/s, the stance
+/// feet not slipping and the harness slack, the soleus and gastrocnemii on in stance as Perry
+/// has them, and a heel strike far below `normal`'s 3.3 body weights. What it misses of issue
+/// 22 (the tibialis anterior and iliopsoas saturated, a cost of transport of 13 J/kg/m, ±5 %
+/// value draws, the start from rest) is in docs/physiological-gait.md and not held here.
+#[test]
+fn the_fresh_reflex_walk_walks_with_its_calf_timed_like_a_human() {
+    use orchestrator::metrics::scenario_metrics;
+    let reference = Reference::read(&reference_file()).unwrap();
+    let norms = read_emg_norms(&root().join("data/gait/emg_onoff_timing_normative.csv")).unwrap();
+    let sc = committed_scenario("geyer-herr");
+    let m = scenario_metrics(&run_scenario("geyer-herr", None), &reference, &norms, &sc).unwrap();
+    assert!(!m.fell, "fell at {} s", m.time_survived);
+    assert!(
+        (1.1..=1.4).contains(&m.mean_forward_speed),
+        "{} m/s",
+        m.mean_forward_speed
+    );
+    assert!(m.stance_foot_slip <= must_hold::SLIP, "slip {}", m.stance_foot_slip);
+    assert_eq!(m.mean_harness_share_of_body_weight, 0.0);
+    for calf in ["soleus", "gastrocnemii"] {
+        let g = m.emg_groups.iter().find(|g| g.group == calf).unwrap();
+        assert!(g.balanced >= 0.8, "{calf}: balanced agreement {}", g.balanced);
+    }
+    let peak = m.vertical_grf.as_ref().unwrap().peak;
+    assert!(peak < 2.5, "peak vertical ground force {peak} body weights");
+}

@@ -799,18 +799,24 @@ fn the_vertical_ground_force_shows_its_humps_and_dip() {
     }
 }
 
-#[test]
-fn the_seed_objective_ranks_by_how_far_a_falling_controller_got() {
-    use orchestrator::metrics::GaitMetrics;
-    let fell_at = |t: f64, progress: f64, strikes: usize| GaitMetrics {
+/// A run that fell at `t` s after `progress` m of forward travel and `strikes` heel strikes
+/// (alternating if any), leaning on the joint stops with `limit_torque` N·m.
+fn fell_at(t: f64, progress: f64, strikes: usize, limit_torque: f64) -> orchestrator::metrics::GaitMetrics {
+    orchestrator::metrics::GaitMetrics {
         fell: true,
         time_survived: t,
         progress,
         run_heel_strikes: strikes,
         run_alternating: strikes > 0,
-        mean_limit_torque: 100.0,
+        mean_limit_torque: limit_torque,
         ..Default::default()
-    };
+    }
+}
+
+#[test]
+fn the_seed_objective_ranks_by_how_far_a_falling_controller_got() {
+    use orchestrator::metrics::GaitMetrics;
+    let fell_at = |t: f64, progress: f64, strikes: usize| fell_at(t, progress, strikes, 100.0);
     let of = |m: &GaitMetrics| Score::under(Objective::Seed, m, 7.0).total;
     let (early, later) = (of(&fell_at(0.7, 0.0, 0)), of(&fell_at(2.0, 0.0, 0)));
     // the gait score gives both nothing to climb; the seed objective a slope
@@ -841,6 +847,83 @@ fn the_seed_objective_ranks_by_how_far_a_falling_controller_got() {
         ..fell_at(3.0, 3.0, 2)
     });
     assert!(hanging < 0.25 * stepped);
+}
+
+#[test]
+fn the_physiological_objective_ranks_a_candidate_that_does_not_walk_by_how_far_it_walked() {
+    use orchestrator::metrics::GaitMetrics;
+    let fell_at = |t: f64, progress: f64, strikes: usize| fell_at(t, progress, strikes, 20.0);
+    let of = |m: &GaitMetrics| Score::under(Objective::Physiological, m, 11.0).total;
+    let standing = of(&GaitMetrics {
+        time_survived: 11.0,
+        mean_limit_torque: 20.0,
+        ..Default::default()
+    });
+    let (short, far) = (of(&fell_at(3.0, 2.5, 2)), of(&fell_at(5.0, 5.0, 5)));
+    // standing still walked nowhere: it ranks below any stepped travel (under the gait score it
+    // ranks above a walk that fell, and a search from a falling start ends standing)
+    assert!(
+        standing < short && short < far,
+        "standing {standing}, 2.5 m {short}, 5 m {far}"
+    );
+    assert!(
+        Score::under(Objective::Score, &fell_at(3.0, 2.5, 2), 11.0).total
+            < Score::under(
+                Objective::Score,
+                &GaitMetrics {
+                    time_survived: 11.0,
+                    mean_limit_torque: 20.0,
+                    ..Default::default()
+                },
+                11.0
+            )
+            .total
+    );
+    // travel counts as far as it is stepped: the same metres dived without a step count less
+    assert!(of(&fell_at(3.0, 2.5, 0)) < short);
+}
+
+#[test]
+fn the_physiological_objective_wants_every_muscle_group_timed_and_none_saturated() {
+    use orchestrator::metrics::{GaitMetrics, GroupTiming, EMG_GROUPS};
+    use orchestrator::scores::physiological;
+    let with = |balanced: [f64; 7], above_half: [f64; 7]| GaitMetrics {
+        emg_groups: EMG_GROUPS
+            .iter()
+            .enumerate()
+            .map(|(k, (group, _))| GroupTiming {
+                group: group.to_string(),
+                balanced: balanced[k],
+                above_half: above_half[k],
+            })
+            .collect(),
+        ..Default::default()
+    };
+    let factors = |m: &GaitMetrics| {
+        let (_, _, timing, saturation, _) = physiological(m);
+        (timing, saturation)
+    };
+    let calm = [0.2; 7];
+    // one group left at 0.5 (silent or always on) is not bought by the others' 0.9: the mean of
+    // the agreements (0.84) would rank it above every group at 0.8
+    let (one_off, _) = factors(&with([0.5, 0.9, 0.9, 0.9, 0.9, 0.9, 0.9], calm));
+    let (all_met, _) = factors(&with([0.8; 7], calm));
+    assert!(
+        one_off < all_met && all_met == 1.0,
+        "one at 0.5: {one_off}, all at 0.8: {all_met}"
+    );
+    // a tibialis anterior above 1/2 through the whole cycle costs, one at 40 % does not
+    let mut ta_on = calm;
+    ta_on[2] = 1.0;
+    let (_, saturated) = factors(&with([0.8; 7], ta_on));
+    let (_, at_limit) = factors(&with([0.8; 7], [0.4; 7]));
+    assert!(
+        saturated < 0.7 && at_limit == 1.0,
+        "TA always on: {saturated}, all at 40 %: {at_limit}"
+    );
+    // no activation outputs: the factors rank nothing (timing as if silent, saturation 1)
+    let (none_timing, none_saturation) = factors(&GaitMetrics::default());
+    assert!(none_timing < 1.0 && none_saturation == 1.0);
 }
 
 /// Pelvis signals of a walk whose speed follows `v(t)` (1 ms samples to `duration`).

@@ -621,6 +621,12 @@ fn run_command(args: RunArgs) -> Result<(), String> {
                 m.emg_balanced_agreement,
                 groups.join(", ")
             );
+            let above: Vec<String> = m
+                .emg_groups
+                .iter()
+                .map(|g| format!("{} {:.0} %", g.group, 100.0 * g.above_half))
+                .collect();
+            println!("  share of the cycle above 1/2 activation: {}", above.join(", "));
         }
     }
     for r in summary.metrics.iter().flat_map(|m| &m.speed_tracking) {
