@@ -854,11 +854,12 @@ fn the_physiological_objective_ranks_a_candidate_that_does_not_walk_by_how_far_i
     use orchestrator::metrics::GaitMetrics;
     let fell_at = |t: f64, progress: f64, strikes: usize| fell_at(t, progress, strikes, 20.0);
     let of = |m: &GaitMetrics| Score::under(Objective::Physiological, m, 11.0).total;
-    let standing = of(&GaitMetrics {
+    let stood = GaitMetrics {
         time_survived: 11.0,
         mean_limit_torque: 20.0,
         ..Default::default()
-    });
+    };
+    let standing = of(&stood);
     let (short, far) = (of(&fell_at(3.0, 2.5, 2)), of(&fell_at(5.0, 5.0, 5)));
     // standing still walked nowhere: it ranks below any stepped travel (under the gait score it
     // ranks above a walk that fell, and a search from a falling start ends standing)
@@ -868,16 +869,7 @@ fn the_physiological_objective_ranks_a_candidate_that_does_not_walk_by_how_far_i
     );
     assert!(
         Score::under(Objective::Score, &fell_at(3.0, 2.5, 2), 11.0).total
-            < Score::under(
-                Objective::Score,
-                &GaitMetrics {
-                    time_survived: 11.0,
-                    mean_limit_torque: 20.0,
-                    ..Default::default()
-                },
-                11.0
-            )
-            .total
+            < Score::under(Objective::Score, &stood, 11.0).total
     );
     // travel counts as far as it is stepped: the same metres dived without a step count less
     assert!(of(&fell_at(3.0, 2.5, 0)) < short);
