@@ -149,7 +149,7 @@ pub fn joined(dir: &Path, path: &str) -> PathBuf {
 }
 
 /// How deep `base` chains may go: deeper is a cycle or a mistake.
-const MAX_BASES: usize = 16;
+pub(crate) const MAX_BASES: usize = 16;
 
 /// The fields of a scenario file with its `base` chain applied, and its parameter paths made
 /// relative to the working folder (each path is relative to the file that names it).

@@ -1,7 +1,7 @@
 //! Search recipes: a whole search as a file (TOML) that `gait optimize <recipe>` runs: the
 //! scenario and the other episodes of each candidate, the sets it starts from, the objective and
 //! how the episodes combine, the searched parameters and their bounds, and the CMA-ES settings.
-//! Paths are relative to the recipe file. `gait optimize` given flags instead builds the same
+//! Paths are relative to the recipe file that names them. `gait optimize` given flags instead builds the same
 //! recipe from them and leaves it in its output folder (`recipe.toml`), so every search can be
 //! rerun from a file.
 //!
@@ -23,9 +23,15 @@
 //! [bounds]
 //! "cpg.gain.ankle.flex" = [0.0, 2.0]
 //! ```
+//!
+//! A recipe may extend another, as a scenario does: `base = "geyer-herr-ta.toml"` takes every
+//! field of that recipe but its `description` and `produces` (they describe the base's own
+//! result), and the file's own fields override them. `[bounds]` and `start` are merged name by
+//! name; any other field, `parameters` included, is replaced whole. So a stage that changes the
+//! episodes or the CMA-ES settings of a search names the searched values and bounds once.
 
 use super::problem::{Also, Combine, ProblemSpec};
-use crate::scenario::{joined, Scenario};
+use crate::scenario::{joined, Scenario, MAX_BASES};
 use crate::scores::Objective;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -88,22 +94,103 @@ pub struct Recipe {
 }
 
 /// Whether a file is a recipe (it names a `scenario`) rather than a scenario (it has a
-/// `duration`).
+/// `duration`); a file with neither is what its `base` is.
 pub fn is_recipe(path: &Path) -> bool {
-    std::fs::read_to_string(path)
-        .ok()
-        .and_then(|t| t.parse::<toml::Table>().ok())
-        .is_some_and(|t| t.contains_key("scenario") && !t.contains_key("duration"))
+    let mut path = path.to_path_buf();
+    for _ in 0..=MAX_BASES {
+        let Some(table) = std::fs::read_to_string(&path)
+            .ok()
+            .and_then(|t| t.parse::<toml::Table>().ok())
+        else {
+            return false;
+        };
+        match (
+            table.contains_key("scenario"),
+            table.contains_key("duration"),
+            table.get("base"),
+        ) {
+            (true, false, _) => return true,
+            (false, false, Some(toml::Value::String(base))) => {
+                path = joined(path.parent().unwrap_or(Path::new(".")), base);
+            }
+            _ => return false,
+        }
+    }
+    false
+}
+
+/// The fields of a recipe file with its `base` chain applied, every path made relative to the
+/// working folder (each path is relative to the file that names it).
+fn resolved_table(path: &Path, depth: usize) -> Result<toml::Table, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read recipe {}: {e}", path.display()))?;
+    let mut own: toml::Table =
+        toml::from_str(&text).map_err(|e| format!("recipe {}: not a search recipe: {e}", path.display()))?;
+    resolve_paths(&mut own, path.parent().unwrap_or(Path::new(".")));
+    let Some(base) = own.remove("base") else {
+        return Ok(own);
+    };
+    let toml::Value::String(base) = base else {
+        return Err(format!(
+            "recipe {}: base = {base}: expected the path of a recipe file",
+            path.display()
+        ));
+    };
+    if depth >= MAX_BASES {
+        return Err(format!(
+            "recipe {}: base {base:?}: more than {MAX_BASES} recipes extend each other (a cycle?)",
+            path.display()
+        ));
+    }
+    let mut merged = resolved_table(&joined(path.parent().unwrap_or(Path::new(".")), &base), depth + 1)?;
+    // the base's own result and its words about it are not the variant's
+    merged.remove("description");
+    merged.remove("produces");
+    for (key, value) in own {
+        match (merged.get_mut(&key), value) {
+            (Some(toml::Value::Table(into)), toml::Value::Table(over)) if key == "bounds" || key == "start" => {
+                into.extend(over)
+            }
+            (_, value) => {
+                merged.insert(key, value);
+            }
+        }
+    }
+    Ok(merged)
+}
+
+/// A recipe table's paths (`produces`, `scenario`, `also_scenarios`, `also_starts[].set`, the
+/// sets of `start`), relative to `dir`, as paths relative to the working folder.
+fn resolve_paths(table: &mut toml::Table, dir: &Path) {
+    let fix = |v: &mut toml::Value| {
+        if let toml::Value::String(p) = v {
+            *v = toml::Value::String(resolve(dir, Path::new(p.as_str())).display().to_string());
+        }
+    };
+    for key in ["produces", "scenario"] {
+        table.get_mut(key).map(fix);
+    }
+    if let Some(toml::Value::Array(files)) = table.get_mut("also_scenarios") {
+        files.iter_mut().for_each(fix);
+    }
+    if let Some(toml::Value::Array(starts)) = table.get_mut("also_starts") {
+        for start in starts {
+            if let toml::Value::Table(start) = start {
+                start.get_mut("set").map(fix);
+            }
+        }
+    }
+    if let Some(toml::Value::Table(sets)) = table.get_mut("start") {
+        sets.iter_mut().for_each(|(_, v)| fix(v));
+    }
 }
 
 impl Recipe {
-    /// Read a recipe; its paths become relative to the working folder.
+    /// Read a recipe, its `base` chain applied; its paths become relative to the working folder.
     pub fn read(path: &Path) -> Result<Recipe, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read recipe {}: {e}", path.display()))?;
-        let recipe: Recipe =
-            toml::from_str(&text).map_err(|e| format!("recipe {}: not a search recipe: {e}", path.display()))?;
-        let dir = path.parent().unwrap_or(Path::new("."));
-        let recipe = recipe.with_paths(|p| resolve(dir, p));
+        let table = resolved_table(path, 0)?;
+        let recipe: Recipe = toml::Value::Table(table)
+            .try_into()
+            .map_err(|e| format!("recipe {}: not a search recipe: {e}", path.display()))?;
         recipe.check().map_err(|e| format!("recipe {}: {e}", path.display()))?;
         Ok(recipe)
     }
@@ -266,6 +353,60 @@ mod tests {
         let absolute = r.clone().with_paths(|p| std::path::absolute(p).unwrap());
         assert_eq!(back, absolute);
         assert!(is_recipe_text(&text));
+    }
+
+    #[test]
+    fn a_recipe_extends_its_base_with_each_path_from_the_file_that_names_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let (recipes, stages) = (dir.path().join("recipes"), dir.path().join("recipes/stages"));
+        std::fs::create_dir_all(&stages).unwrap();
+        std::fs::write(
+            recipes.join("walk.toml"),
+            "description = 'the walk'\nproduces = '../params/walk.ssv'\nscenario = '../scenarios/walk.toml'\n\
+             start = { cpg = '../params/start.ssv', body = '../params/body.ssv' }\nobjective = 'physiological'\n\
+             parameters = ['cpg.a', 'cpg.b']\ngenerations = 300\npopulation = 24\nsigma = 0.12\nseed = 1\n\
+             [bounds]\n'cpg.a' = [0.0, 2.0]\n'cpg.b' = [0.0, 3.0]",
+        )
+        .unwrap();
+        let stage = stages.join("robust.toml");
+        std::fs::write(
+            &stage,
+            "base = '../walk.toml'\nstart = { cpg = '../../params/walk.ssv' }\nperturbed = [0.05]\n\
+             sigma = 0.05\nseed = 2\n[bounds]\n'cpg.b' = [0.5, 1.5]",
+        )
+        .unwrap();
+        assert!(
+            is_recipe(&stage),
+            "a recipe that names no scenario of its own is what its base is"
+        );
+        let r = Recipe::read(&stage)
+            .unwrap()
+            .with_paths(|p| p.strip_prefix(dir.path()).unwrap_or(p).to_path_buf());
+        assert_eq!(r.scenario, Path::new("scenarios/walk.toml"));
+        assert_eq!(r.start["cpg"], Path::new("params/walk.ssv"), "the stage's own start");
+        assert_eq!(r.start["body"], Path::new("params/body.ssv"), "the base's other start");
+        assert_eq!(r.parameters, Some(vec!["cpg.a".to_string(), "cpg.b".to_string()]));
+        assert_eq!(r.bounds["cpg.a"], [0.0, 2.0]);
+        assert_eq!(r.bounds["cpg.b"], [0.5, 1.5]);
+        assert_eq!(
+            (r.objective, r.perturbed.as_slice()),
+            (Objective::Physiological, &[0.05][..])
+        );
+        assert_eq!((r.generations, r.population, r.sigma, r.seed), (300, Some(24), 0.05, 2));
+        assert_eq!(
+            (r.description.as_str(), r.produces),
+            ("", None),
+            "the base's result is not the stage's"
+        );
+
+        std::fs::write(recipes.join("walk.toml"), "base = 'stages/robust.toml'").unwrap();
+        let e = Recipe::read(&stage).unwrap_err();
+        assert!(e.contains("a cycle?"), "{e}");
+        // a scenario extending another is no recipe
+        let scenario = recipes.join("variant.toml");
+        std::fs::write(recipes.join("s.toml"), "duration = 2.0").unwrap();
+        std::fs::write(&scenario, "base = 's.toml'\nname = 'variant'").unwrap();
+        assert!(!is_recipe(&scenario));
     }
 
     fn is_recipe_text(text: &str) -> bool {
