@@ -708,6 +708,10 @@ pub struct FreezeMetrics {
     /// range of the four)
     pub standing_harness_share: Option<f64>,
     pub standing_feet_motion: Option<f64>,
+    /// standing, over the same span: the mean lift of the higher heel (m), each heel marker's
+    /// height above the lowest it had in the run (its height on the ground: every run that
+    /// walks into a freeze strikes the floor with both heels)
+    pub standing_heel_lift: Option<f64>,
 }
 
 /// A frozen body is judged standing from this long after the command (s): the stop takes a step.
@@ -749,6 +753,14 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
         })
         .collect::<Option<Vec<f64>>>()
         .map(|r| r.into_iter().fold(0.0, f64::max));
+    let standing_heel_lift = match (s.get("body.marker.heel_r.y"), s.get("body.marker.heel_l.y")) {
+        (Some(r), Some(l)) if !standing.is_empty() => {
+            let ground = |y: &[f64]| y.iter().copied().fold(f64::INFINITY, f64::min);
+            let (gr, gl) = (ground(r), ground(l));
+            Some(mean(standing.iter().map(|&i| (r[i] - gr).max(l[i] - gl))))
+        }
+        _ => None,
+    };
     Some(FreezeMetrics {
         window: (on, off),
         mean_excitation_in_window: mean(
@@ -770,6 +782,7 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
         },
         standing_harness_share,
         standing_feet_motion,
+        standing_heel_lift,
     })
 }
 

@@ -188,6 +188,11 @@ pub const STANDING_RESTART: Hinge = Hinge::at_least(0.85, 0.2);
 /// knees locked on their stops (109 N·m), that no other harness let stand.
 pub const STANDING_EFFORT: Hinge = Hinge::at_most(0.3, 0.15);
 pub const STANDING_LIMITS: Hinge = Hinge::at_most(10.0, 20.0);
+/// A body stands flat-footed: the higher heel's mean lift over the standing part of the window
+/// (m, [`crate::metrics::FreezeMetrics::standing_heel_lift`]). `walk-stand.ssv`'s freeze stands
+/// on its toes, its heels 8–15 cm up, held there by a saturated soleus: a stance with its base
+/// of support shrunk to the toes, that the feet must rock on.
+pub const STANDING_HEELS: Hinge = Hinge::at_most(0.02, 0.03);
 
 /// A freeze that stands on its own feet (issue 23) as a score in [0, 1], staged: a run that
 /// falls before its last freeze window ends scores 0.1·(t_survived/T)³ alone (the checks of a
@@ -197,12 +202,13 @@ pub const STANDING_LIMITS: Hinge = Hinge::at_most(10.0, 20.0);
 /// ([`crate::metrics::STANDING_AFTER`] on), with `effort` also · h(mean excitation over the
 /// window; 0.3, 0.15) per window and h(τ̄; 10 N·m, 20 N·m) of the run's mean joint-limit torque
 /// τ̄; R the restart h(−v̄; −0.85 m/s, 0.2 m/s), v̄ the mean speed over the run's last 3 s, and 0
-/// after a fall. A freeze that stands is worth a
+/// after a fall; with `flat` also · h(heel lift; 2 cm, 3 cm) per window ([`STANDING_HEELS`]). A
+/// freeze that stands is worth a
 /// quarter even when the restart fails: with the whole score behind the restart, a body that
 /// stepped on through the freeze and kept walking outscored one that stopped, stood and fell
 /// at the restart, and a search stayed with the first (`docs/standing-freeze.md`). A window
 /// without the harness or feet signals scores 0.
-pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool) -> f64 {
+pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool, flat: bool) -> f64 {
     let last_window_end = m.freezes.last().map_or(f64::INFINITY, |f| f.window.1);
     if m.fell && m.time_survived < last_window_end {
         return 0.1 * alive;
@@ -215,6 +221,11 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool) -> f
                 * STANDING_HARNESS.of(h)
                 * STANDING_FEET.of(feet)
                 * effort_of(STANDING_EFFORT, f.mean_excitation_in_window)
+                * if flat {
+                    f.standing_heel_lift.map_or(0.0, |lift| STANDING_HEELS.of(lift))
+                } else {
+                    1.0
+                }
         }
         _ => 0.0,
     };
@@ -348,6 +359,8 @@ pub enum Objective {
     /// the same, the posture also by its effort and joint-limit torque
     /// ([`STANDING_EFFORT`], [`STANDING_LIMITS`])
     StandingFreezeEffort,
+    /// the same, standing flat-footed: the heels down ([`STANDING_HEELS`])
+    StandingFreezeFlat,
     /// the requested walking speeds reached (issue 23, with the speed layer) by their
     /// must-holds alone ([`speed_tracking_must_hold`])
     SpeedTracking,
@@ -508,6 +521,7 @@ impl Score {
             | Objective::Physiological
             | Objective::StandingFreeze
             | Objective::StandingFreezeEffort
+            | Objective::StandingFreezeFlat
             | Objective::SpeedTracking
             | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
@@ -540,12 +554,17 @@ impl Score {
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, survive)
         } else if freezing && objective == Objective::StandingFreeze {
-            standing_freeze_must_hold(m, alive, false)
+            standing_freeze_must_hold(m, alive, false, false)
         } else if freezing && objective == Objective::StandingFreezeEffort {
-            standing_freeze_must_hold(m, alive, true)
+            standing_freeze_must_hold(m, alive, true, false)
+        } else if freezing && objective == Objective::StandingFreezeFlat {
+            standing_freeze_must_hold(m, alive, true, true)
         } else if matches!(
             objective,
-            Objective::Checks | Objective::StandingFreeze | Objective::StandingFreezeEffort
+            Objective::Checks
+                | Objective::StandingFreeze
+                | Objective::StandingFreezeEffort
+                | Objective::StandingFreezeFlat
         ) {
             walk_must_hold(m, survive, steps)
         } else if objective == Objective::SpeedTracking {

@@ -530,6 +530,28 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
         Objective::from_str("standing-freeze-effort", false),
         Ok(Objective::StandingFreezeEffort)
     );
+    // flat-footed: a stand on the toes (heels 5 cm up, one scale past the 2 cm) is worth half,
+    // only under the flat objective; without the heel signals it holds nothing
+    let flat = |m: &GaitMetrics| Score::under(Objective::StandingFreezeFlat, m, 12.0).total;
+    let heels_down = FreezeMetrics {
+        standing_heel_lift: Some(0.01),
+        ..standing.clone()
+    };
+    assert_eq!(flat(&frozen(1.2, heels_down.clone())), 1.0);
+    let on_toes = FreezeMetrics {
+        standing_heel_lift: Some(0.05),
+        ..standing.clone()
+    };
+    assert!(
+        (flat(&frozen(1.2, on_toes.clone())) - half).abs() < 1e-12,
+        "on its toes"
+    );
+    assert_eq!(with_effort(&frozen(1.2, on_toes)), 1.0);
+    assert_eq!(flat(&frozen(1.2, standing.clone())), 0.1, "no heel signals");
+    assert_eq!(
+        Objective::from_str("standing-freeze-flat", false),
+        Ok(Objective::StandingFreezeFlat)
+    );
 }
 
 #[test]
@@ -1037,5 +1059,46 @@ fn the_speed_tracking_objective_asks_for_every_requested_speed_reached_in_time()
     assert_eq!(
         Objective::from_str("speed-tracking", false),
         Ok(Objective::SpeedTracking)
+    );
+}
+
+#[test]
+fn a_freeze_on_tiptoe_shows_its_higher_heel_lifted_above_where_the_heels_struck() {
+    use orchestrator::metrics::{freeze_metrics, STANDING_AFTER};
+    let t: Vec<f64> = (0..1200).map(|i| i as f64 * 0.01).collect();
+    let (on, off) = (3.0, 7.0);
+    // walking heels strike at 3 cm; while frozen the right heel stands 10 cm up, the left 2 cm
+    let heel = |up: f64| -> Vec<f64> {
+        t.iter()
+            .map(|&t| {
+                if (on..off).contains(&t) {
+                    0.03 + up
+                } else {
+                    0.03 + 0.05 * (t * 6.0).sin().abs()
+                }
+            })
+            .collect()
+    };
+    let mut cols: Vec<(String, Vec<f64>)> = ["r", "l"]
+        .iter()
+        .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
+        .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
+        .map(|n| (n, vec![0.1; t.len()]))
+        .collect();
+    cols.push(("body.pelvis.vx".into(), vec![0.0; t.len()]));
+    cols.push(("body.pelvis.tx".into(), vec![0.0; t.len()]));
+    cols.push(("body.marker.heel_r.y".into(), heel(0.10)));
+    let without_left = Signals::from_columns(t.clone(), cols.clone());
+    assert_eq!(
+        freeze_metrics(&without_left, (on, off)).unwrap().standing_heel_lift,
+        None
+    );
+    cols.push(("body.marker.heel_l.y".into(), heel(0.02)));
+    let f = freeze_metrics(&Signals::from_columns(t.clone(), cols), (on, off)).unwrap();
+    let lift = f.standing_heel_lift.unwrap();
+    assert!(
+        (lift - 0.10).abs() < 1e-12,
+        "{lift} m, from {} s on",
+        on + STANDING_AFTER
     );
 }

@@ -646,7 +646,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
     for f in &summary.freezing {
         let cm = |x: Option<f64>| x.map_or("–".into(), |x| format!("{:.1}", 100.0 * x));
         println!(
-            "  freeze [{}, {}) s: mean excitation {:.3}, {}; from {} s on the harness carries {} % of the body weight and the feet move {} cm; {:.2} m/s over the last 3 s",
+            "  freeze [{}, {}) s: mean excitation {:.3}, {}; from {} s on the harness carries {} % of the body weight and the feet move {} cm, the higher heel {} cm up; {:.2} m/s over the last 3 s",
             f.window.0,
             f.window.1,
             f.mean_excitation_in_window,
@@ -654,6 +654,7 @@ fn run_command(args: RunArgs) -> Result<(), String> {
             f.window.0 + orchestrator::metrics::STANDING_AFTER,
             cm(f.standing_harness_share),
             cm(f.standing_feet_motion),
+            cm(f.standing_heel_lift),
             f.final_speed
         );
     }
