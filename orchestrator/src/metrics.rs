@@ -717,6 +717,19 @@ pub struct FreezeMetrics {
 /// A frozen body is judged standing from this long after the command (s): the stop takes a step.
 pub const STANDING_AFTER: f64 = 1.0;
 
+/// The mean forward speed over a run's last 3 s (m/s, from the pelvis' travel; 0 for a run
+/// shorter than a step), None without the pelvis signal.
+pub fn final_speed(s: &Signals) -> Option<f64> {
+    let t = &s.time;
+    let tx = s.get("body.pelvis.tx")?;
+    let end = *t.last()?;
+    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= end - 3.0).collect();
+    Some(match (idx.first(), idx.last()) {
+        (Some(&a), Some(&b)) if t[b] > t[a] => (tx[b] - tx[a]) / (t[b] - t[a]),
+        _ => 0.0,
+    })
+}
+
 /// Freezing metrics of a run's signals for the window [on, off).
 pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetrics> {
     let t = &s.time;
@@ -732,7 +745,6 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
     let speed = moving_average(t, s.get("body.pelvis.vx")?, 0.5);
     let first =
         |from: f64, ok: &dyn Fn(usize) -> bool| (0..t.len()).find(|&i| t[i] >= from && ok(i)).map(|i| t[i] - from);
-    let end = *t.last()?;
     let standing: Vec<usize> = (0..t.len())
         .filter(|&i| t[i] >= on + STANDING_AFTER && t[i] < off)
         .collect();
@@ -771,15 +783,7 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
         excitation_fall_time: first(on, &|i| excitation[i] <= 0.05).filter(|d| on + d < off),
         time_to_stop: time_to_stop(t, &speed, on, off),
         time_to_regain_speed: first(off, &|i| speed[i] >= 0.7),
-        final_speed: {
-            let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= end - 3.0).collect();
-            match (idx.first(), idx.last()) {
-                (Some(&a), Some(&b)) if t[b] > t[a] => {
-                    (s.get("body.pelvis.tx")?[b] - s.get("body.pelvis.tx")?[a]) / (t[b] - t[a])
-                }
-                _ => 0.0,
-            }
-        },
+        final_speed: final_speed(s)?,
         standing_harness_share,
         standing_feet_motion,
         standing_heel_lift,

@@ -6,15 +6,20 @@
 //! - **pushes**: ±`push` N at the pelvis for 0.2 s, forward and backward, at 8 phases of the
 //!   nominal run's right stride from its first right heel strike after 4 s;
 //! - **ground steps**: the ground up or down by `step` m, 0.5 m ahead of where the pelvis was at 4 s;
-//! - **body**: total mass and muscle strength ×0.9 and ×1.1.
+//! - **body**: total mass and muscle strength ×0.9 and ×1.1;
+//! - **harness** (`--harness`, for a freeze): the 16 harness settings issue 23's freeze must
+//!   restart in, [`HARNESS_DROPS`] × [`HARNESS_STIFFNESSES`] × [`HARNESS_BRAKES`].
 //!
-//! A trial walked when it did not fall within the scenario's duration.
+//! A trial walked when it did not fall within the scenario's duration; a harness trial when it
+//! also walked at [`must_hold::standing::RESTART_SPEED`] or faster over its last 3 s (a body
+//! hanging in the harness did not restart).
 
 use crate::episode::{settings, Episode, EpisodeOptions, NoSink, Outcome};
 use crate::install::Setup;
 use crate::master::InitialInputs;
 use crate::metrics::{scenario_metrics, Reference};
 use crate::scenario::{Scenario, Schedule, ScheduleKind};
+use crate::scores::must_hold;
 use crate::signals::Signals;
 use crate::ssd::SystemStructure;
 use crate::ssv::ParameterSet;
@@ -35,8 +40,18 @@ pub struct RobustnessOptions {
     pub push: f64,
     /// ground step height (m)
     pub step: f64,
+    /// also the 16 harness settings of a freeze's restart
+    pub harness: bool,
     pub workers: usize,
 }
+
+/// The harness settings a freeze must restart in (issue 23): the slack before it engages (m),
+/// its stiffness (N/m) and the trolley's brake (friction coefficient).
+pub const HARNESS_DROPS: [f64; 4] = [0.01, 0.015, 0.025, 0.05];
+pub const HARNESS_STIFFNESSES: [f64; 2] = [40_000.0, 80_000.0];
+pub const HARNESS_BRAKES: [f64; 2] = [0.0, 0.2];
+/// The kind of the harness trials.
+pub const HARNESS_KIND: &str = "harness";
 
 /// The time a push lasts (s).
 pub const PUSH_SECONDS: f64 = 0.2;
@@ -77,6 +92,8 @@ pub struct TrialResult {
     pub fell_at: Option<f64>,
     /// mean forward speed over the scenario's scoring window (m/s; up to the fall)
     pub speed: f64,
+    /// mean forward speed over the run's last 3 s (m/s; 0 after a fall)
+    pub final_speed: f64,
     /// why the trial could not run (it counts as not walked)
     pub error: Option<String>,
 }
@@ -98,12 +115,19 @@ fn judge(trial: &Trial, outcome: &Outcome, reference: &Reference) -> Result<Tria
     let sc = &trial.scenario;
     let m = scenario_metrics(&outcome.signals, reference, &[], sc).ok_or("the run has no body signals")?;
     let fell_at = outcome.fell_at.or(m.fell.then_some(sc.start + m.time_survived));
+    let final_speed = if fell_at.is_some() {
+        0.0
+    } else {
+        crate::metrics::final_speed(&outcome.signals).unwrap_or(0.0)
+    };
+    let restarted = trial.kind != HARNESS_KIND || final_speed >= must_hold::standing::RESTART_SPEED;
     Ok(TrialResult {
         kind: trial.kind.clone(),
         value: trial.value.clone(),
-        walked: fell_at.is_none() && outcome.simulated >= outcome.duration - 1e-9,
+        walked: fell_at.is_none() && outcome.simulated >= outcome.duration - 1e-9 && restarted,
         fell_at,
         speed: m.mean_forward_speed,
+        final_speed,
         error: None,
     })
 }
@@ -206,6 +230,27 @@ pub fn trials(
             });
         }
     }
+    if opts.harness {
+        for drop in HARNESS_DROPS {
+            for stiffness in HARNESS_STIFFNESSES {
+                for brake in HARNESS_BRAKES {
+                    let mut trial = sc.clone();
+                    for (name, v) in [
+                        ("body.harness.drop", drop),
+                        ("body.harness.stiffness", stiffness),
+                        ("body.harness.trolley_friction", brake),
+                    ] {
+                        trial.set.insert(name.into(), Written::Number(v));
+                    }
+                    out.push(Trial {
+                        kind: HARNESS_KIND.into(),
+                        value: format!("drop {} cm, {stiffness} N/m, brake {brake}", drop * 100.0),
+                        scenario: trial,
+                    });
+                }
+            }
+        }
+    }
     Ok(out)
 }
 
@@ -280,6 +325,7 @@ fn failed(trial: &Trial, error: &str) -> TrialResult {
         walked: false,
         fell_at: None,
         speed: 0.0,
+        final_speed: 0.0,
         error: Some(error.to_string()),
     }
 }
@@ -287,7 +333,15 @@ fn failed(trial: &Trial, error: &str) -> TrialResult {
 /// The results as CSV (one row per trial).
 pub fn to_csv(results: &[TrialResult]) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
-    let _ = w.write_record(["kind", "value", "walked", "fell_at_s", "speed_m_per_s", "error"]);
+    let _ = w.write_record([
+        "kind",
+        "value",
+        "walked",
+        "fell_at_s",
+        "speed_m_per_s",
+        "final_speed_m_per_s",
+        "error",
+    ]);
     for r in results {
         let _ = w.write_record([
             r.kind.clone(),
@@ -295,6 +349,7 @@ pub fn to_csv(results: &[TrialResult]) -> String {
             r.walked.to_string(),
             r.fell_at.map_or(String::new(), |t| format!("{t:.3}")),
             format!("{:.4}", r.speed),
+            format!("{:.4}", r.final_speed),
             r.error.clone().unwrap_or_default(),
         ]);
     }
@@ -313,7 +368,7 @@ pub fn to_markdown(name: &str, results: &[TrialResult]) -> String {
             .map(|r| match (r.fell_at, &r.error) {
                 (Some(t), _) => format!("{} ({t:.2} s)", r.value),
                 (None, Some(_)) => format!("{} (did not run: see the CSV)", r.value),
-                (None, None) => r.value.clone(),
+                (None, None) => format!("{} (no fall, {:.2} m/s over the last 3 s)", r.value, r.final_speed),
             })
             .collect();
         s.push_str(&format!(
@@ -399,6 +454,7 @@ mod tests {
             walked: fell.is_none(),
             fell_at: fell,
             speed: 1.0,
+            final_speed: 1.0,
             error: None,
         };
         let results = vec![
@@ -435,6 +491,7 @@ mod tests {
             sizes: vec![0.05],
             push: 60.0,
             step: 0.02,
+            harness: false,
             workers: 1,
         };
         let bounds = |name: &str| match name {
@@ -476,6 +533,27 @@ mod tests {
         assert_eq!(
             t[19].scenario.set.get("body.ground.step_x"),
             Some(&Written::Number(3.5))
+        );
+        // with the harness: its 16 settings, each a whole setting
+        let with_harness = RobustnessOptions {
+            harness: true,
+            ..opts.clone()
+        };
+        let h = trials(&sc, &with_harness, Some((1.1, 4.2, 3.0)), &bounds).unwrap();
+        assert_eq!(h.len(), t.len() + 16);
+        let settings: std::collections::BTreeSet<String> = h[t.len()..]
+            .iter()
+            .map(|x| {
+                assert_eq!(x.kind, HARNESS_KIND);
+                ["drop", "stiffness", "trolley_friction"]
+                    .map(|k| format!("{:?}", x.scenario.set[&format!("body.harness.{k}")]))
+                    .join(" ")
+            })
+            .collect();
+        assert_eq!(settings.len(), 16, "{settings:?}");
+        assert!(
+            settings.contains("Number(0.01) Number(80000.0) Number(0.2)"),
+            "{settings:?}"
         );
         let bad = RobustnessOptions {
             sizes: vec![1.5],

@@ -107,6 +107,11 @@ struct RobustnessArgs {
     /// ground step height (m)
     #[arg(long, default_value_t = 0.02)]
     step: f64,
+    /// also the 16 harness settings a freeze must restart in (drop 1, 1.5, 2.5, 5 cm × 40 000,
+    /// 80 000 N/m × trolley brake 0, 0.2); such a trial walked if it also walked ≥ 0.8 m/s
+    /// over its last 3 s
+    #[arg(long)]
+    harness: bool,
     /// how long each trial runs (s; default: the scenario's duration)
     #[arg(long)]
     seconds: Option<f64>,
@@ -141,6 +146,7 @@ fn robustness_command(args: RobustnessArgs) -> Result<(), String> {
         sizes: args.sizes,
         push: args.push,
         step: args.step,
+        harness: args.harness,
         workers: args
             .workers
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
@@ -153,7 +159,12 @@ fn robustness_command(args: RobustnessArgs) -> Result<(), String> {
             match (r.fell_at, &r.error) {
                 (_, Some(e)) => format!("did not run: {e}"),
                 (Some(t), None) => format!("fell at {t:.2} s"),
-                (None, None) => format!("walked, {:.2} m/s", r.speed),
+                (None, None) => format!(
+                    "{}, {:.2} m/s ({:.2} over the last 3 s)",
+                    if r.walked { "walked" } else { "no fall, did not walk" },
+                    r.speed,
+                    r.final_speed
+                ),
             }
         )
     })?;
