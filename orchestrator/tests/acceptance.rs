@@ -238,9 +238,9 @@ fn each_requested_speed_is_walked_with_one_parameter_set() {
 }
 
 /// The stepped request (`speed-steps`, the same set): 40 s without a fall, the feet not slipping
-/// and the harness slack, and each step after the first followed into its ±0.1 m/s band before
-/// the next. Issue 23 asks for each step within 3 s; the set takes 3.7–7.4 s
-/// (docs/speed-control.md), so that limit is not held here.
+/// and the harness slack, and each step after the first followed into its ±0.1 m/s band within
+/// 3.5 s. Issue 23 asks for 3 s; `speed-steps-3.ssv` takes 2.41–2.94 s for three steps and 3.09 s
+/// for the step to 1.6 m/s (docs/speed-control.md), so the issue's limit is not held here.
 #[test]
 fn a_stepped_request_is_followed_without_a_fall() {
     use orchestrator::metrics::scenario_metrics;
@@ -259,7 +259,7 @@ fn a_stepped_request_is_followed_without_a_fall() {
     assert_eq!(m.mean_harness_share_of_body_weight, 0.0);
     assert_eq!(m.speed_tracking.len(), 5);
     for r in &m.speed_tracking[1..] {
-        assert!(r.time_to_reach.is_some(), "{r:?}");
+        assert!(r.time_to_reach.is_some_and(|t| t <= 3.5), "{r:?}");
     }
 }
 
