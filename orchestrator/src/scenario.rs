@@ -183,17 +183,23 @@ fn resolved_table(text: &str, dir: &Path, depth: usize) -> Result<toml::Table, S
         .map_err(|e| format!("base {}: {e}", file.display()))?;
     // a variant is not its base: without a name of its own it takes its file's
     merged.remove("name");
+    overlay(&mut merged, own, &["parameters", "set"]);
+    Ok(merged)
+}
+
+/// A file's own fields over its base's (`base = …` of a scenario or a recipe): the tables named
+/// in `merged_by_name` are merged name by name, every other field is replaced whole.
+pub(crate) fn overlay(base: &mut toml::Table, own: toml::Table, merged_by_name: &[&str]) {
     for (key, value) in own {
-        match (merged.get_mut(&key), value) {
-            (Some(toml::Value::Table(into)), toml::Value::Table(over)) if key == "parameters" || key == "set" => {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(into)), toml::Value::Table(over)) if merged_by_name.contains(&key.as_str()) => {
                 into.extend(over)
             }
             (_, value) => {
-                merged.insert(key, value);
+                base.insert(key, value);
             }
         }
     }
-    Ok(merged)
 }
 
 impl Scenario {

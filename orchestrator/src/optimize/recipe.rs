@@ -31,7 +31,7 @@
 //! episodes or the CMA-ES settings of a search names the searched values and bounds once.
 
 use super::problem::{Also, Combine, ProblemSpec};
-use crate::scenario::{joined, Scenario, MAX_BASES};
+use crate::scenario::{joined, overlay, Scenario, MAX_BASES};
 use crate::scores::Objective;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -145,16 +145,7 @@ fn resolved_table(path: &Path, depth: usize) -> Result<toml::Table, String> {
     // the base's own result and its words about it are not the variant's
     merged.remove("description");
     merged.remove("produces");
-    for (key, value) in own {
-        match (merged.get_mut(&key), value) {
-            (Some(toml::Value::Table(into)), toml::Value::Table(over)) if key == "bounds" || key == "start" => {
-                into.extend(over)
-            }
-            (_, value) => {
-                merged.insert(key, value);
-            }
-        }
-    }
+    overlay(&mut merged, own, &["bounds", "start"]);
     Ok(merged)
 }
 
