@@ -722,11 +722,13 @@ pub const STANDING_AFTER: f64 = 1.0;
 pub fn final_speed(s: &Signals) -> Option<f64> {
     let t = &s.time;
     let tx = s.get("body.pelvis.tx")?;
-    let end = *t.last()?;
-    let idx: Vec<usize> = (0..t.len()).filter(|&i| t[i] >= end - 3.0).collect();
-    Some(match (idx.first(), idx.last()) {
-        (Some(&a), Some(&b)) if t[b] > t[a] => (tx[b] - tx[a]) / (t[b] - t[a]),
-        _ => 0.0,
+    let (b, end) = (t.len().checked_sub(1)?, *t.last()?);
+    // the time stamps rise: the last 3 s are a suffix
+    let a = t.partition_point(|x| *x < end - 3.0);
+    Some(if t[b] > t[a] {
+        (tx[b] - tx[a]) / (t[b] - t[a])
+    } else {
+        0.0
     })
 }
 

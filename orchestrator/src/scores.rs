@@ -370,6 +370,19 @@ pub enum Objective {
     Seed,
 }
 
+impl Objective {
+    /// For the objectives of a freeze that stands, the terms [`standing_freeze_must_hold`] adds:
+    /// (effort, flat); None for the others.
+    fn standing_freeze_terms(self) -> Option<(bool, bool)> {
+        match self {
+            Objective::StandingFreeze => Some((false, false)),
+            Objective::StandingFreezeEffort => Some((true, false)),
+            Objective::StandingFreezeFlat => Some((true, true)),
+            _ => None,
+        }
+    }
+}
+
 /// The factors [`Objective::Physiological`] multiplies into the gait score's last stage, each in
 /// (0, 1]:
 /// - g_effort = 1/(1 + (CoT/4.5 J/kg/m)²), CoT the gross metabolic cost of transport (with no
@@ -553,19 +566,9 @@ impl Score {
         let freezing = !m.freeze_stop_times.is_empty();
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, survive)
-        } else if freezing && objective == Objective::StandingFreeze {
-            standing_freeze_must_hold(m, alive, false, false)
-        } else if freezing && objective == Objective::StandingFreezeEffort {
-            standing_freeze_must_hold(m, alive, true, false)
-        } else if freezing && objective == Objective::StandingFreezeFlat {
-            standing_freeze_must_hold(m, alive, true, true)
-        } else if matches!(
-            objective,
-            Objective::Checks
-                | Objective::StandingFreeze
-                | Objective::StandingFreezeEffort
-                | Objective::StandingFreezeFlat
-        ) {
+        } else if let (true, Some((effort, flat))) = (freezing, objective.standing_freeze_terms()) {
+            standing_freeze_must_hold(m, alive, effort, flat)
+        } else if objective == Objective::Checks || objective.standing_freeze_terms().is_some() {
             walk_must_hold(m, survive, steps)
         } else if objective == Objective::SpeedTracking {
             speed_tracking_must_hold(m, alive)

@@ -150,7 +150,9 @@ fn resolved_table(path: &Path, depth: usize) -> Result<toml::Table, String> {
 }
 
 /// A recipe table's paths (`produces`, `scenario`, `also_scenarios`, `also_starts[].set`, the
-/// sets of `start`), relative to `dir`, as paths relative to the working folder.
+/// sets of `start`), relative to `dir`, as paths relative to the working folder. The fields are
+/// those [`Recipe::with_paths`] maps: a new path field goes into both (this one works on one
+/// file's table, before its base is applied, that one on the whole recipe).
 fn resolve_paths(table: &mut toml::Table, dir: &Path) {
     let fix = |v: &mut toml::Value| {
         if let toml::Value::String(p) = v {
@@ -186,7 +188,7 @@ impl Recipe {
         Ok(recipe)
     }
 
-    /// The same recipe with every path mapped.
+    /// The same recipe with every path mapped (the fields of [`resolve_paths`]).
     pub fn with_paths(self, f: impl Fn(&Path) -> PathBuf) -> Recipe {
         Recipe {
             produces: self.produces.as_deref().map(&f),
