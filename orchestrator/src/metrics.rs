@@ -712,6 +712,9 @@ pub struct FreezeMetrics {
     /// height above the lowest it had in the run (its height on the ground: every run that
     /// walks into a freeze strikes the floor with both heels)
     pub standing_heel_lift: Option<f64>,
+    /// the pelvis' forward travel from `off` to the run's end or fall (m; 0 for a run that ends
+    /// before `off`): how far a restart walked, also when it fell
+    pub travel_after: f64,
 }
 
 /// A frozen body is judged standing from this long after the command (s): the stop takes a step.
@@ -789,7 +792,17 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
         standing_harness_share,
         standing_feet_motion,
         standing_heel_lift,
+        travel_after: travel_after(t, s.get("body.pelvis.tx")?, off),
     })
+}
+
+/// The pelvis' forward travel from `off` to the last sample (m; 0 when the run ends before it).
+fn travel_after(t: &[f64], tx: &[f64], off: f64) -> f64 {
+    let from = t.partition_point(|x| *x < off);
+    match (tx.get(from), tx.last()) {
+        (Some(a), Some(b)) => b - a,
+        _ => 0.0,
+    }
 }
 
 #[cfg(test)]

@@ -206,9 +206,18 @@ pub const STANDING_HEELS: Hinge = Hinge::at_most(0.02, 0.03);
 /// freeze that stands is worth a
 /// quarter even when the restart fails: with the whole score behind the restart, a body that
 /// stepped on through the freeze and kept walking outscored one that stopped, stood and fell
-/// at the restart, and a search stayed with the first (`docs/standing-freeze.md`). A window
-/// without the harness or feet signals scores 0.
-pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool, flat: bool) -> f64 {
+/// at the restart, and a search stayed with the first (`docs/standing-freeze.md`). With
+/// `graded_restart`, a fall after the last window is not 0 but ½·clamp(d/(0.85 m/s·(T − off)),
+/// 0, 1), d the pelvis' travel from the window's end to the fall: a restart that walked further
+/// before it fell ranks higher, always below one that walks on (a search from a stand that
+/// falls at its first steps otherwise sees no slope). A window without the harness or feet
+/// signals scores 0.
+pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, terms: StandingTerms, run_duration: f64) -> f64 {
+    let StandingTerms {
+        effort,
+        flat,
+        graded_restart,
+    } = terms;
     let last_window_end = m.freezes.last().map_or(f64::INFINITY, |f| f.window.1);
     if m.fell && m.time_survived < last_window_end {
         return 0.1 * alive;
@@ -230,7 +239,14 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, effort: bool, flat
         _ => 0.0,
     };
     freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| {
-        let restart = if m.fell { 0.0 } else { restart };
+        let restart = match (m.fell, graded_restart, m.freezes.last()) {
+            (false, _, _) => restart,
+            (true, true, Some(f)) => {
+                let walkable = STANDING_RESTART.limit * (run_duration - f.window.1);
+                0.5 * (f.travel_after / walkable).clamp(0.0, 1.0)
+            }
+            (true, _, _) => 0.0,
+        };
         let limits = effort_of(STANDING_LIMITS, m.mean_limit_torque);
         0.1 + 0.9 * windows * limits * (0.25 + 0.75 * restart)
     })
@@ -361,6 +377,10 @@ pub enum Objective {
     StandingFreezeEffort,
     /// the same, standing flat-footed: the heels down ([`STANDING_HEELS`])
     StandingFreezeFlat,
+    /// `standing-freeze-effort` for a start from a stand (the rhythm blocked, then released): a
+    /// restart that falls ranks by how far it walked first (`graded_restart` of
+    /// [`standing_freeze_must_hold`])
+    StandAndGo,
     /// the requested walking speeds reached (issue 23, with the speed layer) by their
     /// must-holds alone ([`speed_tracking_must_hold`])
     SpeedTracking,
@@ -371,16 +391,33 @@ pub enum Objective {
 }
 
 impl Objective {
-    /// For the objectives of a freeze that stands, the terms [`standing_freeze_must_hold`] adds:
-    /// (effort, flat); None for the others.
-    fn standing_freeze_terms(self) -> Option<(bool, bool)> {
+    /// For the objectives of a freeze that stands, the terms [`standing_freeze_must_hold`] adds;
+    /// None for the others.
+    fn standing_freeze_terms(self) -> Option<StandingTerms> {
+        let terms = |effort, flat, graded_restart| StandingTerms {
+            effort,
+            flat,
+            graded_restart,
+        };
         match self {
-            Objective::StandingFreeze => Some((false, false)),
-            Objective::StandingFreezeEffort => Some((true, false)),
-            Objective::StandingFreezeFlat => Some((true, true)),
+            Objective::StandingFreeze => Some(terms(false, false, false)),
+            Objective::StandingFreezeEffort => Some(terms(true, false, false)),
+            Objective::StandingFreezeFlat => Some(terms(true, true, false)),
+            Objective::StandAndGo => Some(terms(true, false, true)),
             _ => None,
         }
     }
+}
+
+/// The terms a freeze objective adds to [`standing_freeze_must_hold`]'s checks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StandingTerms {
+    /// the posture's effort and joint-limit torque
+    pub effort: bool,
+    /// the heels down
+    pub flat: bool,
+    /// a fall after the window ranked by how far the restart walked
+    pub graded_restart: bool,
 }
 
 /// The factors [`Objective::Physiological`] multiplies into the gait score's last stage, each in
@@ -535,6 +572,7 @@ impl Score {
             | Objective::StandingFreeze
             | Objective::StandingFreezeEffort
             | Objective::StandingFreezeFlat
+            | Objective::StandAndGo
             | Objective::SpeedTracking
             | Objective::Seed => SIMILARITY_SLIP.of(m.stance_foot_slip),
         };
@@ -566,8 +604,8 @@ impl Score {
         let freezing = !m.freeze_stop_times.is_empty();
         let total = if freezing && matches!(objective, Objective::MustHold | Objective::Checks) {
             freeze_must_hold(m, survive)
-        } else if let (true, Some((effort, flat))) = (freezing, objective.standing_freeze_terms()) {
-            standing_freeze_must_hold(m, alive, effort, flat)
+        } else if let (true, Some(terms)) = (freezing, objective.standing_freeze_terms()) {
+            standing_freeze_must_hold(m, alive, terms, run_duration)
         } else if objective == Objective::Checks || objective.standing_freeze_terms().is_some() {
             walk_must_hold(m, survive, steps)
         } else if objective == Objective::SpeedTracking {

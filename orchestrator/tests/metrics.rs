@@ -552,6 +552,51 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
         Objective::from_str("standing-freeze-flat", false),
         Ok(Objective::StandingFreezeFlat)
     );
+    // stand and go: a restart that falls ranks by how far it walked (T − off = 5 s, so 0.85 m/s
+    // walks 4.25 m), always below one that walks on; under the others a fall is a fall
+    let go = |m: &GaitMetrics| Score::under(Objective::StandAndGo, m, 12.0).total;
+    assert_eq!(go(&frozen(1.2, standing.clone())), 1.0);
+    let walked = |d: f64| GaitMetrics {
+        fell: true,
+        time_survived: 10.0,
+        ..frozen(
+            1.2,
+            FreezeMetrics {
+                travel_after: d,
+                ..standing.clone()
+            },
+        )
+    };
+    let expect = |d: f64| 0.1 + 0.9 * (0.25 + 0.75 * 0.5 * (d / 4.25_f64).clamp(0.0, 1.0));
+    for d in [-0.3, 0.0, 1.0, 2.125, 9.0] {
+        assert!((go(&walked(d)) - expect(d)).abs() < 1e-12, "{d} m: {}", go(&walked(d)));
+    }
+    assert!(go(&walked(1.0)) > go(&walked(0.2)));
+    assert!(go(&walked(9.0)) < go(&frozen(1.2, standing.clone())));
+    assert_eq!(with_effort(&walked(2.0)), with_effort(&walked(0.0)));
+    assert_eq!(Objective::from_str("stand-and-go", false), Ok(Objective::StandAndGo));
+}
+
+#[test]
+fn a_restart_s_travel_is_the_pelvis_travel_from_the_window_s_end() {
+    use orchestrator::metrics::freeze_metrics;
+    let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+    let (on, off) = (0.0, 4.0);
+    // stands at 0.5 m, walks off at 0.9 m/s from 4 s; the run ends (or falls) at 9.99 s
+    let tx: Vec<f64> = t.iter().map(|&t| 0.5 + 0.9 * (t - off).max(0.0)).collect();
+    let mut cols: Vec<(String, Vec<f64>)> = ["r", "l"]
+        .iter()
+        .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
+        .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
+        .map(|n| (n, vec![0.1; t.len()]))
+        .collect();
+    cols.push(("body.pelvis.vx".into(), vec![0.0; t.len()]));
+    cols.push(("body.pelvis.tx".into(), tx));
+    let f = freeze_metrics(&Signals::from_columns(t.clone(), cols.clone()), (on, off)).unwrap();
+    assert!((f.travel_after - 0.9 * 5.99).abs() < 1e-9, "{}", f.travel_after);
+    // a run that ends before the window does has walked nothing after it
+    let short = freeze_metrics(&Signals::from_columns(t, cols), (on, 12.0)).unwrap();
+    assert_eq!(short.travel_after, 0.0);
 }
 
 #[test]
