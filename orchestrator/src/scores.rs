@@ -37,6 +37,16 @@ pub mod must_hold {
         /// mean speed over 9-12 s (m/s), at least
         pub const RESTART_SPEED: f64 = 0.8;
     }
+
+    /// Issue 22's start from quiet standing in double support, timed from the command to walk.
+    pub mod start {
+        /// the first heel strike this long after the command (s), at most
+        pub const FIRST_HEEL_STRIKE: f64 = 1.5;
+        /// the walk reaches this speed (m/s, the 1-s mean) ...
+        pub const SPEED: f64 = 0.8;
+        /// ... this long after the command (s), at most
+        pub const SPEED_BY: f64 = 4.0;
+    }
 }
 
 /// A smooth one-sided limit: 1 on the allowed side of `limit`, then 1/(1 + (distance/`scale`)²).

@@ -53,8 +53,8 @@ pub fn main_job() -> Result<()> {
 }
 
 /// The extensions' scenarios the main job shows beside the seed's: the freeze that stands on
-/// its own feet, speed from the drive, the fresh reflex walk.
-const EXTENSION_SCENARIOS: [&str; 3] = ["freezing", "speed-steps", "geyer-herr"];
+/// its own feet, speed from the drive, the fresh reflex walk, the start from quiet standing.
+const EXTENSION_SCENARIOS: [&str; 4] = ["freezing", "speed-steps", "geyer-herr", "stand-and-go"];
 
 /// The seed's experiments, with the full controller and with the seed's own: the main job runs
 /// them, and their signals are the checksums a refactoring must keep.

@@ -209,6 +209,7 @@ fn every_input_and_parameter_reaches_an_output_and_every_output_is_written() {
         // `stance_thresholds_reach_the_network`, their effect in the network's tests
         "tonic.lead_front",
         "tonic.go_speed",
+        "tonic.go_unload",
     ];
     for var in MODEL
         .variables
@@ -244,6 +245,7 @@ fn stance_thresholds_reach_the_network() {
     v.set(vr::STANCE_SWING_MIN, 0.27);
     v.set(vr::REFLEX_STUMBLE_FLEXION, 0.23);
     v.set(vr::TONIC_GO_SPEED, 0.19);
+    v.set(vr::TONIC_GO_UNLOAD, 0.37);
     assert!(!params_from(&v).stance.keep_one);
     assert!(!params_from(&v).tonic.lead_front);
     v.set(vr::STANCE_KEEP_ONE, 1.0);
@@ -251,6 +253,7 @@ fn stance_thresholds_reach_the_network() {
     let p = params_from(&v);
     assert!(p.tonic.lead_front);
     assert_eq!(p.tonic.go_speed, 0.19);
+    assert_eq!(p.tonic.go_unload, 0.37);
     let s = p.stance;
     assert_eq!((s.load_on, s.load_off, s.dwell, s.swing_min), (0.31, 0.21, 0.11, 0.27));
     assert_eq!(p.reflex.stumble_flexion, 0.23);

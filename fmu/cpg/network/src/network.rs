@@ -361,7 +361,7 @@ impl Network {
         if was_locked && !self.locked && p.tonic.lead_front {
             // the restart's first swing is the front leg's: it counts as the trailing stance,
             // one that began long ago (as a leg's first phase does, `LegPhase::initial`)
-            let front = if inputs.ankle_x[0] >= inputs.ankle_x[1] { 0 } else { 1 };
+            let front = front_leg(inputs.ankle_x);
             self.legs[front].since = f64::NEG_INFINITY;
             self.legs[1 - front].since = self.time;
         }
@@ -467,6 +467,18 @@ impl Network {
         }
     }
 
+    /// The leg the lock's release makes trailing (the one to swing first by the walk's rules):
+    /// the front one with `tonic.lead_front`, else the one whose stance began first.
+    fn trailing_at_release(&self, ankle_x: [f64; 2]) -> usize {
+        if self.params.tonic.lead_front {
+            front_leg(ankle_x)
+        } else if self.legs[0].since <= self.legs[1].since {
+            0
+        } else {
+            1
+        }
+    }
+
     /// Tonic drive of both legs, after the posture's weight.
     fn tonic_drive(&self) -> [[[f64; 2]; 4]; 2] {
         let p = &self.params;
@@ -518,11 +530,25 @@ impl Network {
         } else {
             ([[[0.0; 2]; 4]; 2], [0.0; 2])
         };
-        let tonic = if p.tonic.enabled {
+        let mut tonic = if p.tonic.enabled {
             Some(self.tonic_drive())
         } else {
             None
         };
+        // the gait initiation lowers the support of the leg the release makes trailing
+        let mut drive_r = drive_r;
+        if p.tonic.enabled && self.locked && p.tonic.go_unload != 0.0 {
+            let (lead, f) = (
+                self.trailing_at_release(inputs.ankle_x),
+                tonic::unload(&p.tonic, self.block),
+            );
+            for (c, x) in tonic::SUPPORT {
+                drive_r[lead][c][x] *= f;
+                if let Some(t) = tonic.as_mut() {
+                    t[lead][c][x] *= f;
+                }
+            }
+        }
         // with the tonic layer, the share `tonic.rhythm_lag` of θMLR reaches the PF neurons only as
         // the posture's block rises (the rest at once, as in the seed)
         let theta = if p.tonic.enabled {
@@ -587,5 +613,14 @@ impl Network {
             }
         }
         o.learned_frequency = p.rg.small_signal_frequency(sigma_sum / 16.0);
+    }
+}
+
+/// The leg whose ankle is further ahead (the right one on a tie).
+fn front_leg(ankle_x: [f64; 2]) -> usize {
+    if ankle_x[0] >= ankle_x[1] {
+        0
+    } else {
+        1
     }
 }

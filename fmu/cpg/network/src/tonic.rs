@@ -53,7 +53,13 @@
 //! forward over the feet before the first swing. As the block falls at the restart, the ankle
 //! strategy's reference moves ahead by (1 − b)·d_go (`tonic.go_lead`), and with v_go > 0
 //! (`tonic.go_speed`) the lock, and with it the posture at a weight of at least 1/2, holds until
-//! the body moves forward faster than v_go; then the walk's reflexes take the first step.
+//! the body moves forward faster than v_go; then the walk's reflexes take the first step. With
+//! u = `tonic.go_unload`, meanwhile the support (VAS, SOL, GLU, HAM; reflexes and posture alike)
+//! of the leg the release makes trailing falls to 1 − u·(1 − b). From quiet standing both legs
+//! carry the body alike, and without it both pushed off at once (a hop) when the walk's reflexes
+//! came back; with it one leg carries the body and the other steps (which one, and why, in
+//! `docs/standing-freeze.md`). `go_*` act only as the block falls: a frozen stand (b = 1) is the
+//! same whatever they are.
 //!
 //! With the layer off (the default) the network is the one without it, bit for bit.
 
@@ -103,6 +109,10 @@ pub struct TonicParams {
     /// (m/s; 0 = the lock lets go with the block).
     pub go_lead: f64,
     pub go_speed: f64,
+    /// Gait initiation: while the lock holds and the block falls, the support (VAS, SOL, GLU,
+    /// HAM: reflexes and posture) of the leg the release makes trailing is scaled by
+    /// 1 − u·(1 − b), u this value (0 = off): the two legs of a quiet stance no longer push alike.
+    pub go_unload: f64,
 }
 
 /// What the layer reads of one leg (each at its joint's delay) and of the body.
@@ -169,6 +179,17 @@ pub fn initiation(p: &TonicParams, b: f64) -> TonicParams {
     }
 }
 
+/// The groups that carry a leg's weight: the vasti, soleus, glutei and hamstrings
+/// (`[cpg][half]`); the gastrocnemii, which also flex the knee, are left to lift it.
+pub const SUPPORT: [(usize, usize); 4] = [(KNEE, EXT), (ANKLE, EXT), (HIP1, EXT), (HIP2, EXT)];
+
+/// The factor on the [`SUPPORT`] of the leg the release makes trailing while the lock holds at block `b`:
+/// 1 − `go_unload`·(1 − b), so 1 while standing frozen (b = 1) and down to 1 − `go_unload` as the
+/// block falls at the start.
+pub fn unload(p: &TonicParams, b: f64) -> f64 {
+    1.0 - p.go_unload * (1.0 - b)
+}
+
 /// What the block b follows: 1 − the reflex layer's descending gate at this θMLR.
 pub fn target(reflex: &ReflexParams, mlr_theta: f64) -> f64 {
     1.0 - crate::reflex::gate(reflex, mlr_theta)
@@ -217,6 +238,7 @@ mod tests {
             lead_front: false,
             go_lead: 0.0,
             go_speed: 0.0,
+            go_unload: 0.0,
         }
     }
 
@@ -286,6 +308,18 @@ mod tests {
         );
         assert!((t[ANKLE][FLEX] - 2.0 * 0.075).abs() < 1e-12);
         assert_eq!(t[ANKLE][EXT], 0.0);
+    }
+
+    #[test]
+    fn the_first_swing_leg_is_unloaded_only_as_the_block_falls() {
+        let p = TonicParams {
+            go_unload: 0.8,
+            ..gains()
+        };
+        assert_eq!(unload(&p, 1.0), 1.0, "frozen: both legs carry the body");
+        assert!((unload(&p, 0.5) - 0.6).abs() < 1e-15);
+        assert!((unload(&p, 0.0) - 0.2).abs() < 1e-15);
+        assert_eq!(unload(&gains(), 0.0), 1.0, "off");
     }
 
     #[test]

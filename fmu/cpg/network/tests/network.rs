@@ -842,6 +842,52 @@ fn with_lead_front_the_front_leg_takes_the_first_swing_at_the_locks_release() {
 }
 
 #[test]
+fn the_gait_initiation_lowers_the_support_of_the_leg_the_release_makes_trailing() {
+    let mut p = reflexes_gated_at_one();
+    p.tonic = TonicParams {
+        enabled: true,
+        lock_speed: 0.3,
+        go_speed: 0.2,
+        lead_front: true,
+        level: [[0.0; 2], [0.0, 0.2], [0.0; 2], [0.0, 0.3]],
+        ..p.tonic
+    };
+    // both feet loaded, the left 30 cm ahead; frozen over steps 100-499, then still and locked
+    // (slower than go_speed) as the block falls at once
+    let inputs = |k: usize| Inputs {
+        mlr_theta: if (100..500).contains(&k) { 5.0 } else { 0.0 },
+        ankle_x: [0.0, 0.3],
+        forward_speed: 0.1,
+        ..feet_load(0.6, 0.6)
+    };
+    let run = |u: f64| {
+        let mut q = p;
+        q.tonic.go_unload = u;
+        outputs_over(q, 700, inputs)
+    };
+    let (kept, unloaded) = (run(0.0), run(0.75));
+    // frozen (the block up) the stand is the same, whatever go_unload is
+    assert_eq!(kept[..500], unloaded[..500]);
+    assert_eq!(unloaded[699].stance, [1.0, 1.0], "still locked");
+    // the front (left) leg, trailing at the release, keeps a quarter of its support's reflexes and
+    // posture (the soleus' tonic level 0.3 at the lock's half weight among them); the other all
+    let (k, u) = (&kept[699], &unloaded[699]);
+    for (c, x) in [(KNEE, EXT), (ANKLE, EXT), (HIP1, EXT), (HIP2, EXT)] {
+        assert!((u.reflex[LEFT][c][x] - 0.25 * k.reflex[LEFT][c][x]).abs() < 1e-12);
+        assert_eq!(u.excitation[RIGHT][c][x], k.excitation[RIGHT][c][x]);
+    }
+    let sol = |o: &Outputs| o.excitation[LEFT][ANKLE][EXT];
+    assert!(
+        (sol(k) - sol(u) - 0.75 * (0.5 * 0.3 + k.reflex[LEFT][ANKLE][EXT])).abs() < 1e-9,
+        "{} → {}",
+        sol(k),
+        sol(u)
+    );
+    // the knee flexors (the gastrocnemii lift the leg) are not support
+    assert_eq!(u.excitation[LEFT][KNEE][FLEX], k.excitation[LEFT][KNEE][FLEX]);
+}
+
+#[test]
 fn the_speed_layer_changes_nothing_at_its_reference_and_pushes_off_harder_for_a_faster_request() {
     let p = reflexes_alone();
     let mut layer = p;
