@@ -715,6 +715,9 @@ pub struct FreezeMetrics {
     /// the pelvis' forward travel from `off` to the run's end or fall (m; 0 for a run that ends
     /// before `off`): how far a restart walked, also when it fell
     pub travel_after: f64,
+    /// from `off` to the first heel strike of either foot after it (s; None without one, or
+    /// without the feet's forces)
+    pub first_heel_strike_after: Option<f64>,
 }
 
 /// A frozen body is judged standing from this long after the command (s): the stop takes a step.
@@ -793,7 +796,22 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
         standing_feet_motion,
         standing_heel_lift,
         travel_after: travel_after(t, s.get("body.pelvis.tx")?, off),
+        first_heel_strike_after: first_heel_strike_after(s, off),
     })
+}
+
+/// From `off` to the first heel strike of either foot after it ([`heel_strikes`]), s.
+fn first_heel_strike_after(s: &Signals, off: f64) -> Option<f64> {
+    let weight = s.body_weight?;
+    ["r", "l"]
+        .iter()
+        .filter_map(|side| {
+            let heel = s.get(&format!("body.foot_{side}.heel.force"))?;
+            let toe = s.get(&format!("body.foot_{side}.toe.force"))?;
+            heel_strikes(&s.time, heel, toe, weight).into_iter().find(|&x| x >= off)
+        })
+        .reduce(f64::min)
+        .map(|x| x - off)
 }
 
 /// The pelvis' forward travel from `off` to the last sample (m; 0 when the run ends before it).

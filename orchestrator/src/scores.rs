@@ -203,6 +203,9 @@ pub const STANDING_LIMITS: Hinge = Hinge::at_most(10.0, 20.0);
 /// on its toes, its heels 8–15 cm up, held there by a saturated soleus: a stance with its base
 /// of support shrunk to the toes, that the feet must rock on.
 pub const STANDING_HEELS: Hinge = Hinge::at_most(0.02, 0.03);
+/// A start from quiet standing takes its first step soon (issue 22: the first heel strike within
+/// 1.5 s of the command): from the window's end to the first heel strike (s).
+pub const START_FIRST_STEP: Hinge = Hinge::at_most(1.4, 0.3);
 
 /// A freeze that stands on its own feet (issue 23) as a score in [0, 1], staged: a run that
 /// falls before its last freeze window ends scores 0.1·(t_survived/T)³ alone (the checks of a
@@ -217,17 +220,15 @@ pub const STANDING_HEELS: Hinge = Hinge::at_most(0.02, 0.03);
 /// quarter even when the restart fails: with the whole score behind the restart, a body that
 /// stepped on through the freeze and kept walking outscored one that stopped, stood and fell
 /// at the restart, and a search stayed with the first (`docs/standing-freeze.md`). With
-/// `graded_restart`, a fall after the last window is not 0 but ½·clamp(d/(0.85 m/s·(T − off)),
-/// 0, 1), d the pelvis' travel from the window's end to the fall: a restart that walked further
-/// before it fell ranks higher, always below one that walks on (a search from a stand that
-/// falls at its first steps otherwise sees no slope). A window without the harness or feet
-/// signals scores 0.
+/// `start` (a start from a stand), a fall after the last window is not 0 but
+/// ½·clamp(d/(0.85 m/s·(T − off)), 0, 1), d the pelvis' travel from the window's end to the
+/// fall: a restart that walked further before it fell ranks higher, always below one that walks
+/// on (a search from a stand that falls at its first steps otherwise sees no slope); and the
+/// restart is also timed by its first step, h(t₁; 1.4 s, 0.3 s), t₁ from the window's end to the
+/// first heel strike ([`START_FIRST_STEP`]; T − off without one). A window without the harness
+/// or feet signals scores 0.
 pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, terms: StandingTerms, run_duration: f64) -> f64 {
-    let StandingTerms {
-        effort,
-        flat,
-        graded_restart,
-    } = terms;
+    let StandingTerms { effort, flat, start } = terms;
     let last_window_end = m.freezes.last().map_or(f64::INFINITY, |f| f.window.1);
     if m.fell && m.time_survived < last_window_end {
         return 0.1 * alive;
@@ -249,13 +250,19 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, terms: StandingTer
         _ => 0.0,
     };
     freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| {
-        let restart = match (m.fell, graded_restart, m.freezes.last()) {
-            (false, _, _) => restart,
-            (true, true, Some(f)) => {
-                let walkable = STANDING_RESTART.limit * (run_duration - f.window.1);
-                0.5 * (f.travel_after / walkable).clamp(0.0, 1.0)
+        let restart = match (m.fell, start, m.freezes.last()) {
+            (false, false, _) | (false, true, None) => restart,
+            (true, false, _) | (true, true, None) => 0.0,
+            (fell, true, Some(f)) => {
+                let after = run_duration - f.window.1;
+                let first_step = START_FIRST_STEP.of(f.first_heel_strike_after.unwrap_or(after));
+                let walked = if fell {
+                    0.5 * (f.travel_after / (STANDING_RESTART.limit * after)).clamp(0.0, 1.0)
+                } else {
+                    restart
+                };
+                walked * first_step
             }
-            (true, _, _) => 0.0,
         };
         let limits = effort_of(STANDING_LIMITS, m.mean_limit_torque);
         0.1 + 0.9 * windows * limits * (0.25 + 0.75 * restart)
@@ -388,8 +395,8 @@ pub enum Objective {
     /// the same, standing flat-footed: the heels down ([`STANDING_HEELS`])
     StandingFreezeFlat,
     /// `standing-freeze-effort` for a start from a stand (the rhythm blocked, then released): a
-    /// restart that falls ranks by how far it walked first (`graded_restart` of
-    /// [`standing_freeze_must_hold`])
+    /// restart that falls ranks by how far it walked first, and every restart by how soon its
+    /// first step came (`start` of [`standing_freeze_must_hold`])
     StandAndGo,
     /// the requested walking speeds reached (issue 23, with the speed layer) by their
     /// must-holds alone ([`speed_tracking_must_hold`])
@@ -404,11 +411,7 @@ impl Objective {
     /// For the objectives of a freeze that stands, the terms [`standing_freeze_must_hold`] adds;
     /// None for the others.
     fn standing_freeze_terms(self) -> Option<StandingTerms> {
-        let terms = |effort, flat, graded_restart| StandingTerms {
-            effort,
-            flat,
-            graded_restart,
-        };
+        let terms = |effort, flat, start| StandingTerms { effort, flat, start };
         match self {
             Objective::StandingFreeze => Some(terms(false, false, false)),
             Objective::StandingFreezeEffort => Some(terms(true, false, false)),
@@ -426,8 +429,9 @@ pub struct StandingTerms {
     pub effort: bool,
     /// the heels down
     pub flat: bool,
-    /// a fall after the window ranked by how far the restart walked
-    pub graded_restart: bool,
+    /// a start from a stand: a fall after the window ranked by how far the restart walked, and
+    /// the restart timed by its first step
+    pub start: bool,
 }
 
 /// The factors [`Objective::Physiological`] multiplies into the gait score's last stage, each in

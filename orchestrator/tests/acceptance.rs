@@ -294,9 +294,8 @@ fn the_fresh_reflex_walk_walks_with_its_calf_timed_like_a_human() {
 
 /// Gait initiation from quiet standing in double support (issue 22, item 4; `stand-and-go`): the
 /// tonic postural layer holds the seed's standing start while the rhythm is blocked (0–2 s), the
-/// feet still and the harness slack, then starts the walk of `normal`, which reaches 0.8 m/s
-/// within 4 s of the command and walks on without a fall to 12 s. The first heel strike comes
-/// 1.60 s after the command, past issue 22's 1.5 s: printed, not held (docs/standing-freeze.md).
+/// feet still and the harness slack, then starts the walk of `normal`: the first heel strike
+/// within 1.5 s of the command, 0.8 m/s within 4 s, and no fall to 12 s.
 #[test]
 fn from_quiet_standing_the_walk_starts_and_walks_on() {
     use orchestrator::events::heel_strikes;
@@ -333,11 +332,8 @@ fn from_quiet_standing_the_walk_starts_and_walks_on() {
                 .copied()
         })
         .fold(f64::INFINITY, f64::min);
-    eprintln!(
-        "first heel strike {:.2} s after the command (issue 22: at most {} s); 0.8 m/s {:.1} s after it",
-        first - go,
-        start::FIRST_HEEL_STRIKE,
-        reached.unwrap() - go
+    assert!(
+        first > go && first - go <= start::FIRST_HEEL_STRIKE,
+        "first heel strike at {first:.2} s (the command at {go} s)"
     );
-    assert!(first > go, "a step before the command, at {first:.2} s");
 }

@@ -555,7 +555,29 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
     // stand and go: a restart that falls ranks by how far it walked (T − off = 5 s, so 0.85 m/s
     // walks 4.25 m), always below one that walks on; under the others a fall is a fall
     let go = |m: &GaitMetrics| Score::under(Objective::StandAndGo, m, 12.0).total;
-    assert_eq!(go(&frozen(1.2, standing.clone())), 1.0);
+    let stepping = FreezeMetrics {
+        first_heel_strike_after: Some(1.4),
+        ..standing.clone()
+    };
+    assert_eq!(go(&frozen(1.2, stepping.clone())), 1.0);
+    // and by how soon it stepped: one scale late (1.7 s) halves the restart; no step at all
+    // counts the 5 s left
+    let stepped_at = |t: Option<f64>| {
+        go(&frozen(
+            1.2,
+            FreezeMetrics {
+                first_heel_strike_after: t,
+                ..standing.clone()
+            },
+        ))
+    };
+    assert!((stepped_at(Some(1.7)) - (0.1 + 0.9 * (0.25 + 0.75 * 0.5))).abs() < 1e-12);
+    assert_eq!(stepped_at(None), stepped_at(Some(5.0)));
+    assert_eq!(
+        of(&frozen(1.2, standing.clone())),
+        of(&frozen(1.2, stepping.clone())),
+        "only a start is timed"
+    );
     let walked = |d: f64| GaitMetrics {
         fell: true,
         time_survived: 10.0,
@@ -563,7 +585,7 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
             1.2,
             FreezeMetrics {
                 travel_after: d,
-                ..standing.clone()
+                ..stepping.clone()
             },
         )
     };
@@ -572,7 +594,7 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
         assert!((go(&walked(d)) - expect(d)).abs() < 1e-12, "{d} m: {}", go(&walked(d)));
     }
     assert!(go(&walked(1.0)) > go(&walked(0.2)));
-    assert!(go(&walked(9.0)) < go(&frozen(1.2, standing.clone())));
+    assert!(go(&walked(9.0)) < go(&frozen(1.2, stepping.clone())));
     assert_eq!(with_effort(&walked(2.0)), with_effort(&walked(0.0)));
     assert_eq!(Objective::from_str("stand-and-go", false), Ok(Objective::StandAndGo));
 }
@@ -594,6 +616,29 @@ fn a_restart_s_travel_is_the_pelvis_travel_from_the_window_s_end() {
     cols.push(("body.pelvis.tx".into(), tx));
     let f = freeze_metrics(&Signals::from_columns(t.clone(), cols.clone()), (on, off)).unwrap();
     assert!((f.travel_after - 0.9 * 5.99).abs() < 1e-9, "{}", f.travel_after);
+    assert_eq!(f.first_heel_strike_after, None, "no feet, no step");
+    // the left foot stands, lifts at 4.5 s and strikes with its heel at 5.2 s; the right stands on
+    let weight = 700.0;
+    let foot = |lift: Option<(f64, f64)>| -> Vec<f64> {
+        t.iter()
+            .map(|&x| match lift {
+                Some((up, down)) if x >= up && x < down => 0.0,
+                _ => 0.5 * weight,
+            })
+            .collect()
+    };
+    let mut feet = cols.clone();
+    for (side, lift) in [("r", None), ("l", Some((4.5, 5.2)))] {
+        feet.push((format!("body.foot_{side}.heel.force"), foot(lift)));
+        feet.push((format!("body.foot_{side}.toe.force"), foot(lift)));
+    }
+    let mut stepping = Signals::from_columns(t.clone(), feet);
+    stepping.body_weight = Some(weight);
+    let step = freeze_metrics(&stepping, (on, off))
+        .unwrap()
+        .first_heel_strike_after
+        .unwrap();
+    assert!((step - 1.2).abs() < 1e-9, "{step} s");
     // a run that ends before the window does has walked nothing after it
     let short = freeze_metrics(&Signals::from_columns(t, cols), (on, 12.0)).unwrap();
     assert_eq!(short.travel_after, 0.0);
