@@ -599,13 +599,9 @@ fn the_standing_freeze_objective_asks_for_a_body_that_stops_stands_on_its_feet_a
     assert_eq!(Objective::from_str("stand-and-go", false), Ok(Objective::StandAndGo));
 }
 
-#[test]
-fn a_restart_s_travel_is_the_pelvis_travel_from_the_window_s_end() {
-    use orchestrator::metrics::freeze_metrics;
-    let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
-    let (on, off) = (0.0, 4.0);
-    // stands at 0.5 m, walks off at 0.9 m/s from 4 s; the run ends (or falls) at 9.99 s
-    let tx: Vec<f64> = t.iter().map(|&t| 0.5 + 0.9 * (t - off).max(0.0)).collect();
+/// What a freeze's metrics need of a run beside what a test sets: the 16 CPG excitations at 0.1
+/// and the pelvis standing still (`body.pelvis.vx` 0).
+fn freeze_columns(t: &[f64]) -> Vec<(String, Vec<f64>)> {
     let mut cols: Vec<(String, Vec<f64>)> = ["r", "l"]
         .iter()
         .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
@@ -613,6 +609,17 @@ fn a_restart_s_travel_is_the_pelvis_travel_from_the_window_s_end() {
         .map(|n| (n, vec![0.1; t.len()]))
         .collect();
     cols.push(("body.pelvis.vx".into(), vec![0.0; t.len()]));
+    cols
+}
+
+#[test]
+fn a_restart_s_travel_is_the_pelvis_travel_from_the_window_s_end() {
+    use orchestrator::metrics::freeze_metrics;
+    let t: Vec<f64> = (0..1000).map(|i| i as f64 * 0.01).collect();
+    let (on, off) = (0.0, 4.0);
+    // stands at 0.5 m, walks off at 0.9 m/s from 4 s; the run ends (or falls) at 9.99 s
+    let tx: Vec<f64> = t.iter().map(|&t| 0.5 + 0.9 * (t - off).max(0.0)).collect();
+    let mut cols = freeze_columns(&t);
     cols.push(("body.pelvis.tx".into(), tx));
     let f = freeze_metrics(&Signals::from_columns(t.clone(), cols.clone()), (on, off)).unwrap();
     assert!((f.travel_after - 0.9 * 5.99).abs() < 1e-9, "{}", f.travel_after);
@@ -1169,13 +1176,7 @@ fn a_freeze_on_tiptoe_shows_its_higher_heel_lifted_above_where_the_heels_struck(
             })
             .collect()
     };
-    let mut cols: Vec<(String, Vec<f64>)> = ["r", "l"]
-        .iter()
-        .flat_map(|side| ["hip1", "hip2", "knee", "ankle"].map(move |c| (side, c)))
-        .flat_map(|(side, c)| ["flex", "ext"].map(move |h| format!("cpg.{side}.{c}.{h}.excitation")))
-        .map(|n| (n, vec![0.1; t.len()]))
-        .collect();
-    cols.push(("body.pelvis.vx".into(), vec![0.0; t.len()]));
+    let mut cols = freeze_columns(&t);
     cols.push(("body.pelvis.tx".into(), vec![0.0; t.len()]));
     cols.push(("body.marker.heel_r.y".into(), heel(0.10)));
     let without_left = Signals::from_columns(t.clone(), cols.clone());
