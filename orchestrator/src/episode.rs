@@ -165,7 +165,7 @@ impl<'a> Episode<'a> {
             step: scenario.step,
             stop: Some(scenario.start + duration),
             scheme: options.scheme.unwrap_or(scenario.scheme),
-            initial_inputs: options.initial_inputs,
+            initial_inputs: options.initial_inputs.or_zero(scenario.initial_inputs),
         };
         let mut master = Master::new(system, settings, &scenario.schedules, config).map_err(|e| e.to_string())?;
         let body_weight = master.body_weight();

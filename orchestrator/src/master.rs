@@ -28,13 +28,25 @@ impl std::fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum InitialInputs {
     /// connected inputs start from the other FMUs' initial outputs
     #[default]
     FromOutputs,
     /// connected inputs start at 0, as fmpy's `simulate_ssp` does
     Zero,
+}
+
+impl InitialInputs {
+    /// Zero if either asks for it (a run option or the scenario), else from the outputs.
+    pub fn or_zero(self, other: InitialInputs) -> InitialInputs {
+        if self == InitialInputs::Zero || other == InitialInputs::Zero {
+            InitialInputs::Zero
+        } else {
+            InitialInputs::FromOutputs
+        }
+    }
 }
 
 #[derive(Debug, Clone)]

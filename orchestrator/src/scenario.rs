@@ -88,6 +88,10 @@ pub struct Scenario {
     pub start: f64,
     #[serde(default)]
     pub scheme: Scheme,
+    /// where the connected inputs start: `from-outputs` (default) or `zero`, as fmpy's
+    /// `simulate_ssp` starts them (`gait run --zero-initial-inputs` asks for it too)
+    #[serde(default)]
+    pub initial_inputs: crate::master::InitialInputs,
     /// component → .ssv file
     #[serde(default)]
     pub parameters: BTreeMap<String, PathBuf>,
@@ -410,6 +414,20 @@ mod tests {
             let e = s.set_value(bad).unwrap_err();
             assert!(e.contains(named), "{bad}: {e}");
         }
+    }
+
+    #[test]
+    fn a_scenario_may_start_its_inputs_at_zero_as_fmpy_does() {
+        use crate::master::InitialInputs::{FromOutputs, Zero};
+        let parse = |extra: &str| Scenario::parse(&format!("name = 's'\nduration = 1.0\n{extra}"), Path::new("."));
+        assert_eq!(parse("").unwrap().initial_inputs, FromOutputs);
+        assert_eq!(parse("initial_inputs = 'zero'").unwrap().initial_inputs, Zero);
+        let e = parse("initial_inputs = 'none'").unwrap_err();
+        assert!(e.contains("none"), "{e}");
+        // a run option or the scenario: either asks for zero
+        assert_eq!(FromOutputs.or_zero(FromOutputs), FromOutputs);
+        assert_eq!(FromOutputs.or_zero(Zero), Zero);
+        assert_eq!(Zero.or_zero(FromOutputs), Zero);
     }
 
     #[test]

@@ -171,7 +171,7 @@ fn freezing_seed_stops_and_restarts_like_the_seed() {
 /// 5 cm of slack and a free trolley): the body stops within 1.5 s of the command, stands on its
 /// own feet over 4-7 s (the harness carrying at most 15 % of its weight), and walks again at
 /// 0.8 m/s or more over 9-12 s, without a fall. The limit on the feet, 2 cm over 4-7 s,
-/// is not met yet (`walk-stand.ssv`: 5.2 cm, the last stopping step settling by 4.4 s), so this test
+/// is not met yet (`walk-stand-restart.ssv`: 4.7 cm, standing on its toes), so this test
 /// prints the figure and holds the rest (`docs/standing-freeze.md`).
 #[test]
 fn freezing_stops_stands_on_its_feet_and_walks_again() {
