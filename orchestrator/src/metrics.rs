@@ -800,8 +800,9 @@ pub fn freeze_metrics(s: &Signals, (on, off): (f64, f64)) -> Option<FreezeMetric
     })
 }
 
-/// From `off` to the first heel strike of either foot after it ([`heel_strikes`]), s.
-fn first_heel_strike_after(s: &Signals, off: f64) -> Option<f64> {
+/// From `off` to the first heel strike of either foot at or after it ([`heel_strikes`]), s; None
+/// without one, or without the feet's forces or the body weight.
+pub fn first_heel_strike_after(s: &Signals, off: f64) -> Option<f64> {
     let weight = s.body_weight?;
     ["r", "l"]
         .iter()

@@ -250,19 +250,18 @@ pub fn standing_freeze_must_hold(m: &GaitMetrics, alive: f64, terms: StandingTer
         _ => 0.0,
     };
     freeze_checks(m, window, STANDING_RESTART).map_or(0.0, |(windows, restart)| {
-        let restart = match (m.fell, start, m.freezes.last()) {
-            (false, false, _) | (false, true, None) => restart,
-            (true, false, _) | (true, true, None) => 0.0,
-            (fell, true, Some(f)) => {
+        let restart = match m.freezes.last().filter(|_| start) {
+            Some(f) => {
                 let after = run_duration - f.window.1;
-                let first_step = START_FIRST_STEP.of(f.first_heel_strike_after.unwrap_or(after));
-                let walked = if fell {
+                let walked = if m.fell {
                     0.5 * (f.travel_after / (STANDING_RESTART.limit * after)).clamp(0.0, 1.0)
                 } else {
                     restart
                 };
-                walked * first_step
+                walked * START_FIRST_STEP.of(f.first_heel_strike_after.unwrap_or(after))
             }
+            None if m.fell => 0.0,
+            None => restart,
         };
         let limits = effort_of(STANDING_LIMITS, m.mean_limit_torque);
         0.1 + 0.9 * windows * limits * (0.25 + 0.75 * restart)

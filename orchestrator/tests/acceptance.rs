@@ -298,7 +298,7 @@ fn the_fresh_reflex_walk_walks_with_its_calf_timed_like_a_human() {
 /// within 1.5 s of the command, 0.8 m/s within 4 s, and no fall to 12 s.
 #[test]
 fn from_quiet_standing_the_walk_starts_and_walks_on() {
-    use orchestrator::events::heel_strikes;
+    use orchestrator::metrics::first_heel_strike_after;
     use orchestrator::scores::must_hold::{standing, start};
     let reference = Reference::read(&reference_file()).unwrap();
     let go = 2.0;
@@ -322,16 +322,8 @@ fn from_quiet_standing_the_walk_starts_and_walks_on() {
     for t in [5.0, 7.0, 9.0, 11.0] {
         assert!(speed_at(t) >= start::SPEED, "{:.2} m/s at {t} s", speed_at(t));
     }
-    let weight = s.body_weight.unwrap();
-    let first = ["r", "l"]
-        .iter()
-        .filter_map(|side| {
-            let force = |part: &str| s.get(&format!("body.foot_{side}.{part}.force")).unwrap();
-            heel_strikes(&s.time, force("heel"), force("toe"), weight)
-                .first()
-                .copied()
-        })
-        .fold(f64::INFINITY, f64::min);
+    // the first heel strike of the run (none while standing), timed from the command
+    let first = first_heel_strike_after(&s, 0.0).expect("a heel strike");
     assert!(
         first > go && first - go <= start::FIRST_HEEL_STRIKE,
         "first heel strike at {first:.2} s (the command at {go} s)"

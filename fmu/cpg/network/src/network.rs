@@ -503,7 +503,7 @@ impl Network {
         let p = &self.params;
         let s = &p.sensors;
         let w = &p.weights;
-        let (drive_r, drive_bfsh) = if p.reflex.enabled {
+        let (mut drive_r, drive_bfsh) = if p.reflex.enabled {
             // with the tonic layer, the reflexes hand over to it as its block rises (over
             // `tonic.tau`, so that the step under way can catch the body) down to the share
             // `tonic.reflex` they keep while blocked; else they are gated at once
@@ -536,7 +536,6 @@ impl Network {
             None
         };
         // the gait initiation lowers the support of the leg the release makes trailing
-        let mut drive_r = drive_r;
         if p.tonic.enabled && self.locked && p.tonic.go_unload != 0.0 {
             let (lead, f) = (
                 self.trailing_at_release(inputs.ankle_x),
